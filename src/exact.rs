@@ -1,0 +1,195 @@
+//! Closed-form solutions, for checking the integrator. They share no code
+//! with it: the homogeneous motion comes from the characteristic roots, not
+//! from a matrix exponential, and the drum law is written out again here.
+//!
+//! For `m Δÿ + c Δẏ + k Δy = f(t)` with `σ = c / 2m`, `ω_n² = k / m` and
+//! `ω_d² = ω_n² − σ²`, the free motion from `(u0, v0)` is
+//!
+//! ```text
+//! u(t) = e^{−σt} [u0 C(t) + (v0 + σ u0) S(t)]
+//! C = cos ω_d t,  S = sin(ω_d t)/ω_d     (underdamped, ω_d² > 0)
+//! C = 1,          S = t                  (critically damped)
+//! C = cosh μt,    S = sinh(μt)/μ,  μ² = −ω_d²   (overdamped)
+//! ```
+//!
+//! * Constant speed, `f = F0 sin ωt`: `Δy = Δy_p + u`, with the particular
+//!   solution `Δy_p = Im(F0 e^{iωt} / (k − m ω² + i c ω))`, or, undamped at
+//!   exactly `ω = ω_n`, `Δy_p = −F0 t cos(ωt) / (2 m ω)`; `u` starts from the
+//!   initial conditions minus `Δy_p(0)`.
+//! * Spin-up: Duhamel's integral `Δy(t) = u(t) + ∫₀ᵗ S̃(t − τ) f(τ) dτ / m`,
+//!   `S̃ = e^{−στ} S(τ)`, evaluated on short panels with 5-point Gauss–Legendre
+//!   quadrature (degree 9). It is closed-form apart from that quadrature,
+//!   whose error is estimated by halving the panels (see the tests).
+
+use crate::model::Params;
+
+/// Free motion of `m ẍ + c ẋ + k x = 0`.
+#[derive(Clone, Copy, Debug)]
+pub struct Free {
+    sigma: f64,
+    /// `ω_d²`; negative when overdamped.
+    wd2: f64,
+}
+
+impl Free {
+    pub fn new(mass: f64, damping: f64, stiffness: f64) -> Free {
+        let sigma = damping / (2.0 * mass);
+        Free { sigma, wd2: stiffness / mass - sigma * sigma }
+    }
+
+    /// `e^{−σt} (C, S, C', S')` at `t`, formed so that a strongly overdamped
+    /// case does not overflow (`e^{−σt} cosh μt` as a sum of two decays).
+    fn basis(&self, t: f64) -> (f64, f64, f64, f64) {
+        let sigma = self.sigma;
+        if self.wd2 > 0.0 {
+            let wd = self.wd2.sqrt();
+            let e = (-sigma * t).exp();
+            let (s, c) = (wd * t).sin_cos();
+            (e * c, e * s / wd, -e * wd * s, e * c)
+        } else if self.wd2 < 0.0 {
+            let mu = (-self.wd2).sqrt();
+            let (slow, fast) = ((-(sigma - mu) * t).exp(), (-(sigma + mu) * t).exp());
+            let (ch, sh) = (0.5 * (slow + fast), 0.5 * (slow - fast));
+            (ch, sh / mu, mu * sh, ch)
+        } else {
+            let e = (-sigma * t).exp();
+            (e, e * t, 0.0, e)
+        }
+    }
+
+    /// `(u, u̇)` at `t` from `(u0, v0)` at 0.
+    pub fn at(&self, t: f64, u0: f64, v0: f64) -> (f64, f64) {
+        let (c, s, dc, ds) = self.basis(t);
+        let b = v0 + self.sigma * u0;
+        let u = u0 * c + b * s;
+        let du = -self.sigma * u + u0 * dc + b * ds;
+        (u, du)
+    }
+}
+
+/// `(Δy, Δẏ)` at time `t` for a drum turning at constant `drum_speed` from
+/// `θ(0) = 0`, from the initial conditions in `p`.
+pub fn constant_speed(p: &Params, t: f64) -> (f64, f64) {
+    let (m, c, k, w) = (p.total_mass(), p.damping, p.stiffness, p.drum_speed);
+    let f0 = p.clothes_mass * p.eccentricity * w * w;
+    let particular = |t: f64| -> (f64, f64) {
+        let re = k - m * w * w;
+        let im = c * w;
+        if re == 0.0 && im == 0.0 {
+            if f0 == 0.0 {
+                return (0.0, 0.0);
+            }
+            let a = f0 / (2.0 * m * w);
+            let (s, co) = (w * t).sin_cos();
+            return (-a * t * co, -a * co + a * w * t * s);
+        }
+        // F0 e^{iωt} / (re + i im) = F0 e^{iωt} (re − i im) / |·|²
+        let d = re * re + im * im;
+        let (s, co) = (w * t).sin_cos();
+        let (g_re, g_im) = (f0 * re / d, -f0 * im / d);
+        // Im((g_re + i g_im)(cos + i sin)) and its time derivative.
+        (g_re * s + g_im * co, w * (g_re * co - g_im * s))
+    };
+    let (p0, dp0) = particular(0.0);
+    let (pt, dpt) = particular(t);
+    let (u, du) = Free::new(m, c, k).at(t, p.initial_displacement - p0, p.initial_velocity - dp0);
+    (pt + u, dpt + du)
+}
+
+/// The prescribed spin-up, written out: `(θ, θ̇, θ̈)`.
+fn spin_up_law(w: f64, ts: f64, t: f64) -> (f64, f64, f64) {
+    if ts > 0.0 && t < ts {
+        (0.5 * w / ts * t * t, w * t / ts, w / ts)
+    } else {
+        (0.5 * w * ts + w * (t - ts), w, 0.0)
+    }
+}
+
+/// 5-point Gauss–Legendre on [−1, 1].
+fn gl5() -> [(f64, f64); 5] {
+    let a = (5.0 - 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0;
+    let b = (5.0 + 2.0 * (10.0f64 / 7.0).sqrt()).sqrt() / 3.0;
+    let wa = (322.0 + 13.0 * 70.0f64.sqrt()) / 900.0;
+    let wb = (322.0 - 13.0 * 70.0f64.sqrt()) / 900.0;
+    [(-b, wb), (-a, wa), (0.0, 128.0 / 225.0), (a, wa), (b, wb)]
+}
+
+/// Duhamel reference for the spin-up in `p` (`θ̇ = ω min(t/T_s, 1)`): `(Δy, Δẏ)`
+/// at each of the increasing `times`, marching panels no longer than `panel`.
+pub fn spin_up(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
+    let (m, c, k) = (p.total_mass(), p.damping, p.stiffness);
+    let free = Free::new(m, c, k);
+    let unbalance = p.clothes_mass * p.eccentricity;
+    let (w, ts) = (p.drum_speed, p.spin_up_time);
+    let nodes = gl5();
+    let force = |t: f64| {
+        let (th, dth, ddth) = spin_up_law(w, ts, t);
+        unbalance * (dth * dth * th.sin() - ddth * th.cos())
+    };
+    // One panel [a, b] that does not straddle T_s: free motion of the state
+    // plus the forced response ∫ S̃(b − τ) f(τ) dτ / m and its derivative.
+    let panel_step = |(x, v): (f64, f64), a: f64, b: f64| -> (f64, f64) {
+        let (mut x1, mut v1) = free.at(b - a, x, v);
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        for &(xi, wi) in &nodes {
+            let tau = mid + half * xi;
+            let (g, dg) = free.at(b - tau, 0.0, 1.0 / m);
+            let fw = wi * half * force(tau);
+            x1 += g * fw;
+            v1 += dg * fw;
+        }
+        (x1, v1)
+    };
+    let advance = |s: (f64, f64), a: f64, b: f64| -> (f64, f64) {
+        if a < ts && ts < b {
+            panel_step(panel_step(s, a, ts), ts, b)
+        } else {
+            panel_step(s, a, b)
+        }
+    };
+    let mut out = Vec::with_capacity(times.len());
+    let (mut t, mut s) = (0.0, (p.initial_displacement, p.initial_velocity));
+    for &target in times {
+        while t + panel <= target {
+            s = advance(s, t, t + panel);
+            t += panel;
+        }
+        out.push(if target > t { advance(s, t, target) } else { s });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Param;
+
+    #[test]
+    fn constant_speed_satisfies_the_equation_of_motion() {
+        // Residual of m Δÿ + c Δẏ + k Δy − F0 sin ωt, with Δÿ by central
+        // differences, relative to the sum of the terms' sizes; the difference
+        // quotient's own error is about (hω)²/6 of the inertia term.
+        let mut p = Params::default();
+        p.set(Param::InitialDisplacement, 0.003).unwrap();
+        p.set(Param::InitialVelocity, -0.05).unwrap();
+        // m_T = 62.5 kg makes ω_n = 40 rad/s exactly, so (0, 40) is undamped
+        // resonance exactly: the secular t cos ωt branch.
+        p.set(Param::WasherMass, 46.5).unwrap();
+        for (c, w) in [(500.0, 104.0), (0.0, 40.0), (0.0, 36.0), (5000.0, 20.0), (20000.0, 60.0)] {
+            p.set(Param::Damping, c).unwrap();
+            p.set(Param::DrumSpeed, w).unwrap();
+            let f0 = p.clothes_mass * p.eccentricity * w * w;
+            let h = 1e-5;
+            for t in [0.3, 1.7, 5.0] {
+                let (x, v) = constant_speed(&p, t);
+                let acc = (constant_speed(&p, t + h).1 - constant_speed(&p, t - h).1) / (2.0 * h);
+                let terms = [p.total_mass() * acc, c * v, p.stiffness * x, -f0 * (w * t).sin()];
+                let res: f64 = terms.iter().sum();
+                let scale: f64 = terms.iter().map(|v| v.abs()).sum();
+                assert!(res.abs() < 1e-7 * scale, "c={c} ω={w} t={t}: residual {res:e}");
+            }
+            let (x0, v0) = constant_speed(&p, 0.0);
+            assert!((x0 - 0.003).abs() < 1e-15 && (v0 + 0.05).abs() < 1e-14, "{x0} {v0}");
+        }
+    }
+}

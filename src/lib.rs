@@ -1,0 +1,24 @@
+//! A washing machine shaking on its feet: the course model "Modeling a Washing
+//! Machine Vibration" with an integrator that is exact to round-off, for
+//! interactive textbook widgets.
+//!
+//! * [`model`]: parameters, ranges, derived quantities (the physics and units).
+//! * [`spin`]: the prescribed drum angle, constant speed or spin-up.
+//! * [`integrator`]: exact propagation over any step.
+//! * [`simulation`]: the step/reset/setParams object the page drives.
+//! * [`exact`] and [`rk4`]: closed-form references and a plain RK4 baseline,
+//!   for tests and benchmarks.
+//! * `wasm` (wasm32 only): the thin `#[wasm_bindgen]` facade, the `Simulation`
+//!   class of the JS API.
+
+pub mod exact;
+pub mod integrator;
+pub mod model;
+pub mod rk4;
+pub mod simulation;
+pub mod spin;
+#[cfg(target_arch = "wasm32")]
+mod wasm;
+
+pub use model::{Derived, Param, ParamError, Params};
+pub use simulation::{Simulation, StepError, MAX_STEP};

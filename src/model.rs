@@ -1,0 +1,501 @@
+//! The washing-machine model: parameters, their valid ranges, and the
+//! quantities derived from them. Nothing here knows about time stepping or the
+//! browser.
+//!
+//! # Physics (SI units throughout)
+//!
+//! The housing (mass `m_w`) and the drum (`m_d`) move together, vertically only,
+//! on feet that act as one linear spring `k` (free length `y0`) and one viscous
+//! damper `c`. A lump of clothes, a point mass `m_c`, rides in the drum at
+//! distance `e` from its axis; its position is `(e cos θ, y + e sin θ)` with the
+//! drum angle `θ(t)` prescribed by the motor (see [`crate::spin`]). The drum's
+//! centroidal inertia `I_cd` only stores rotational energy about a fixed axis,
+//! so it cannot enter the vertical equation; it is accepted and reported.
+//! The machine is assumed never to leave the floor.
+//!
+//! Lagrange's equation in `y`, with `m_T = m_w + m_d + m_c`, gives
+//!
+//! ```text
+//! m_T ÿ + c ẏ + k (y − y0) + m_T g = m_c e (θ̇² sin θ − θ̈ cos θ)
+//! ```
+//!
+//! Static equilibrium is `y_eq = y0 − m_T g / k`, and with `Δy = y − y_eq`
+//!
+//! ```text
+//! m_T Δÿ + c Δẏ + k Δy = f(t) = m_c e (θ̇² sin θ − θ̈ cos θ) = −m_c e d²(sin θ)/dt²
+//! ```
+//!
+//! At constant speed (`θ = ω t`) the forcing is `F0 sin ωt` with
+//! `F0 = m_c e ω²`, and the steady response is `X sin(ωt − φ)` with
+//!
+//! ```text
+//! X = F0 / √((k − m_T ω²)² + (c ω)²),   φ = atan2(c ω, k − m_T ω²)   (lag, 0..π)
+//! ```
+//!
+//! The feet push on the floor with `F_floor = m_T g − k Δy − c Δẏ` (positive:
+//! pressing down). Its steady dynamic part has amplitude `X √(k² + (c ω)²)`;
+//! when `F_floor < 0` a real machine would hop and the model's "never leaves the
+//! floor" assumption has failed.
+
+use std::fmt;
+
+/// Every parameter of the model, in SI units. Construct with [`Params::default`]
+/// and change through [`Params::set`], which validates each value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// `m_w`, mass of the housing, kg.
+    pub washer_mass: f64,
+    /// `m_d`, mass of the drum, kg.
+    pub drum_mass: f64,
+    /// `m_c`, the off-centre lump of clothes, kg.
+    pub clothes_mass: f64,
+    /// `I_cd`, centroidal moment of inertia of the drum, kg·m². Cannot affect
+    /// the vertical motion (see the module docs).
+    pub drum_inertia: f64,
+    /// `e`, distance of the clothes from the drum axis, m.
+    pub eccentricity: f64,
+    /// `k`, stiffness of the feet, N/m.
+    pub stiffness: f64,
+    /// `c`, viscous damping of the feet, N·s/m.
+    pub damping: f64,
+    /// `ω`, target drum speed, rad/s.
+    pub drum_speed: f64,
+    /// `g`, gravitational acceleration, m/s².
+    pub gravity: f64,
+    /// `y0`, free length of the feet's spring (height of the housing with the
+    /// spring unloaded), m.
+    pub free_length: f64,
+    /// `T_s`, time the motor takes to bring the drum from rest to `ω`, s;
+    /// 0 means the drum turns at `ω` from the start.
+    pub spin_up_time: f64,
+    /// `Δy(0)`, initial displacement from static equilibrium, m.
+    pub initial_displacement: f64,
+    /// `Δẏ(0)`, initial velocity, m/s.
+    pub initial_velocity: f64,
+}
+
+/// Defaults for a representative domestic front-loader (7 kg drum class).
+///
+/// These are round, plausible numbers, not a particular datasheet: such machines
+/// weigh 60–75 kg empty, most of it housing and concrete counterweight; a 60 L
+/// drum of radius about 0.24 m weighs about 15 kg (`I_cd ≈ ½ m_d r²`); a 1 kg
+/// wet lump lying 0.2 m off the axis is a typical bad imbalance; rubber feet that
+/// sag about 6.5 mm under the machine's weight give `k = 1e5 N/m`, and
+/// elastomer mounts dissipate a damping ratio near 0.1 (`c = 500 N·s/m` gives
+/// 0.097). The drum's natural frequency is then 39 rad/s (372 rpm), well inside
+/// every spin cycle, and the default speed is a 1000 rpm spin.
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            washer_mass: 50.0,
+            drum_mass: 15.0,
+            clothes_mass: 1.0,
+            drum_inertia: 0.43,
+            eccentricity: 0.2,
+            stiffness: 1.0e5,
+            damping: 500.0,
+            drum_speed: 1000.0 * std::f64::consts::TAU / 60.0,
+            gravity: 9.81,
+            free_length: 0.5,
+            spin_up_time: 0.0,
+            initial_displacement: 0.0,
+            initial_velocity: 0.0,
+        }
+    }
+}
+
+/// Identifies one parameter; its `name` is the key the JS API uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    WasherMass,
+    DrumMass,
+    ClothesMass,
+    DrumInertia,
+    Eccentricity,
+    Stiffness,
+    Damping,
+    DrumSpeed,
+    Gravity,
+    FreeLength,
+    SpinUpTime,
+    InitialDisplacement,
+    InitialVelocity,
+}
+
+/// Lower bound kind of a valid range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Lower {
+    /// `value > bound`
+    Above(f64),
+    /// `value ≥ bound`
+    AtLeast(f64),
+}
+
+/// The valid range and unit of one parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spec {
+    pub param: Param,
+    /// JS-facing key, camelCase.
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub lower: Lower,
+    /// Inclusive upper bound. Generous on purpose: it only keeps the number of
+    /// substeps finite, it is not a judgement of realism.
+    pub upper: f64,
+}
+
+impl Spec {
+    pub fn contains(&self, v: f64) -> bool {
+        let above = match self.lower {
+            Lower::Above(b) => v > b,
+            Lower::AtLeast(b) => v >= b,
+        };
+        // NaN fails both comparisons, ±∞ fails one of them.
+        above && v <= self.upper
+    }
+
+    /// The range in words, e.g. `"> 0 and ≤ 1e9 N/m"`.
+    pub fn range_text(&self) -> String {
+        let lower = match self.lower {
+            Lower::Above(b) => format!("> {}", fmt_num(b)),
+            Lower::AtLeast(b) => format!("≥ {}", fmt_num(b)),
+        };
+        format!("{lower} and ≤ {} {}", fmt_num(self.upper), self.unit)
+    }
+}
+
+/// Formats a bound compactly: `1e9`, `0.5`, `-10`.
+fn fmt_num(v: f64) -> String {
+    if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// The parameters in the order the API documents them.
+pub const SPECS: [Spec; 13] = {
+    use Lower::*;
+    use Param::*;
+    const fn s(param: Param, name: &'static str, unit: &'static str, lower: Lower, upper: f64) -> Spec {
+        Spec { param, name, unit, lower, upper }
+    }
+    [
+        s(WasherMass, "washerMass", "kg", Above(0.0), 1e4),
+        s(DrumMass, "drumMass", "kg", Above(0.0), 1e4),
+        s(ClothesMass, "clothesMass", "kg", Above(0.0), 1e3),
+        s(DrumInertia, "drumInertia", "kg·m²", AtLeast(0.0), 1e4),
+        s(Eccentricity, "eccentricity", "m", AtLeast(0.0), 10.0),
+        s(Stiffness, "stiffness", "N/m", Above(0.0), 1e9),
+        s(Damping, "damping", "N·s/m", AtLeast(0.0), 1e8),
+        s(DrumSpeed, "drumSpeed", "rad/s", AtLeast(0.0), 1e4),
+        s(Gravity, "gravity", "m/s²", AtLeast(0.0), 1e3),
+        s(FreeLength, "freeLength", "m", AtLeast(-1e3), 1e3),
+        s(SpinUpTime, "spinUpTime", "s", AtLeast(0.0), 1e4),
+        s(InitialDisplacement, "initialDisplacement", "m", AtLeast(-1e3), 1e3),
+        s(InitialVelocity, "initialVelocity", "m/s", AtLeast(-1e4), 1e4),
+    ]
+};
+
+/// The fastest rate the model may ask of the integrator, rad/s: the sum
+/// `ω_n + c/m_T + ω`. It bounds the substeps per simulated second (about this
+/// many), so that no combination of in-range parameters can stall a step.
+pub const MAX_RATE: f64 = 1e5;
+
+impl Param {
+    pub fn spec(self) -> &'static Spec {
+        SPECS.iter().find(|s| s.param == self).expect("every Param has a Spec")
+    }
+
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// Looks up a JS key; the error suggests the nearest valid key.
+    pub fn from_name(name: &str) -> Result<Param, ParamError> {
+        SPECS
+            .iter()
+            .find(|s| s.name == name)
+            .map(|s| s.param)
+            .ok_or_else(|| ParamError::UnknownKey { key: name.to_owned() })
+    }
+}
+
+/// Why a parameter change was refused. `Display` gives the message shown to
+/// users: it names the key, the value and the valid range.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamError {
+    /// The key is not one of [`SPECS`].
+    UnknownKey { key: String },
+    /// The value is not a number (`got` describes what it was instead).
+    NotANumber { param: Param, got: String },
+    /// A number outside the parameter's range (includes NaN and ±∞).
+    OutOfRange { param: Param, value: f64 },
+    /// Each value is in range, but together they would make the motion faster
+    /// than [`MAX_RATE`].
+    TooFast { rate: f64, natural_frequency: f64, damping_rate: f64, drum_speed: f64 },
+    /// The params argument itself is not an object.
+    NotAnObject { got: String },
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::UnknownKey { key } => {
+                write!(f, "unknown parameter \"{key}\"")?;
+                if let Some(near) = nearest_key(key) {
+                    write!(f, " (did you mean \"{near}\"?)")?;
+                }
+                let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
+                write!(f, "; valid keys are {}", all.join(", "))
+            }
+            ParamError::NotANumber { param, got } => {
+                let spec = param.spec();
+                write!(f, "{} must be a number {}, got {got}", spec.name, spec.range_text())
+            }
+            ParamError::OutOfRange { param, value } => {
+                let spec = param.spec();
+                write!(f, "{} = {value} is out of range: it must be {}", spec.name, spec.range_text())
+            }
+            ParamError::TooFast { rate, natural_frequency, damping_rate, drum_speed } => write!(
+                f,
+                "these parameters move faster than the simulation supports: natural frequency \
+                 √(stiffness/total mass) = {natural_frequency:.4e} rad/s, damping/total mass = \
+                 {damping_rate:.4e} 1/s and drumSpeed = {drum_speed:.4e} rad/s add up to \
+                 {rate:.4e}, which must be ≤ {MAX_RATE:e}; lower stiffness, damping or drumSpeed, \
+                 or raise the masses"
+            ),
+            ParamError::NotAnObject { got } => {
+                write!(f, "params must be an object of parameter values, got {got}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// The valid key closest to a misspelt one, if any is within two edits.
+fn nearest_key(key: &str) -> Option<&'static str> {
+    let lower = key.to_ascii_lowercase();
+    SPECS
+        .iter()
+        .map(|s| (edit_distance(&lower, &s.name.to_ascii_lowercase()), s.name))
+        .filter(|&(d, _)| d <= 2)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, name)| name)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+impl Params {
+    pub fn get(&self, p: Param) -> f64 {
+        match p {
+            Param::WasherMass => self.washer_mass,
+            Param::DrumMass => self.drum_mass,
+            Param::ClothesMass => self.clothes_mass,
+            Param::DrumInertia => self.drum_inertia,
+            Param::Eccentricity => self.eccentricity,
+            Param::Stiffness => self.stiffness,
+            Param::Damping => self.damping,
+            Param::DrumSpeed => self.drum_speed,
+            Param::Gravity => self.gravity,
+            Param::FreeLength => self.free_length,
+            Param::SpinUpTime => self.spin_up_time,
+            Param::InitialDisplacement => self.initial_displacement,
+            Param::InitialVelocity => self.initial_velocity,
+        }
+    }
+
+    fn slot(&mut self, p: Param) -> &mut f64 {
+        match p {
+            Param::WasherMass => &mut self.washer_mass,
+            Param::DrumMass => &mut self.drum_mass,
+            Param::ClothesMass => &mut self.clothes_mass,
+            Param::DrumInertia => &mut self.drum_inertia,
+            Param::Eccentricity => &mut self.eccentricity,
+            Param::Stiffness => &mut self.stiffness,
+            Param::Damping => &mut self.damping,
+            Param::DrumSpeed => &mut self.drum_speed,
+            Param::Gravity => &mut self.gravity,
+            Param::FreeLength => &mut self.free_length,
+            Param::SpinUpTime => &mut self.spin_up_time,
+            Param::InitialDisplacement => &mut self.initial_displacement,
+            Param::InitialVelocity => &mut self.initial_velocity,
+        }
+    }
+
+    /// Sets one parameter after checking its range.
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] (the value is left unchanged). The combined
+    /// limit is checked separately by [`Params::check_rates`].
+    pub fn set(&mut self, p: Param, value: f64) -> Result<(), ParamError> {
+        if !p.spec().contains(value) {
+            return Err(ParamError::OutOfRange { param: p, value });
+        }
+        *self.slot(p) = value;
+        Ok(())
+    }
+
+    /// Checks the one limit that involves several parameters together.
+    ///
+    /// # Errors
+    /// [`ParamError::TooFast`] if `ω_n + c/m_T + ω > MAX_RATE`.
+    pub fn check_rates(&self) -> Result<(), ParamError> {
+        let natural_frequency = self.natural_frequency();
+        let damping_rate = self.damping / self.total_mass();
+        let rate = natural_frequency + damping_rate + self.drum_speed;
+        if rate <= MAX_RATE {
+            Ok(())
+        } else {
+            Err(ParamError::TooFast { rate, natural_frequency, damping_rate, drum_speed: self.drum_speed })
+        }
+    }
+
+    /// `m_T = m_w + m_d + m_c`, kg.
+    pub fn total_mass(&self) -> f64 {
+        self.washer_mass + self.drum_mass + self.clothes_mass
+    }
+
+    /// `y_eq = y0 − m_T g / k`, m.
+    pub fn equilibrium(&self) -> f64 {
+        self.free_length - self.total_mass() * self.gravity / self.stiffness
+    }
+
+    /// `ω_n = √(k / m_T)`, rad/s.
+    pub fn natural_frequency(&self) -> f64 {
+        (self.stiffness / self.total_mass()).sqrt()
+    }
+
+    /// `ζ = c / (2 √(k m_T))`, dimensionless.
+    pub fn damping_ratio(&self) -> f64 {
+        self.damping / (2.0 * (self.stiffness * self.total_mass()).sqrt())
+    }
+
+    /// The quantities [`Derived`] lists, for the target drum speed `ω`.
+    pub fn derived(&self) -> Derived {
+        let (m, k, c, w) = (self.total_mass(), self.stiffness, self.damping, self.drum_speed);
+        let forcing_amplitude = self.clothes_mass * self.eccentricity * w * w;
+        let re = k - m * w * w;
+        let im = c * w;
+        let steady_amplitude = forcing_amplitude / re.hypot(im);
+        Derived {
+            total_mass: m,
+            equilibrium: self.equilibrium(),
+            natural_frequency: self.natural_frequency(),
+            damping_ratio: self.damping_ratio(),
+            frequency_ratio: w / self.natural_frequency(),
+            forcing_amplitude,
+            steady_amplitude,
+            phase: im.atan2(re),
+            floor_force_amplitude: steady_amplitude * k.hypot(im),
+        }
+    }
+}
+
+/// Quantities that follow from the parameters (see the module docs for the
+/// formulas). With no damping at exactly `r = 1` the two amplitudes are `+∞`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Derived {
+    /// `m_T`, kg.
+    pub total_mass: f64,
+    /// `y_eq`, m.
+    pub equilibrium: f64,
+    /// `ω_n`, rad/s.
+    pub natural_frequency: f64,
+    /// `ζ`.
+    pub damping_ratio: f64,
+    /// `r = ω / ω_n`.
+    pub frequency_ratio: f64,
+    /// `F0 = m_c e ω²`, N.
+    pub forcing_amplitude: f64,
+    /// `X`, m.
+    pub steady_amplitude: f64,
+    /// `φ`, rad in `[0, π]`: how far `Δy` lags the forcing `F0 sin ωt`.
+    pub phase: f64,
+    /// `X √(k² + (c ω)²)`, N: amplitude of the floor force about `m_T g`.
+    pub floor_force_amplitude: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_give_the_documented_machine() {
+        let p = Params::default();
+        for s in &SPECS {
+            assert!(s.contains(p.get(s.param)), "{} default out of range", s.name);
+        }
+        p.check_rates().unwrap();
+        let d = p.derived();
+        assert!((d.natural_frequency - 38.925).abs() < 1e-3, "{}", d.natural_frequency);
+        assert!((d.damping_ratio - 0.0973).abs() < 1e-4, "{}", d.damping_ratio);
+        assert!((d.equilibrium - (0.5 - 66.0 * 9.81 / 1e5)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn out_of_range_message_names_key_value_and_range() {
+        let mut p = Params::default();
+        let err = p.set(Param::Stiffness, -5.0).unwrap_err();
+        assert_eq!(err.to_string(), "stiffness = -5 is out of range: it must be > 0 and ≤ 1e9 N/m");
+        assert_eq!(p, Params::default());
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(p.set(Param::Damping, bad).is_err());
+        }
+        assert!(p.set(Param::Damping, 0.0).is_ok());
+        assert!(p.set(Param::ClothesMass, 0.0).is_err());
+    }
+
+    #[test]
+    fn misspelt_key_suggests_the_right_one() {
+        let msg = Param::from_name("stifness").unwrap_err().to_string();
+        assert!(msg.starts_with("unknown parameter \"stifness\" (did you mean \"stiffness\"?)"), "{msg}");
+        assert!(msg.contains("washerMass"), "{msg}");
+        assert_eq!(Param::from_name("drumSpeed"), Ok(Param::DrumSpeed));
+    }
+
+    #[test]
+    fn every_param_round_trips_through_its_name() {
+        for s in &SPECS {
+            assert_eq!(Param::from_name(s.name), Ok(s.param));
+            assert_eq!(s.param.name(), s.name);
+        }
+    }
+
+    #[test]
+    fn steady_amplitude_and_phase_at_resonance() {
+        let mut p = Params::default();
+        let wn = p.natural_frequency();
+        p.set(Param::DrumSpeed, wn).unwrap();
+        let d = p.derived();
+        // At r = 1 the stiffness and inertia cancel: X = F0 / (c ω), φ = π/2.
+        let expect = d.forcing_amplitude / (p.damping * wn);
+        assert!((d.steady_amplitude - expect).abs() <= 1e-9 * expect);
+        assert!((d.phase - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
+    }
+
+    #[test]
+    fn too_fast_combination_is_refused_with_the_numbers() {
+        let mut p = Params::default();
+        p.set(Param::Stiffness, 1e9).unwrap();
+        p.set(Param::WasherMass, 1e-6).unwrap();
+        p.set(Param::DrumMass, 1e-6).unwrap();
+        p.set(Param::ClothesMass, 1e-6).unwrap();
+        let msg = p.check_rates().unwrap_err().to_string();
+        assert!(msg.contains("natural frequency") && msg.contains("≤ 1e5"), "{msg}");
+    }
+}

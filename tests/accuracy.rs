@@ -1,0 +1,165 @@
+//! The integrator against closed-form solutions, in every regime the widget
+//! shows, at the frame steps a browser produces.
+//!
+//! Metric: the largest |Δy error| over 12 s divided by the largest |Δy|.
+//! Bars: 1e-9 at constant speed, 1e-7 during spin-up (the figures).
+//! Both are far above round-off (the errors seen are ~1e-12), so a failure
+//! means a real loss of accuracy, not noise.
+
+use washing_machine_sim::exact;
+use washing_machine_sim::{Param, Params, Simulation};
+
+const DURATION: f64 = 12.0;
+
+/// The regimes, as (name, frequency ratio r, damping ratio ζ). `m_T = 62.5 kg`
+/// and `k = 1e5 N/m` give ω_n = 40 rad/s exactly.
+const REGIMES: [(&str, f64, f64); 7] = [
+    ("resonance", 1.0, 0.05),
+    ("far above", 3.0, 0.05),
+    ("far below", 0.3, 0.05),
+    ("beats, near-zero damping", 0.9, 1e-4),
+    ("undamped resonance", 1.0, 0.0),
+    ("critically damped", 1.5, 1.0),
+    ("overdamped", 0.7, 3.0),
+];
+
+fn machine(r: f64, zeta: f64) -> Params {
+    let mut p = Params::default();
+    p.set(Param::WasherMass, 46.5).unwrap();
+    let (m, k) = (p.total_mass(), p.stiffness);
+    let wn = (k / m).sqrt();
+    assert_eq!(wn, 40.0);
+    p.set(Param::Damping, zeta * 2.0 * (k * m).sqrt()).unwrap();
+    p.set(Param::DrumSpeed, r * wn).unwrap();
+    p
+}
+
+/// Frame-step schedules: 60 Hz, 144 Hz, and irregular 1–50 ms.
+fn schedules() -> Vec<(&'static str, Vec<f64>)> {
+    let regular = |hz: f64| vec![1.0 / hz; (DURATION * hz).round() as usize];
+    // A fixed linear congruential sequence: irregular but reproducible.
+    let mut seed: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut irregular = Vec::new();
+    let mut t = 0.0;
+    while t < DURATION {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+        let dt = 0.001 + 0.049 * u;
+        irregular.push(dt);
+        t += dt;
+    }
+    vec![("60 Hz", regular(60.0)), ("144 Hz", regular(144.0)), ("irregular 1-50 ms", irregular)]
+}
+
+/// Runs `p` through `steps`, returning the times and displacements seen.
+fn run(p: Params, steps: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut sim = Simulation::new(p).unwrap();
+    let (mut times, mut disp) = (Vec::new(), Vec::new());
+    for &dt in steps {
+        sim.step(dt).unwrap();
+        times.push(sim.time());
+        disp.push(sim.displacement());
+    }
+    (times, disp)
+}
+
+fn relative_error(got: &[f64], want: &[f64]) -> f64 {
+    let worst = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    worst / want.iter().map(|v| v.abs()).fold(0.0, f64::max)
+}
+
+fn with_initial_conditions(mut p: Params) -> Params {
+    // A transient on top of the forced motion, so that both are checked.
+    p.set(Param::InitialDisplacement, 0.004).unwrap();
+    p.set(Param::InitialVelocity, -0.1).unwrap();
+    p
+}
+
+#[test]
+fn constant_speed_matches_closed_form_in_every_regime() {
+    let mut report = Vec::new();
+    for (name, r, zeta) in REGIMES {
+        let p = with_initial_conditions(machine(r, zeta));
+        for (sched, steps) in schedules() {
+            let (times, got) = run(p, &steps);
+            let want: Vec<f64> = times.iter().map(|&t| exact::constant_speed(&p, t).0).collect();
+            let err = relative_error(&got, &want);
+            report.push(format!("{name:26} {sched:18} {err:.2e}"));
+            assert!(err <= 1e-9, "{name}, {sched}: relative error {err:e} > 1e-9\n{}", report.join("\n"));
+        }
+    }
+    println!("constant speed, max |error| / max |Δy|:\n{}", report.join("\n"));
+}
+
+/// Duhamel panels: short enough that the 5-point rule is exact to round-off.
+const PANEL: f64 = 5e-4;
+
+#[test]
+fn duhamel_reference_has_converged() {
+    // Halving the panels must not move the reference: its own error is then
+    // far below the 1e-7 bar it is used to check.
+    let mut p = machine(3.0, 0.05);
+    p.set(Param::SpinUpTime, 6.0).unwrap();
+    let times: Vec<f64> = (1..=120).map(|i| f64::from(i) * 0.1).collect();
+    let coarse: Vec<f64> = exact::spin_up(&p, &times, PANEL).iter().map(|s| s.0).collect();
+    let fine: Vec<f64> = exact::spin_up(&p, &times, PANEL / 2.0).iter().map(|s| s.0).collect();
+    let err = relative_error(&coarse, &fine);
+    assert!(err < 1e-11, "reference moved by {err:e} when panels were halved");
+}
+
+#[test]
+fn spin_up_matches_duhamel_reference_in_every_regime() {
+    let mut report = Vec::new();
+    for (name, r, zeta) in REGIMES {
+        let mut p = machine(r, zeta);
+        // Ramp for half the run, so the end of the ramp and the constant-speed
+        // tail after it are both inside the 12 s.
+        p.set(Param::SpinUpTime, 6.0).unwrap();
+        let p = with_initial_conditions(p);
+        for (sched, steps) in schedules() {
+            let (times, got) = run(p, &steps);
+            let want: Vec<f64> = exact::spin_up(&p, &times, PANEL).iter().map(|s| s.0).collect();
+            let err = relative_error(&got, &want);
+            report.push(format!("{name:26} {sched:18} {err:.2e}"));
+            assert!(err <= 1e-7, "{name}, {sched}: relative error {err:e} > 1e-7\n{}", report.join("\n"));
+        }
+    }
+    println!("spin-up, max |error| / max |Δy|:\n{}", report.join("\n"));
+}
+
+#[test]
+fn spin_up_agrees_with_a_fine_rk4() {
+    // An independent check of the reference and integrator together: classical
+    // RK4 at 10 µs (ρh ≈ 2e-3, global error ~1e-10 here) on the same spin-up
+    // through resonance.
+    use washing_machine_sim::integrator::Coefficients;
+    use washing_machine_sim::{rk4, spin::Spin};
+    let mut p = machine(2.0, 0.05);
+    p.set(Param::SpinUpTime, 4.0).unwrap();
+    let k = Coefficients {
+        mass: p.total_mass(),
+        damping: p.damping,
+        stiffness: p.stiffness,
+        unbalance: p.clothes_mass * p.eccentricity,
+    };
+    let spin = Spin::start(p.drum_speed, p.spin_up_time);
+    let (mut s, mut rk_disp) = ([0.0, 0.0], Vec::new());
+    let h = 1e-5;
+    // Two legs, so that a step boundary falls exactly on the end of the ramp
+    // where θ̈ jumps, and the first leg's last stage sees the ramp's side of
+    // the jump (a ramp to 2ω over 8 s is the same motion up to t = 4 s).
+    // Otherwise RK4 drops to first order there.
+    let ramp = Spin::new(0.0, 0.0, 0.0, 2.0 * p.drum_speed, 8.0);
+    for (start, spin) in [(0.0, ramp), (4.0, spin)] {
+        for i in 0..200_000u32 {
+            rk4::step(&k, &spin, start + 2.0 * f64::from(i) * h, &mut s, h);
+            rk4::step(&k, &spin, start + (2.0 * f64::from(i) + 1.0) * h, &mut s, h);
+            if (i + 1) % 50 == 0 {
+                rk_disp.push(s[0]);
+            }
+        }
+    }
+    let (_, got) = run(p, &vec![1e-3; 8000]);
+    let err = relative_error(&got, &rk_disp);
+    assert!(err < 1e-10, "integrator and fine RK4 differ by {err:e}");
+}
