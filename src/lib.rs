@@ -18,7 +18,7 @@ pub mod rk4;
 pub mod simulation;
 pub mod spin;
 #[cfg(target_arch = "wasm32")]
-mod wasm;
+pub mod wasm;
 
 pub use model::{Derived, Param, ParamError, Params};
 pub use simulation::{Simulation, StepError, MAX_STEP};

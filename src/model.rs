@@ -41,7 +41,10 @@ use std::fmt;
 
 /// Every parameter of the model, in SI units. Construct with [`Params::default`]
 /// and change through [`Params::set`], which validates each value.
+// The wasm facade hands this to JS as a plain object with the API's camelCase
+// keys; native builds do not compile serde at all.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(target_arch = "wasm32", derive(serde::Serialize), serde(rename_all = "camelCase"))]
 pub struct Params {
     /// `m_w`, mass of the housing, kg.
     pub washer_mass: f64,
@@ -142,6 +145,9 @@ pub struct Spec {
     /// Inclusive upper bound. Generous on purpose: it only keeps the number of
     /// substeps finite, it is not a judgement of realism.
     pub upper: f64,
+    /// The range in words, e.g. `"> 0 and ≤ 1e9 N/m"` (kept as text so that
+    /// messages need no float formatting; a test checks it against the bounds).
+    pub range: &'static str,
 }
 
 impl Spec {
@@ -153,21 +159,15 @@ impl Spec {
         // NaN fails both comparisons, ±∞ fails one of them.
         above && v <= self.upper
     }
-
-    /// The range in words, e.g. `"> 0 and ≤ 1e9 N/m"`.
-    pub fn range_text(&self) -> String {
-        let lower = match self.lower {
-            Lower::Above(b) => format!("> {}", fmt_num(b)),
-            Lower::AtLeast(b) => format!("≥ {}", fmt_num(b)),
-        };
-        format!("{lower} and ≤ {} {}", fmt_num(self.upper), self.unit)
-    }
 }
 
-/// Formats a bound compactly: `1e9`, `0.5`, `-10`.
-fn fmt_num(v: f64) -> String {
-    if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
-        format!("{v:e}")
+/// Formats a value as JavaScript would print it in a message (`NaN`,
+/// `Infinity`), since the messages are read by JS users.
+pub fn js_number(v: f64) -> String {
+    if v.is_nan() {
+        "NaN".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "Infinity" } else { "-Infinity" }.into()
     } else {
         format!("{v}")
     }
@@ -177,23 +177,30 @@ fn fmt_num(v: f64) -> String {
 pub const SPECS: [Spec; 13] = {
     use Lower::*;
     use Param::*;
-    const fn s(param: Param, name: &'static str, unit: &'static str, lower: Lower, upper: f64) -> Spec {
-        Spec { param, name, unit, lower, upper }
+    const fn s(
+        param: Param,
+        name: &'static str,
+        unit: &'static str,
+        lower: Lower,
+        upper: f64,
+        range: &'static str,
+    ) -> Spec {
+        Spec { param, name, unit, lower, upper, range }
     }
     [
-        s(WasherMass, "washerMass", "kg", Above(0.0), 1e4),
-        s(DrumMass, "drumMass", "kg", Above(0.0), 1e4),
-        s(ClothesMass, "clothesMass", "kg", Above(0.0), 1e3),
-        s(DrumInertia, "drumInertia", "kg·m²", AtLeast(0.0), 1e4),
-        s(Eccentricity, "eccentricity", "m", AtLeast(0.0), 10.0),
-        s(Stiffness, "stiffness", "N/m", Above(0.0), 1e9),
-        s(Damping, "damping", "N·s/m", AtLeast(0.0), 1e8),
-        s(DrumSpeed, "drumSpeed", "rad/s", AtLeast(0.0), 1e4),
-        s(Gravity, "gravity", "m/s²", AtLeast(0.0), 1e3),
-        s(FreeLength, "freeLength", "m", AtLeast(-1e3), 1e3),
-        s(SpinUpTime, "spinUpTime", "s", AtLeast(0.0), 1e4),
-        s(InitialDisplacement, "initialDisplacement", "m", AtLeast(-1e3), 1e3),
-        s(InitialVelocity, "initialVelocity", "m/s", AtLeast(-1e4), 1e4),
+        s(WasherMass, "washerMass", "kg", Above(0.0), 1e4, "> 0 and ≤ 1e4 kg"),
+        s(DrumMass, "drumMass", "kg", Above(0.0), 1e4, "> 0 and ≤ 1e4 kg"),
+        s(ClothesMass, "clothesMass", "kg", Above(0.0), 1e3, "> 0 and ≤ 1e3 kg"),
+        s(DrumInertia, "drumInertia", "kg·m²", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 kg·m²"),
+        s(Eccentricity, "eccentricity", "m", AtLeast(0.0), 10.0, "≥ 0 and ≤ 10 m"),
+        s(Stiffness, "stiffness", "N/m", Above(0.0), 1e9, "> 0 and ≤ 1e9 N/m"),
+        s(Damping, "damping", "N·s/m", AtLeast(0.0), 1e8, "≥ 0 and ≤ 1e8 N·s/m"),
+        s(DrumSpeed, "drumSpeed", "rad/s", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 rad/s"),
+        s(Gravity, "gravity", "m/s²", AtLeast(0.0), 1e3, "≥ 0 and ≤ 1e3 m/s²"),
+        s(FreeLength, "freeLength", "m", AtLeast(-1e3), 1e3, "≥ -1e3 and ≤ 1e3 m"),
+        s(SpinUpTime, "spinUpTime", "s", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 s"),
+        s(InitialDisplacement, "initialDisplacement", "m", AtLeast(-1e3), 1e3, "≥ -1e3 and ≤ 1e3 m"),
+        s(InitialVelocity, "initialVelocity", "m/s", AtLeast(-1e4), 1e4, "≥ -1e4 and ≤ 1e4 m/s"),
     ]
 };
 
@@ -201,6 +208,7 @@ pub const SPECS: [Spec; 13] = {
 /// `ω_n + c/m_T + ω`. It bounds the substeps per simulated second (about this
 /// many), so that no combination of in-range parameters can stall a step.
 pub const MAX_RATE: f64 = 1e5;
+const MAX_RATE_TEXT: &str = "1e5";
 
 impl Param {
     pub fn spec(self) -> &'static Spec {
@@ -238,37 +246,43 @@ pub enum ParamError {
     NotAnObject { got: String },
 }
 
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl ParamError {
+    /// The message for users, with numbers written by `num` (the wasm facade
+    /// passes JavaScript's own number formatting, which keeps Rust's float
+    /// formatting code out of the download).
+    pub fn message(&self, num: &dyn Fn(f64) -> String) -> String {
         match self {
             ParamError::UnknownKey { key } => {
-                write!(f, "unknown parameter \"{key}\"")?;
-                if let Some(near) = nearest_key(key) {
-                    write!(f, " (did you mean \"{near}\"?)")?;
-                }
+                let near = nearest_key(key).map(|n| format!(" (did you mean \"{n}\"?)")).unwrap_or_default();
                 let all: Vec<&str> = SPECS.iter().map(|s| s.name).collect();
-                write!(f, "; valid keys are {}", all.join(", "))
+                format!("unknown parameter \"{key}\"{near}; valid keys are {}", all.join(", "))
             }
             ParamError::NotANumber { param, got } => {
                 let spec = param.spec();
-                write!(f, "{} must be a number {}, got {got}", spec.name, spec.range_text())
+                format!("{} must be a number {}, got {got}", spec.name, spec.range)
             }
             ParamError::OutOfRange { param, value } => {
                 let spec = param.spec();
-                write!(f, "{} = {value} is out of range: it must be {}", spec.name, spec.range_text())
+                format!("{} = {} is out of range: it must be {}", spec.name, num(*value), spec.range)
             }
-            ParamError::TooFast { rate, natural_frequency, damping_rate, drum_speed } => write!(
-                f,
+            ParamError::TooFast { rate, natural_frequency, damping_rate, drum_speed } => format!(
                 "these parameters move faster than the simulation supports: natural frequency \
-                 √(stiffness/total mass) = {natural_frequency:.4e} rad/s, damping/total mass = \
-                 {damping_rate:.4e} 1/s and drumSpeed = {drum_speed:.4e} rad/s add up to \
-                 {rate:.4e}, which must be ≤ {MAX_RATE:e}; lower stiffness, damping or drumSpeed, \
-                 or raise the masses"
+                 √(stiffness/total mass) = {} rad/s, damping/total mass = {} 1/s and drumSpeed = {} rad/s \
+                 add up to {}, which must be ≤ {MAX_RATE_TEXT}; lower stiffness, damping or drumSpeed, \
+                 or raise the masses",
+                num(*natural_frequency),
+                num(*damping_rate),
+                num(*drum_speed),
+                num(*rate)
             ),
-            ParamError::NotAnObject { got } => {
-                write!(f, "params must be an object of parameter values, got {got}")
-            }
+            ParamError::NotAnObject { got } => format!("params must be an object of parameter values, got {got}"),
         }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(&js_number))
     }
 }
 
@@ -409,6 +423,7 @@ impl Params {
 /// Quantities that follow from the parameters (see the module docs for the
 /// formulas). With no damping at exactly `r = 1` the two amplitudes are `+∞`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(target_arch = "wasm32", derive(serde::Serialize), serde(rename_all = "camelCase"))]
 pub struct Derived {
     /// `m_T`, kg.
     pub total_mass: f64,
@@ -456,8 +471,26 @@ mod tests {
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(p.set(Param::Damping, bad).is_err());
         }
+        let msg = p.set(Param::Gravity, f64::INFINITY).unwrap_err().to_string();
+        assert!(msg.starts_with("gravity = Infinity is out of range"), "{msg}");
         assert!(p.set(Param::Damping, 0.0).is_ok());
         assert!(p.set(Param::ClothesMass, 0.0).is_err());
+    }
+
+    #[test]
+    fn range_text_states_the_bounds_that_are_enforced() {
+        for s in &SPECS {
+            let parse = |t: &str| t.parse::<f64>().unwrap();
+            let words: Vec<&str> = s.range.split_whitespace().collect();
+            assert_eq!(words.len(), 6, "{}: {}", s.name, s.range);
+            let lower = match words[0] {
+                ">" => Lower::Above(parse(words[1])),
+                "≥" => Lower::AtLeast(parse(words[1])),
+                other => panic!("{}: {other}", s.name),
+            };
+            assert_eq!((lower, words[2], words[3]), (s.lower, "and", "≤"), "{}", s.name);
+            assert_eq!((parse(words[4]), words[5]), (s.upper, s.unit), "{}", s.name);
+        }
     }
 
     #[test]

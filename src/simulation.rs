@@ -7,7 +7,7 @@
 //! plain Rust; `wasm.rs` only translates.
 
 use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
-use crate::model::{Derived, Param, ParamError, Params};
+use crate::model::{js_number, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
 use std::fmt;
 
@@ -21,9 +21,19 @@ pub struct StepError {
     pub dt: f64,
 }
 
+impl StepError {
+    /// The message, with `dt` written by `num` (see [`ParamError::message`]).
+    pub fn message(&self, num: &dyn Fn(f64) -> String) -> String {
+        format!("dt = {} is out of range: it must be a number {STEP_RANGE}", num(self.dt))
+    }
+}
+
+/// [`MAX_STEP`]'s range as text (a test keeps the two in step).
+pub const STEP_RANGE: &str = "> 0 and ≤ 10 s";
+
 impl fmt::Display for StepError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "dt = {} is out of range: it must be a number > 0 and ≤ {MAX_STEP} s", self.dt)
+        f.write_str(&self.message(&js_number))
     }
 }
 
@@ -39,7 +49,8 @@ pub struct Simulation {
     state: State,
 }
 
-fn coefficients(p: &Params) -> Coefficients {
+/// The equation's coefficients for a parameter set.
+pub fn coefficients(p: &Params) -> Coefficients {
     Coefficients {
         mass: p.total_mass(),
         damping: p.damping,
@@ -179,10 +190,15 @@ mod tests {
         let before = sim.clone();
         for dt in [0.0, -1.0, f64::NAN, f64::INFINITY, MAX_STEP * 1.5] {
             let err = sim.step(dt).unwrap_err();
-            assert!(err.to_string().starts_with(&format!("dt = {dt} is out of range")), "{err}");
+            assert!(err.to_string().starts_with(&format!("dt = {} is out of range", js_number(dt))), "{err}");
             assert_eq!(sim.time(), before.time());
             assert_eq!(sim.state, before.state);
         }
+    }
+
+    #[test]
+    fn step_range_text_matches_max_step() {
+        assert_eq!(STEP_RANGE, format!("> 0 and ≤ {MAX_STEP} s"));
     }
 
     #[test]

@@ -1,1 +1,249 @@
+//! The JS API: a thin `#[wasm_bindgen]` facade over [`crate::Simulation`].
+//!
+//! It only translates and validates at the boundary: a params object becomes a
+//! list of `(Param, f64)` changes, checked key by key (unknown keys, non-numbers)
+//! before the physics sees them, and Rust errors become JS `Error`s whose
+//! message names the key, the value and the range. Every export returns a
+//! `Result` instead of panicking; a panic would still be reported to the console
+//! by the hook below rather than as a bare `unreachable` trap.
+//!
+//! Per frame the page makes one `step(dt)` call and reads a few `f64` getters:
+//! numbers cross the boundary, never objects. `params()` and `derived()` build
+//! plain objects through serde-wasm-bindgen and are meant for configuration and
+//! readouts, not for the hot path.
 
+use crate::model::{Param, ParamError, Params};
+use crate::simulation::{StepError, STEP_RANGE};
+use crate::{rk4, spin::Spin};
+use js_sys::{Array, Object, Reflect};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+fn install_panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            // Only the location: formatting the payload would pull Rust's
+            // float formatting into the download.
+            let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+            web_sys::console::error_1(&format!("washing-machine-sim: internal error{at}").into());
+        }));
+    });
+}
+
+/// What a non-number JS value was, for error messages.
+fn describe(v: &JsValue) -> String {
+    if v.is_undefined() {
+        "undefined".into()
+    } else if v.is_null() {
+        "null".into()
+    } else if let Some(s) = v.as_string() {
+        format!("the string \"{s}\"")
+    } else if let Some(b) = v.as_bool() {
+        format!("the boolean {b}")
+    } else if v.is_bigint() {
+        "a BigInt".into()
+    } else if v.is_symbol() {
+        "a Symbol".into()
+    } else if v.is_function() {
+        "a function".into()
+    } else if Array::is_array(v) {
+        "an array".into()
+    } else {
+        "an object".into()
+    }
+}
+
+/// JavaScript's own `String(v)`, so that messages print numbers as JS users
+/// expect and the wasm carries no float-formatting code.
+fn js_num(v: f64) -> String {
+    js_sys::Number::from(v).to_string_with_radix(10).map(String::from).unwrap_or_default()
+}
+
+fn js_err(message: &str) -> JsValue {
+    JsError::new(message).into()
+}
+
+fn param_err(e: ParamError) -> JsValue {
+    js_err(&e.message(&js_num))
+}
+
+fn step_err(e: StepError) -> JsValue {
+    js_err(&e.message(&js_num))
+}
+
+/// Reads a params object into validated-by-type changes. `undefined` and
+/// `null` are an empty object when `optional`.
+fn read_changes(value: &JsValue, optional: bool) -> Result<Vec<(Param, f64)>, JsValue> {
+    if optional && (value.is_undefined() || value.is_null()) {
+        return Ok(Vec::new());
+    }
+    if !value.is_object() || Array::is_array(value) {
+        return Err(param_err(ParamError::NotAnObject { got: describe(value) }));
+    }
+    let object: &Object = value.unchecked_ref();
+    let keys = Object::keys(object);
+    let mut changes = Vec::with_capacity(keys.length() as usize);
+    for key in keys.iter() {
+        let name = key.as_string().unwrap_or_default();
+        let param = Param::from_name(&name).map_err(param_err)?;
+        // Reflect::get can throw (a getter, a Proxy): pass that exception on.
+        let v = Reflect::get(object, &key)?;
+        let number = v.as_f64().ok_or_else(|| param_err(ParamError::NotANumber { param, got: describe(&v) }))?;
+        changes.push((param, number));
+    }
+    Ok(changes)
+}
+
+fn params_from(value: &JsValue) -> Result<Params, JsValue> {
+    let mut params = Params::default();
+    for (param, v) in read_changes(value, true)? {
+        params.set(param, v).map_err(param_err)?;
+    }
+    params.check_rates().map_err(param_err)?;
+    Ok(params)
+}
+
+fn to_object<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    value.serialize(&serde_wasm_bindgen::Serializer::new()).map_err(JsValue::from)
+}
+
+fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
+    dt.as_f64().ok_or_else(|| {
+        js_err(&format!("dt must be a number {STEP_RANGE} (simulated seconds to advance), got {}", describe(dt)))
+    })
+}
+
+/// One washing machine: `new Simulation(params?)`, then `step(dt)` each frame.
+#[wasm_bindgen]
+pub struct Simulation {
+    inner: crate::Simulation,
+}
+
+#[wasm_bindgen]
+impl Simulation {
+    /// `params`: a plain object with any of the keys of `params()`; missing
+    /// keys take the documented defaults. Throws on a bad key or value.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<Simulation, JsValue> {
+        install_panic_hook();
+        let inner = crate::Simulation::new(params_from(&params)?).map_err(param_err)?;
+        Ok(Simulation { inner })
+    }
+
+    /// Advances exactly `dt` simulated seconds (0 < dt ≤ 10).
+    pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
+        self.inner.step(step_length(&dt)?).map_err(step_err)
+    }
+
+    /// Back to t = 0 and the initial conditions, parameters kept.
+    pub fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// Changes any parameters mid-run, all or nothing.
+    #[wasm_bindgen(js_name = setParams)]
+    pub fn set_params(&mut self, partial: JsValue) -> Result<(), JsValue> {
+        let changes = read_changes(&partial, false)?;
+        self.inner.set_params(&changes).map_err(param_err)
+    }
+
+    /// All current parameters, as a plain object.
+    pub fn params(&self) -> Result<JsValue, JsValue> {
+        to_object(self.inner.params())
+    }
+
+    /// `{ totalMass, equilibrium, naturalFrequency, dampingRatio,
+    /// frequencyRatio, forcingAmplitude, steadyAmplitude, phase,
+    /// floorForceAmplitude }` for the target drum speed.
+    pub fn derived(&self) -> Result<JsValue, JsValue> {
+        to_object(&self.inner.derived())
+    }
+
+    /// Simulated time t, s.
+    #[wasm_bindgen(getter)]
+    pub fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    /// Δy, m, from static equilibrium.
+    #[wasm_bindgen(getter)]
+    pub fn displacement(&self) -> f64 {
+        self.inner.displacement()
+    }
+
+    /// Δẏ, m/s.
+    #[wasm_bindgen(getter)]
+    pub fn velocity(&self) -> f64 {
+        self.inner.velocity()
+    }
+
+    /// y, m.
+    #[wasm_bindgen(getter)]
+    pub fn position(&self) -> f64 {
+        self.inner.position()
+    }
+
+    /// θ, rad, cumulative.
+    #[wasm_bindgen(getter, js_name = drumAngle)]
+    pub fn drum_angle(&self) -> f64 {
+        self.inner.drum_angle()
+    }
+
+    /// θ̇, rad/s.
+    #[wasm_bindgen(getter, js_name = drumSpeedNow)]
+    pub fn drum_speed_now(&self) -> f64 {
+        self.inner.drum_speed_now()
+    }
+
+    /// Force of the feet on the floor, N (negative: the machine would hop).
+    #[wasm_bindgen(getter, js_name = floorForce)]
+    pub fn floor_force(&self) -> f64 {
+        self.inner.floor_force()
+    }
+}
+
+/// The benchmark's baseline: one plain RK4 step of length `dt` per call, on
+/// the same equation, with no substepping. Not for the widget: at spin speeds
+/// and frame steps it is inaccurate or unstable, which is the point.
+#[wasm_bindgen(js_name = Rk4Baseline)]
+pub struct Rk4Baseline {
+    coeffs: crate::integrator::Coefficients,
+    spin: Spin,
+    time: f64,
+    state: crate::integrator::State,
+}
+
+#[wasm_bindgen(js_class = Rk4Baseline)]
+impl Rk4Baseline {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<Rk4Baseline, JsValue> {
+        let p = params_from(&params)?;
+        Ok(Rk4Baseline {
+            coeffs: crate::simulation::coefficients(&p),
+            spin: Spin::start(p.drum_speed, p.spin_up_time),
+            time: 0.0,
+            state: [p.initial_displacement, p.initial_velocity],
+        })
+    }
+
+    pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
+        let dt = step_length(&dt)?;
+        if !(dt > 0.0 && dt <= crate::MAX_STEP) {
+            return Err(step_err(StepError { dt }));
+        }
+        rk4::step(&self.coeffs, &self.spin, self.time, &mut self.state, dt);
+        self.time += dt;
+        Ok(())
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn displacement(&self) -> f64 {
+        self.state[0]
+    }
+}

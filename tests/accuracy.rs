@@ -132,16 +132,10 @@ fn spin_up_agrees_with_a_fine_rk4() {
     // An independent check of the reference and integrator together: classical
     // RK4 at 10 µs (ρh ≈ 2e-3, global error ~1e-10 here) on the same spin-up
     // through resonance.
-    use washing_machine_sim::integrator::Coefficients;
-    use washing_machine_sim::{rk4, spin::Spin};
+    use washing_machine_sim::{rk4, simulation::coefficients, spin::Spin};
     let mut p = machine(2.0, 0.05);
     p.set(Param::SpinUpTime, 4.0).unwrap();
-    let k = Coefficients {
-        mass: p.total_mass(),
-        damping: p.damping,
-        stiffness: p.stiffness,
-        unbalance: p.clothes_mass * p.eccentricity,
-    };
+    let k = coefficients(&p);
     let spin = Spin::start(p.drum_speed, p.spin_up_time);
     let (mut s, mut rk_disp) = ([0.0, 0.0], Vec::new());
     let h = 1e-5;

@@ -1,0 +1,255 @@
+//! The JS API in a real headless browser (`wasm-pack test --headless --chrome`):
+//! real JS values go in through the facade, real `Error`s come out.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Object, Reflect};
+use washing_machine_sim::wasm::Simulation;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const KEYS: [&str; 13] = [
+    "washerMass",
+    "drumMass",
+    "clothesMass",
+    "drumInertia",
+    "eccentricity",
+    "stiffness",
+    "damping",
+    "drumSpeed",
+    "gravity",
+    "freeLength",
+    "spinUpTime",
+    "initialDisplacement",
+    "initialVelocity",
+];
+
+fn obj(pairs: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in pairs {
+        Reflect::set(&o, &(*k).into(), v).unwrap();
+    }
+    o.into()
+}
+
+fn num(v: f64) -> JsValue {
+    JsValue::from_f64(v)
+}
+
+fn get(o: &JsValue, key: &str) -> f64 {
+    Reflect::get(o, &key.into()).unwrap().as_f64().unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn keys_of(o: &JsValue) -> Vec<String> {
+    let o: &Object = o.unchecked_ref();
+    Object::keys(o).iter().map(|k| k.as_string().unwrap()).collect()
+}
+
+/// The message of a thrown JS `Error`.
+fn message(err: JsValue) -> String {
+    let e: js_sys::Error = err.dyn_into().expect("a JS Error");
+    e.message().into()
+}
+
+/// Everything observable, bit for bit.
+fn snapshot(sim: &Simulation) -> Vec<u64> {
+    let mut v = vec![
+        sim.time(),
+        sim.displacement(),
+        sim.velocity(),
+        sim.position(),
+        sim.drum_angle(),
+        sim.drum_speed_now(),
+        sim.floor_force(),
+    ];
+    let p = sim.params().unwrap();
+    v.extend(KEYS.iter().map(|k| get(&p, k)));
+    v.into_iter().map(f64::to_bits).collect()
+}
+
+#[wasm_bindgen_test]
+fn defaults_fill_every_key() {
+    for arg in [JsValue::UNDEFINED, JsValue::NULL, Object::new().into()] {
+        let sim = Simulation::new(arg).unwrap();
+        let p = sim.params().unwrap();
+        assert_eq!(keys_of(&p), KEYS);
+        assert_eq!(get(&p, "stiffness"), 1e5);
+        assert_eq!(sim.time(), 0.0);
+    }
+}
+
+#[wasm_bindgen_test]
+fn derived_has_the_documented_keys() {
+    let sim = Simulation::new(obj(&[("drumSpeed", num(40.0)), ("washerMass", num(46.5))])).unwrap();
+    let d = sim.derived().unwrap();
+    assert_eq!(
+        keys_of(&d),
+        [
+            "totalMass",
+            "equilibrium",
+            "naturalFrequency",
+            "dampingRatio",
+            "frequencyRatio",
+            "forcingAmplitude",
+            "steadyAmplitude",
+            "phase",
+            "floorForceAmplitude"
+        ]
+    );
+    assert_eq!(get(&d, "totalMass"), 62.5);
+    assert_eq!(get(&d, "naturalFrequency"), 40.0);
+    assert_eq!(get(&d, "frequencyRatio"), 1.0);
+}
+
+#[wasm_bindgen_test]
+fn step_advances_time_by_exactly_dt() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    let mut t = 0.0;
+    for dt in [1.0 / 60.0, 1.0 / 144.0, 0.05, 1.0] {
+        sim.step(num(dt)).unwrap();
+        t += dt;
+        assert_eq!(sim.time(), t);
+    }
+    assert!(sim.displacement() != 0.0, "the machine should be shaking");
+}
+
+#[wasm_bindgen_test]
+fn bad_values_throw_naming_key_value_and_range_and_change_nothing() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    sim.step(num(0.3)).unwrap();
+    let before = snapshot(&sim);
+    let cases: Vec<(&str, JsValue, &str)> = vec![
+        ("washerMass", num(0.0), "washerMass = 0 is out of range: it must be > 0 and ≤ 1e4 kg"),
+        ("drumMass", num(-3.0), "drumMass = -3 is out of range"),
+        ("clothesMass", num(-1.0), "clothesMass = -1 is out of range"),
+        ("stiffness", num(0.0), "stiffness = 0 is out of range: it must be > 0 and ≤ 1e9 N/m"),
+        ("damping", num(-0.5), "damping = -0.5 is out of range: it must be ≥ 0"),
+        ("eccentricity", num(-0.1), "eccentricity = -0.1 is out of range"),
+        ("spinUpTime", num(-2.0), "spinUpTime = -2 is out of range"),
+        ("drumSpeed", num(f64::NAN), "drumSpeed = NaN is out of range"),
+        ("gravity", num(f64::INFINITY), "gravity = Infinity is out of range"),
+        ("freeLength", num(f64::NEG_INFINITY), "freeLength = -Infinity is out of range"),
+        ("stiffness", "12".into(), "stiffness must be a number > 0 and ≤ 1e9 N/m, got the string \"12\""),
+        ("damping", JsValue::TRUE, "damping must be a number ≥ 0 and ≤ 1e8 N·s/m, got the boolean true"),
+        ("drumSpeed", JsValue::NULL, "got null"),
+        ("eccentricity", JsValue::UNDEFINED, "got undefined"),
+        ("clothesMass", Object::new().into(), "got an object"),
+        ("stifness", num(1e5), "unknown parameter \"stifness\" (did you mean \"stiffness\"?)"),
+    ];
+    for (key, value, expect) in cases {
+        let partial = obj(&[("damping", num(123.0)), (key, value)]);
+        let err = message(sim.set_params(partial.clone()).unwrap_err());
+        assert!(err.contains(expect), "setParams {key}: {err:?} lacks {expect:?}");
+        assert_eq!(snapshot(&sim), before, "setParams {key} changed the simulation");
+        let err = message(Simulation::new(partial).err().expect("constructor should throw"));
+        assert!(err.contains(expect), "constructor {key}: {err:?}");
+    }
+    for bad in [JsValue::from_str("fast"), num(3.0), js_sys::Array::new().into()] {
+        let err = message(sim.set_params(bad).unwrap_err());
+        assert!(err.starts_with("params must be an object"), "{err}");
+        assert_eq!(snapshot(&sim), before);
+    }
+}
+
+#[wasm_bindgen_test]
+fn bad_dt_throws_and_changes_nothing() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    sim.step(num(0.2)).unwrap();
+    let before = snapshot(&sim);
+    let cases: Vec<(JsValue, &str)> = vec![
+        (num(0.0), "dt = 0 is out of range: it must be a number > 0 and ≤ 10 s"),
+        (num(-0.01), "dt = -0.01 is out of range"),
+        (num(f64::NAN), "dt = NaN is out of range"),
+        (num(f64::INFINITY), "dt = Infinity is out of range"),
+        (num(11.0), "dt = 11 is out of range"),
+        ("0.016".into(), "got the string \"0.016\""),
+        (JsValue::UNDEFINED, "got undefined"),
+    ];
+    for (dt, expect) in cases {
+        let err = message(sim.step(dt).unwrap_err());
+        assert!(err.contains(expect), "{err:?} lacks {expect:?}");
+        assert_eq!(snapshot(&sim), before);
+    }
+}
+
+#[wasm_bindgen_test]
+fn absurd_combinations_are_refused_not_run() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    let before = snapshot(&sim);
+    let tiny = num(1e-6);
+    let err = message(
+        sim.set_params(obj(&[
+            ("washerMass", tiny.clone()),
+            ("drumMass", tiny.clone()),
+            ("clothesMass", tiny),
+            ("stiffness", num(1e9)),
+        ]))
+        .unwrap_err(),
+    );
+    assert!(err.contains("natural frequency") && err.contains("≤ 1e5"), "{err}");
+    assert_eq!(snapshot(&sim), before);
+}
+
+#[wasm_bindgen_test]
+fn reset_replays_bit_for_bit() {
+    let mut sim = Simulation::new(obj(&[("spinUpTime", num(2.0)), ("initialVelocity", num(0.01))])).unwrap();
+    let mut first = Vec::new();
+    for i in 0..300 {
+        sim.step(num(0.004 + 0.001 * f64::from(i % 5))).unwrap();
+        first.push(snapshot(&sim));
+    }
+    sim.reset();
+    assert_eq!(sim.time(), 0.0);
+    for i in 0..300 {
+        sim.step(num(0.004 + 0.001 * f64::from(i % 5))).unwrap();
+        assert_eq!(snapshot(&sim), first[i as usize], "step {i}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn set_params_keeps_y_velocity_and_angle_continuous() {
+    let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
+    sim.step(num(0.8)).unwrap();
+    let (y, v, theta) = (sim.position(), sim.velocity(), sim.drum_angle());
+    sim.set_params(obj(&[("stiffness", num(3e5)), ("gravity", num(1.62)), ("drumSpeed", num(30.0))])).unwrap();
+    assert!((sim.position() - y).abs() <= 1e-15, "{} vs {y}", sim.position());
+    assert_eq!(sim.velocity(), v);
+    assert_eq!(sim.drum_angle(), theta);
+    let eq = get(&sim.derived().unwrap(), "equilibrium");
+    assert_eq!(sim.displacement(), sim.position() - eq);
+    assert_eq!(get(&sim.params().unwrap(), "gravity"), 1.62);
+}
+
+#[wasm_bindgen_test]
+fn floor_force_goes_negative_when_the_machine_would_hop() {
+    // A big, far-out lump at 1400 rpm: F_floor's dynamic part exceeds the weight.
+    let mut sim =
+        Simulation::new(obj(&[("clothesMass", num(4.0)), ("eccentricity", num(0.25)), ("drumSpeed", num(146.6))]))
+            .unwrap();
+    let d = sim.derived().unwrap();
+    assert!(get(&d, "floorForceAmplitude") > get(&d, "totalMass") * 9.81);
+    let mut lowest = f64::INFINITY;
+    for _ in 0..600 {
+        sim.step(num(1.0 / 60.0)).unwrap();
+        lowest = lowest.min(sim.floor_force());
+    }
+    assert!(lowest < 0.0, "lowest floor force {lowest}");
+}
+
+#[wasm_bindgen_test]
+fn memory_does_not_grow_over_a_million_steps() {
+    let mut sim = Simulation::new(obj(&[("spinUpTime", num(1e4))])).unwrap();
+    let dt = num(1.0 / 60.0);
+    for _ in 0..1000 {
+        sim.step(dt.clone()).unwrap();
+    }
+    let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+    let bytes = || memory.buffer().unchecked_into::<js_sys::ArrayBuffer>().byte_length();
+    let before = bytes();
+    for _ in 0..1_000_000 {
+        sim.step(dt.clone()).unwrap();
+    }
+    assert_eq!(bytes(), before, "wasm memory grew while stepping");
+    assert!(sim.displacement().is_finite());
+}
