@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# `npm run bench`: the throughput/accuracy tables quoted in the README.
+set -euo pipefail
+source "$(dirname "$0")/toolchain.sh"
+cd "$ROOT"
+bash scripts/provision.sh --web
+cargo bench --quiet --bench throughput
+bash scripts/build-wasm.sh
+node scripts/bench-wasm.mjs

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Build www/pkg/washing_machine_sim.{js,_bg.wasm}: wasm-pack with the size-tuned
+# `wasm` profile, then wasm-opt -Oz from the npm package `binaryen`.
+set -euo pipefail
+source "$(dirname "$0")/toolchain.sh"
+WMS_STEP=build-wasm
+cd "$ROOT"
+use_wasm_toolchain || die "no Rust here can build wasm32-unknown-unknown: run scripts/provision.sh (npm test does)."
+wasm-pack --quiet build --profile wasm --target web --out-dir www/pkg --no-pack >/dev/null
+wasm=www/pkg/washing_machine_sim_bg.wasm
+# Features as rustc emits them for wasm32-unknown-unknown; names and debug
+# info are dropped here rather than by `strip`, which would also drop the
+# target_features section that wasm-bindgen reads.
+node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  --enable-mutable-globals --enable-multivalue --enable-reference-types --strip-debug --strip-producers \
+  "$wasm" -o "$wasm.opt"
+mv "$wasm.opt" "$wasm"
+say "www/pkg: $(wc -c <"$wasm") bytes of wasm, $(gzip -9c "$wasm" | wc -c) gzipped"

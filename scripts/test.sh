@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# `npm test`: provision what is missing, then every check CI holds.
+set -euo pipefail
+source "$(dirname "$0")/toolchain.sh"
+cd "$ROOT"
+
+bash scripts/provision.sh
+
+WMS_STEP=lint
+say "cargo fmt --check"
+cargo fmt --check
+say "cargo clippy (native, warnings denied)"
+cargo clippy --quiet --all-targets -- -D warnings
+
+WMS_STEP=native
+say "cargo test (native: physics against closed forms)"
+cargo test --quiet
+
+(
+  use_wasm_toolchain
+  WMS_STEP=wasm
+  if [ -z "${CARGO_TARGET_DIR:-}" ]; then
+    say "cargo clippy (wasm32 facade, warnings denied)"
+    cargo clippy --quiet --target wasm32-unknown-unknown --all-targets -- -D warnings
+  else
+    # Debian's rustc-web ships no clippy; rustc's own warnings still fail the build.
+    say "no clippy for $WMS_WASM_RUST: the wasm32 facade is linted with rustc warnings denied"
+    RUSTFLAGS="-D warnings" cargo build --quiet --target wasm32-unknown-unknown
+  fi
+  say "wasm-pack test --headless --chrome (the JS API in a real browser)"
+  CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web
+)
+
+bash scripts/build-wasm.sh
+WMS_STEP=js
+say "node --test (the generated bindings as JS sees them)"
+node --test tests/js/

@@ -1,0 +1,82 @@
+// The JS API exactly as a page sees it: the generated bindings in www/pkg,
+// loaded in Node. Names, getters, errors, and one accuracy check against a
+// closed form written in JS. Run by `npm test` after the wasm build.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { initSync, Simulation } from "../../www/pkg/washing_machine_sim.js";
+import { constantSpeedDisplacement } from "./closed-form.mjs";
+
+initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
+
+const PARAM_KEYS = [
+  "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
+  "drumSpeed", "gravity", "freeLength", "spinUpTime", "initialDisplacement", "initialVelocity",
+];
+const DERIVED_KEYS = [
+  "totalMass", "equilibrium", "naturalFrequency", "dampingRatio", "frequencyRatio",
+  "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude",
+];
+const GETTERS = ["time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce"];
+
+test("the class has the documented methods and read-only getters", () => {
+  const sim = new Simulation();
+  for (const m of ["step", "reset", "setParams", "params", "derived"]) assert.equal(typeof sim[m], "function", m);
+  for (const g of GETTERS) {
+    const desc = Object.getOwnPropertyDescriptor(Simulation.prototype, g);
+    assert.ok(desc?.get, `${g} is a getter`);
+    assert.equal(typeof sim[g], "number", g);
+  }
+  assert.deepEqual(Object.keys(sim.params()), PARAM_KEYS);
+  assert.deepEqual(Object.keys(sim.derived()), DERIVED_KEYS);
+  sim.free();
+});
+
+test("step at 60 Hz follows the closed form to 1e-9 of the amplitude", () => {
+  const p = { ...new Simulation().params(), drumSpeed: 50, initialDisplacement: 0.003 };
+  const sim = new Simulation(p);
+  let worst = 0;
+  let peak = 0;
+  for (let i = 0; i < 720; i++) {
+    sim.step(1 / 60);
+    const want = constantSpeedDisplacement(p, sim.time);
+    worst = Math.max(worst, Math.abs(sim.displacement - want));
+    peak = Math.max(peak, Math.abs(want));
+  }
+  assert.ok(worst / peak < 1e-9, `relative error ${worst / peak}`);
+  const d = sim.derived();
+  assert.equal(d.frequencyRatio, 50 / d.naturalFrequency);
+  assert.ok(Math.abs(sim.position - (d.equilibrium + sim.displacement)) <= 1e-15, "position = y_eq + Δy");
+  sim.free();
+});
+
+test("bad input throws an Error naming key, value and range, and changes nothing", () => {
+  const sim = new Simulation({ spinUpTime: 4 });
+  sim.step(0.5);
+  const state = () => [...GETTERS.map((g) => sim[g]), JSON.stringify(sim.params())];
+  const before = state();
+  const expectThrow = (fn, pattern) => {
+    assert.throws(fn, (e) => e instanceof Error && pattern.test(e.message), String(pattern));
+    assert.deepEqual(state(), before);
+  };
+  expectThrow(() => sim.setParams({ stifness: 2e5 }), /unknown parameter "stifness" \(did you mean "stiffness"\?\)/);
+  expectThrow(() => sim.setParams({ damping: 10, stiffness: -1 }), /^stiffness = -1 is out of range: it must be > 0 and ≤ 1e9 N\/m$/);
+  expectThrow(() => sim.setParams({ clothesMass: "heavy" }), /clothesMass must be a number .* got the string "heavy"/);
+  expectThrow(() => sim.setParams({ eccentricity: NaN }), /eccentricity = NaN is out of range/);
+  expectThrow(() => sim.setParams(42), /params must be an object/);
+  expectThrow(() => sim.step(0), /dt = 0 is out of range/);
+  expectThrow(() => sim.step(-Infinity), /dt = -Infinity is out of range/);
+  expectThrow(() => sim.step("1"), /dt must be a number/);
+  assert.throws(() => new Simulation({ washerMass: 0 }), /washerMass = 0 is out of range: it must be > 0 and ≤ 1e4 kg/);
+  sim.free();
+});
+
+test("reset replays the trajectory bit for bit", () => {
+  const sim = new Simulation({ spinUpTime: 3, initialVelocity: 0.02 });
+  const run = () => Array.from({ length: 200 }, (_, i) => (sim.step(0.003 + (i % 4) * 0.004), sim.displacement));
+  const first = run();
+  sim.reset();
+  assert.equal(sim.time, 0);
+  assert.deepEqual(run(), first);
+  sim.free();
+});

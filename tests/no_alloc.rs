@@ -1,0 +1,41 @@
+//! Stepping allocates nothing: a counting global allocator watches a long
+//! run through every path (spin-up ramp, ramp end, constant speed, new step
+//! lengths, a parameter change between steps).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use washing_machine_sim::{Param, Params, Simulation};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn stepping_allocates_nothing() {
+    let mut p = Params::default();
+    p.set(Param::SpinUpTime, 3.0).unwrap();
+    let mut sim = Simulation::new(p).unwrap();
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    for i in 0..100_000u32 {
+        sim.step(0.001 + 0.0001 * f64::from(i % 97)).unwrap();
+        if i == 50_000 {
+            sim.set_params(&[(Param::DrumSpeed, 60.0), (Param::Damping, 300.0)]).unwrap();
+        }
+    }
+    sim.reset();
+    sim.step(1.0 / 60.0).unwrap();
+    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    assert_eq!(after - before, 0, "{} allocations while stepping", after - before);
+}
