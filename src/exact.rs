@@ -174,7 +174,7 @@ mod tests {
         p.set(Param::InitialVelocity, -0.05).unwrap();
         // m_T = 62.5 kg makes ω_n = 40 rad/s exactly, so (0, 40) is undamped
         // resonance exactly: the secular t cos ωt branch.
-        p.set(Param::WasherMass, 46.5).unwrap();
+        p.set(Param::WasherMass, 47.0).unwrap();
         for (c, w) in [(500.0, 104.0), (0.0, 40.0), (0.0, 36.0), (5000.0, 20.0), (20000.0, 60.0)] {
             p.set(Param::Damping, c).unwrap();
             p.set(Param::DrumSpeed, w).unwrap();

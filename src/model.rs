@@ -81,22 +81,23 @@ pub struct Params {
 ///
 /// These are round, plausible numbers, not a particular datasheet: such machines
 /// weigh 60–75 kg empty, most of it housing and concrete counterweight; a 60 L
-/// drum of radius about 0.24 m weighs about 15 kg (`I_cd ≈ ½ m_d r²`); a 1 kg
-/// wet lump lying 0.2 m off the axis is a typical bad imbalance; rubber feet that
-/// sag about 6.5 mm under the machine's weight give `k = 1e5 N/m`, and
-/// elastomer mounts dissipate a damping ratio near 0.1 (`c = 500 N·s/m` gives
-/// 0.097). The drum's natural frequency is then 39 rad/s (372 rpm), well inside
-/// every spin cycle, and the default speed is a 1000 rpm spin.
+/// drum of radius about 0.24 m weighs about 15 kg (`I_cd ≈ ½ m_d r²`); a 0.5 kg
+/// wet lump lying 0.2 m off the axis is the kind of imbalance a machine still
+/// spins with; rubber feet that sag about 6.4 mm under the machine's weight
+/// give `k = 1e5 N/m`, and elastomer mounts dissipate a damping ratio of 0.1
+/// to 0.2 (`c = 800 N·s/m` gives 0.156). The natural frequency is then
+/// 39 rad/s (373 rpm), well inside every spin cycle; at resonance the floor
+/// force still stays positive, and the default speed is a 1000 rpm spin.
 impl Default for Params {
     fn default() -> Self {
         Params {
             washer_mass: 50.0,
             drum_mass: 15.0,
-            clothes_mass: 1.0,
+            clothes_mass: 0.5,
             drum_inertia: 0.43,
             eccentricity: 0.2,
             stiffness: 1.0e5,
-            damping: 500.0,
+            damping: 800.0,
             drum_speed: 1000.0 * std::f64::consts::TAU / 60.0,
             gravity: 9.81,
             free_length: 0.5,
@@ -399,23 +400,28 @@ impl Params {
         self.damping / (2.0 * (self.stiffness * self.total_mass()).sqrt())
     }
 
+    /// Steady response to a drum turning at `omega` (rad/s): `(X, φ)`, the
+    /// amplitude (m) and the lag of `Δy` behind the forcing (rad, 0..π).
+    pub fn steady_response(&self, omega: f64) -> (f64, f64) {
+        let re = self.stiffness - self.total_mass() * omega * omega;
+        let im = self.damping * omega;
+        (self.clothes_mass * self.eccentricity * omega * omega / re.hypot(im), im.atan2(re))
+    }
+
     /// The quantities [`Derived`] lists, for the target drum speed `ω`.
     pub fn derived(&self) -> Derived {
-        let (m, k, c, w) = (self.total_mass(), self.stiffness, self.damping, self.drum_speed);
-        let forcing_amplitude = self.clothes_mass * self.eccentricity * w * w;
-        let re = k - m * w * w;
-        let im = c * w;
-        let steady_amplitude = forcing_amplitude / re.hypot(im);
+        let (k, c, w) = (self.stiffness, self.damping, self.drum_speed);
+        let (steady_amplitude, phase) = self.steady_response(w);
         Derived {
-            total_mass: m,
+            total_mass: self.total_mass(),
             equilibrium: self.equilibrium(),
             natural_frequency: self.natural_frequency(),
             damping_ratio: self.damping_ratio(),
             frequency_ratio: w / self.natural_frequency(),
-            forcing_amplitude,
+            forcing_amplitude: self.clothes_mass * self.eccentricity * w * w,
             steady_amplitude,
-            phase: im.atan2(re),
-            floor_force_amplitude: steady_amplitude * k.hypot(im),
+            phase,
+            floor_force_amplitude: steady_amplitude * k.hypot(c * w),
         }
     }
 }
@@ -457,9 +463,13 @@ mod tests {
         }
         p.check_rates().unwrap();
         let d = p.derived();
-        assert!((d.natural_frequency - 38.925).abs() < 1e-3, "{}", d.natural_frequency);
-        assert!((d.damping_ratio - 0.0973).abs() < 1e-4, "{}", d.damping_ratio);
-        assert!((d.equilibrium - (0.5 - 66.0 * 9.81 / 1e5)).abs() < 1e-15);
+        assert!((d.natural_frequency - 39.073).abs() < 1e-3, "{}", d.natural_frequency);
+        assert!((d.damping_ratio - 0.1563).abs() < 1e-4, "{}", d.damping_ratio);
+        assert!((d.equilibrium - (0.5 - 65.5 * 9.81 / 1e5)).abs() < 1e-15);
+        // The default machine does not hop even at resonance.
+        let mut at_resonance = p;
+        at_resonance.set(Param::DrumSpeed, d.natural_frequency).unwrap();
+        assert!(at_resonance.derived().floor_force_amplitude < d.total_mass * p.gravity);
     }
 
     #[test]

@@ -171,6 +171,11 @@ impl Simulation {
         self.spin.at(self.time).1
     }
 
+    /// The forcing now, `f = m_c e (θ̇² sin θ − θ̈ cos θ)`, N.
+    pub fn forcing(&self) -> f64 {
+        crate::spin::forcing(self.params.clothes_mass * self.params.eccentricity, self.spin.at(self.time))
+    }
+
     /// `F_floor = m_T g − k Δy − c Δẏ`, N: the feet's push on the floor;
     /// negative means the real machine would lift off.
     pub fn floor_force(&self) -> f64 {
@@ -276,6 +281,6 @@ mod tests {
     #[test]
     fn floor_force_at_rest_is_the_weight() {
         let sim = Simulation::new(Params::default()).unwrap();
-        assert!((sim.floor_force() - 66.0 * 9.81).abs() < 1e-12);
+        assert!((sim.floor_force() - 65.5 * 9.81).abs() < 1e-12);
     }
 }

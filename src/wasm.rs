@@ -196,6 +196,36 @@ impl Simulation {
         self.inner.drum_speed_now()
     }
 
+    /// The forcing now, m_c e (θ̇² sin θ − θ̈ cos θ), N. (Beyond the issue's
+    /// getter list: the chart overlays it.)
+    #[wasm_bindgen(getter)]
+    pub fn forcing(&self) -> f64 {
+        self.inner.forcing()
+    }
+
+    /// Steady amplitude X (m) for a drum turning at `omega` rad/s with the
+    /// current parameters: the frequency-response curve, one point per call.
+    /// NaN for a negative or non-finite `omega`.
+    #[wasm_bindgen(js_name = steadyAmplitudeAt)]
+    pub fn steady_amplitude_at(&self, omega: f64) -> f64 {
+        if omega.is_finite() && omega >= 0.0 {
+            self.inner.params().steady_response(omega).0
+        } else {
+            f64::NAN
+        }
+    }
+
+    /// Phase lag φ (rad, 0..π) of the steady response at `omega` rad/s; NaN
+    /// for a negative or non-finite `omega`.
+    #[wasm_bindgen(js_name = phaseAt)]
+    pub fn phase_at(&self, omega: f64) -> f64 {
+        if omega.is_finite() && omega >= 0.0 {
+            self.inner.params().steady_response(omega).1
+        } else {
+            f64::NAN
+        }
+    }
+
     /// Force of the feet on the floor, N (negative: the machine would hop).
     #[wasm_bindgen(getter, js_name = floorForce)]
     pub fn floor_force(&self) -> f64 {

@@ -25,7 +25,7 @@ const REGIMES: [(&str, f64, f64); 7] = [
 
 fn machine(r: f64, zeta: f64) -> Params {
     let mut p = Params::default();
-    p.set(Param::WasherMass, 46.5).unwrap();
+    p.set(Param::WasherMass, 47.0).unwrap();
     let (m, k) = (p.total_mass(), p.stiffness);
     let wn = (k / m).sqrt();
     assert_eq!(wn, 40.0);

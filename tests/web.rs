@@ -81,7 +81,7 @@ fn defaults_fill_every_key() {
 
 #[wasm_bindgen_test]
 fn derived_has_the_documented_keys() {
-    let sim = Simulation::new(obj(&[("drumSpeed", num(40.0)), ("washerMass", num(46.5))])).unwrap();
+    let sim = Simulation::new(obj(&[("drumSpeed", num(40.0)), ("washerMass", num(47.0))])).unwrap();
     let d = sim.derived().unwrap();
     assert_eq!(
         keys_of(&d),

@@ -1,0 +1,268 @@
+// The strip chart: Δy(t) above, the floor force below, scrolling over the last
+// `window` seconds of simulated time. Samples are taken at evenly spaced
+// simulated times by the element (it steps the simulation exactly to each
+// sample time), so the trace does not depend on the display's frame rate.
+// Memory is a fixed ring buffer.
+
+import { ticks, tickLabel } from "./canvas.js";
+
+export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory"];
+
+export class SampleBuffer {
+  constructor(capacity = 2400) {
+    this.capacity = capacity;
+    /** @type {Record<string, Float64Array>} */
+    this.data = Object.fromEntries(CHANNELS.map((k) => [k, new Float64Array(capacity)]));
+    this.start = 0;
+    this.length = 0;
+  }
+  clear() {
+    this.start = 0;
+    this.length = 0;
+  }
+  /** Appends one sample: t (s), Δy (m), F_floor (N), forcing (N), θ̇ (rad/s), X at θ̇ (m). */
+  push(t, dy, floor, forcing, speed, theory) {
+    const i = (this.start + this.length) % this.capacity;
+    const d = this.data;
+    d.t[i] = t;
+    d.dy[i] = dy;
+    d.floor[i] = floor;
+    d.forcing[i] = forcing;
+    d.speed[i] = speed;
+    d.theory[i] = theory;
+    if (this.length < this.capacity) this.length++;
+    else this.start = (this.start + 1) % this.capacity;
+  }
+  /** Ring index of the k-th oldest sample. */
+  at(k) {
+    return (this.start + k) % this.capacity;
+  }
+  /** First sample index k with t ≥ t0 (binary search; times increase). */
+  firstAfter(t0) {
+    let lo = 0;
+    let hi = this.length;
+    const t = this.data.t;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (t[this.at(mid)] < t0) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
+  /** Half the peak-to-peak Δy over samples with t ≥ t0: the measured amplitude. */
+  amplitudeSince(t0) {
+    let lo = Infinity;
+    let hi = -Infinity;
+    const dy = this.data.dy;
+    for (let k = this.firstAfter(t0); k < this.length; k++) {
+      const v = dy[this.at(k)];
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    return hi >= lo ? (hi - lo) / 2 : NaN;
+  }
+  /** CSV of every stored sample, SI units. */
+  csv() {
+    const rows = ["t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m"];
+    for (let k = 0; k < this.length; k++) {
+      const i = this.at(k);
+      rows.push(CHANNELS.map((c) => this.data[c][i]).join(","));
+    }
+    return rows.join("\n") + "\n";
+  }
+}
+
+/** Grows at once, shrinks only when the data use less than half of it. */
+class AutoScale {
+  constructor(min) {
+    this.min = min;
+    this.value = min;
+  }
+  fit(need) {
+    const target = Math.max(need * 1.15, this.min);
+    if (target > this.value || target < this.value * 0.5) this.value = target;
+    return this.value;
+  }
+  reset() {
+    this.value = this.min;
+  }
+}
+
+export class StripChart {
+  constructor() {
+    this.dyScale = new AutoScale(1e-4);
+    this.forceScale = new AutoScale(1);
+  }
+  reset() {
+    this.dyScale.reset();
+    this.forceScale.reset();
+  }
+
+  /**
+   * @param {import("./canvas.js").Surface} s
+   * @param {Record<string, string>} c
+   * @param {SampleBuffer} buf
+   * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean}} o
+   */
+  draw(s, c, buf, o) {
+    const { ctx, width: w, height: h } = s;
+    s.clear();
+    const padL = 52;
+    const padR = 8;
+    const gap = 26;
+    const topH = (h - 22 - gap) * 0.62;
+    const botH = h - 22 - gap - topH;
+    const pane1 = { x: padL, y: 6, w: w - padL - padR, h: topH };
+    const pane2 = { x: padL, y: 6 + topH + gap, w: w - padL - padR, h: botH };
+    const t1 = Math.max(o.now, o.window);
+    const t0 = t1 - o.window;
+    const first = buf.firstAfter(t0);
+    const d = buf.data;
+
+    // Ranges over the visible samples.
+    let dyMax = 0;
+    let fMax = 0;
+    let forcingMax = 0;
+    for (let k = first; k < buf.length; k++) {
+      const i = buf.at(k);
+      dyMax = Math.max(dyMax, Math.abs(d.dy[i]), o.envelope && Number.isFinite(d.theory[i]) ? d.theory[i] : 0);
+      fMax = Math.max(fMax, Math.abs(d.floor[i] - o.weight));
+      forcingMax = Math.max(forcingMax, Math.abs(d.forcing[i]));
+    }
+    const dyS = this.dyScale.fit(dyMax);
+    const fS = this.forceScale.fit(Math.max(fMax, o.weight * 0.05));
+    const xOf = (t) => pane1.x + ((t - t0) / o.window) * pane1.w;
+
+    ctx.font = "11px system-ui, sans-serif";
+    axes(ctx, c, pane1, t0, t1, -dyS * 1000, dyS * 1000, "Δy (mm)");
+    axes(ctx, c, pane2, t0, t1, (o.weight - fS), (o.weight + fS), "F_floor (N)");
+    ctx.fillStyle = c.muted;
+    ctx.textAlign = "center";
+    ctx.fillText("t (s)", pane1.x + pane1.w / 2, h - 3);
+
+    const yDy = (v) => pane1.y + pane1.h / 2 - (v / dyS) * (pane1.h / 2);
+    const yF = (v) => pane2.y + pane2.h / 2 - ((v - o.weight) / fS) * (pane2.h / 2);
+
+    ctx.save();
+    clip(ctx, pane1);
+    if (o.envelope) {
+      ctx.setLineDash([4, 3]);
+      ctx.strokeStyle = c.ok;
+      ctx.lineWidth = 1.5;
+      for (const sign of [1, -1]) trace(ctx, buf, first, xOf, (i) => yDy(sign * d.theory[i]));
+      ctx.setLineDash([]);
+    }
+    if (o.forcing && forcingMax > 0) {
+      // Shape and phase of the forcing, scaled onto the envelope's height.
+      const scale = (dyMax > 0 ? dyMax : dyS) / forcingMax;
+      ctx.strokeStyle = c["accent-2"];
+      ctx.lineWidth = 1.2;
+      trace(ctx, buf, first, xOf, (i) => yDy(d.forcing[i] * scale));
+    }
+    ctx.strokeStyle = c.accent;
+    ctx.lineWidth = 1.8;
+    trace(ctx, buf, first, xOf, (i) => yDy(d.dy[i]));
+    ctx.restore();
+
+    ctx.save();
+    clip(ctx, pane2);
+    ctx.strokeStyle = c.muted;
+    ctx.setLineDash([5, 4]);
+    ctx.lineWidth = 1;
+    hline(ctx, pane2, yF(o.weight));
+    ctx.setLineDash([]);
+    const zeroY = yF(0);
+    if (zeroY <= pane2.y + pane2.h) {
+      ctx.fillStyle = c.warn;
+      ctx.globalAlpha = 0.12;
+      ctx.fillRect(pane2.x, zeroY, pane2.w, pane2.y + pane2.h - zeroY);
+      ctx.globalAlpha = 1;
+      ctx.strokeStyle = c.warn;
+      hline(ctx, pane2, zeroY);
+    }
+    ctx.strokeStyle = c.fg;
+    ctx.lineWidth = 1.5;
+    trace(ctx, buf, first, xOf, (i) => yF(d.floor[i]));
+    ctx.restore();
+
+    // Legends.
+    ctx.textAlign = "right";
+    ctx.font = "11px system-ui, sans-serif";
+    let lx = pane1.x + pane1.w - 4;
+    const legend = (label, color) => {
+      ctx.fillStyle = color;
+      ctx.fillText(label, lx, pane1.y + 11);
+      lx -= ctx.measureText(label).width + 12;
+    };
+    legend("Δy", c.accent);
+    if (o.envelope) legend("±X steady", c.ok);
+    if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
+    ctx.fillStyle = c.muted;
+    ctx.textAlign = "left";
+    ctx.fillText("weight m_T g", pane2.x + 4, yF(o.weight) - 3);
+    ctx.textAlign = "right";
+    if (zeroY <= pane2.y + pane2.h && zeroY >= pane2.y) {
+      ctx.fillStyle = c.warn;
+      ctx.fillText("0: lift-off", pane2.x + pane2.w - 4, zeroY - 3);
+    }
+    ctx.textAlign = "left";
+  }
+}
+
+function clip(ctx, p) {
+  ctx.beginPath();
+  ctx.rect(p.x, p.y, p.w, p.h);
+  ctx.clip();
+}
+
+function hline(ctx, p, y) {
+  ctx.beginPath();
+  ctx.moveTo(p.x, y);
+  ctx.lineTo(p.x + p.w, y);
+  ctx.stroke();
+}
+
+function trace(ctx, buf, first, xOf, yOf) {
+  ctx.beginPath();
+  const t = buf.data.t;
+  for (let k = first; k < buf.length; k++) {
+    const i = buf.at(k);
+    const x = xOf(t[i]);
+    const y = yOf(i);
+    if (k === first) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
+  }
+  ctx.stroke();
+}
+
+function axes(ctx, c, p, t0, t1, lo, hi, label) {
+  ctx.strokeStyle = c.grid;
+  ctx.fillStyle = c.muted;
+  ctx.lineWidth = 1;
+  ctx.textAlign = "right";
+  for (const v of ticks(lo, hi, 4)) {
+    const y = p.y + p.h - ((v - lo) / (hi - lo)) * p.h;
+    ctx.beginPath();
+    ctx.moveTo(p.x, y);
+    ctx.lineTo(p.x + p.w, y);
+    ctx.stroke();
+    ctx.fillText(tickLabel(v), p.x - 4, y + 4);
+  }
+  ctx.textAlign = "center";
+  for (const v of ticks(t0, t1, 5)) {
+    const x = p.x + ((v - t0) / (t1 - t0)) * p.w;
+    ctx.beginPath();
+    ctx.moveTo(x, p.y);
+    ctx.lineTo(x, p.y + p.h);
+    ctx.stroke();
+    ctx.fillText(tickLabel(v), x, p.y + p.h + 12);
+  }
+  ctx.strokeStyle = c.muted;
+  ctx.strokeRect(p.x, p.y, p.w, p.h);
+  ctx.save();
+  ctx.translate(11, p.y + p.h / 2);
+  ctx.rotate(-Math.PI / 2);
+  ctx.textAlign = "center";
+  ctx.fillText(label, 0, 0);
+  ctx.restore();
+}

@@ -1,0 +1,214 @@
+// The machine on its feet, drawn from named signals only (Δy, θ, e, F_floor):
+// floor, a spring foot and a dashpot foot, the housing moved by the magnified
+// Δy, the drum turning at the simulated angle with the clothes lump at e, and
+// the static-equilibrium line. When the drum turns too far between frames to
+// be seen (a 60 Hz display aliases anything above ~20 rad/s), the lump's path
+// since the last frame is drawn as a blur instead of a wagon-wheel illusion.
+
+const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
+const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
+
+/**
+ * @param {import("./canvas.js").Surface} s
+ * @param {Record<string, string>} c colours
+ * @param {{dy: number, magnification: number, theta: number, dTheta: number, eccentricity: number,
+ *   floorForce: number, time: number, timeScale: number}} st
+ */
+export function drawScene(s, c, st) {
+  const { ctx, width: w, height: h } = s;
+  s.clear();
+  const floorY = h * 0.9;
+  const feetRest = h * 0.13;
+  const bodyH = h * 0.6;
+  const bodyW = Math.min(bodyH / 1.4, w * 0.62);
+  const cx = w * 0.5;
+  const pxPerM = bodyH / MACHINE_HEIGHT;
+  let dyPx = st.dy * st.magnification * pxPerM;
+  const limit = feetRest * 0.85;
+  const clipped = Math.abs(dyPx) > limit;
+  if (clipped) dyPx = Math.sign(dyPx) * limit;
+  const bottom = floorY - feetRest - dyPx;
+  const top = bottom - bodyH;
+  const left = cx - bodyW / 2;
+  const hop = st.floorForce < 0;
+
+  // Floor with hatching.
+  ctx.strokeStyle = c.fg;
+  ctx.lineWidth = 2;
+  line(ctx, 0, floorY, w, floorY);
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = c.grid;
+  for (let x = -10; x < w; x += 12) line(ctx, x + 10, floorY + 1, x, floorY + 11);
+
+  // Equilibrium marker: where the housing's bottom rests when Δy = 0.
+  const eqY = floorY - feetRest;
+  ctx.setLineDash([5, 4]);
+  ctx.strokeStyle = c.muted;
+  line(ctx, 8, eqY, w - 8, eqY);
+  ctx.setLineDash([]);
+  ctx.fillStyle = c.muted;
+  ctx.font = "11px system-ui, sans-serif";
+  ctx.textAlign = "left";
+  ctx.fillText("equilibrium", 8, eqY - 4);
+
+  // Feet: a spring on the left, a dashpot on the right.
+  const footL = left + bodyW * 0.2;
+  const footR = left + bodyW * 0.8;
+  ctx.strokeStyle = hop ? c.warn : c["machine-edge"];
+  ctx.lineWidth = 2;
+  spring(ctx, footL, floorY, bottom, Math.min(12, bodyW * 0.08));
+  dashpot(ctx, footR, floorY, bottom, Math.min(11, bodyW * 0.075), feetRest);
+
+  // Housing.
+  ctx.fillStyle = c.machine;
+  ctx.strokeStyle = c["machine-edge"];
+  ctx.lineWidth = 2;
+  roundRect(ctx, left, top, bodyW, bodyH, 8);
+  ctx.fill();
+  ctx.stroke();
+  ctx.lineWidth = 1;
+  line(ctx, left, top + bodyH * 0.14, left + bodyW, top + bodyH * 0.14);
+  ctx.beginPath();
+  ctx.arc(left + bodyW * 0.8, top + bodyH * 0.07, bodyH * 0.03, 0, 2 * Math.PI);
+  ctx.stroke();
+
+  // Drum behind the door, turning at θ (counter-clockwise positive, y up).
+  const dcx = cx;
+  const dcy = top + bodyH * 0.56;
+  const R = Math.min(bodyW * 0.36, bodyH * 0.3);
+  ctx.lineWidth = 3;
+  ctx.beginPath();
+  ctx.arc(dcx, dcy, R * 1.12, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.fillStyle = c.drum;
+  ctx.beginPath();
+  ctx.arc(dcx, dcy, R, 0, 2 * Math.PI);
+  ctx.fill();
+  const fast = Math.abs(st.dTheta) > 0.35;
+  ctx.globalAlpha = fast ? Math.max(0.15, 0.35 / Math.abs(st.dTheta)) : 1;
+  ctx.strokeStyle = c["machine-edge"];
+  ctx.lineWidth = 2;
+  for (let k = 0; k < 3; k++) {
+    const a = st.theta + (k * 2 * Math.PI) / 3;
+    line(ctx, dcx + 0.25 * R * Math.cos(a), dcy - 0.25 * R * Math.sin(a), dcx + R * Math.cos(a), dcy - R * Math.sin(a));
+  }
+  ctx.globalAlpha = 1;
+  // Clothes lump at radius e.
+  const re = Math.min(st.eccentricity / DRUM_VIEW_RADIUS, 0.92) * R;
+  const lump = Math.max(4, R * 0.16);
+  if (fast && re > 0) {
+    ctx.globalAlpha = 0.35;
+    ctx.strokeStyle = c.clothes;
+    ctx.lineWidth = lump * 1.6;
+    ctx.lineCap = "round";
+    ctx.beginPath();
+    if (Math.abs(st.dTheta) >= 2 * Math.PI) ctx.arc(dcx, dcy, re, 0, 2 * Math.PI);
+    else {
+      const a1 = -st.theta;
+      const a0 = -(st.theta - st.dTheta);
+      ctx.arc(dcx, dcy, re, Math.min(a0, a1), Math.max(a0, a1));
+    }
+    ctx.stroke();
+    ctx.lineCap = "butt";
+    ctx.globalAlpha = 1;
+  }
+  ctx.fillStyle = c.clothes;
+  ctx.beginPath();
+  ctx.arc(dcx + re * Math.cos(st.theta), dcy - re * Math.sin(st.theta), lump, 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.fillStyle = c["machine-edge"];
+  ctx.beginPath();
+  ctx.arc(dcx, dcy, 3, 0, 2 * Math.PI);
+  ctx.fill();
+
+  // Δy arrow from the equilibrium line to the housing's bottom.
+  const ax = left + bodyW + Math.min(18, w * 0.04);
+  if (Math.abs(dyPx) > 3) {
+    ctx.strokeStyle = c.accent;
+    ctx.fillStyle = c.accent;
+    ctx.lineWidth = 2;
+    line(ctx, ax, eqY, ax, bottom);
+    const dir = Math.sign(eqY - bottom);
+    ctx.beginPath();
+    ctx.moveTo(ax, bottom);
+    ctx.lineTo(ax - 4, bottom + dir * 6);
+    ctx.lineTo(ax + 4, bottom + dir * 6);
+    ctx.fill();
+  }
+  ctx.fillStyle = c.accent;
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.fillText("Δy", ax + 6, (eqY + bottom) / 2 + 4);
+
+  // Captions.
+  ctx.fillStyle = c.fg;
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.textAlign = "left";
+  ctx.fillText(`t = ${st.time.toFixed(2)} s`, 8, 16);
+  ctx.fillStyle = c.muted;
+  ctx.fillText(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, 31);
+  ctx.textAlign = "right";
+  ctx.fillText(`motion magnified ×${st.magnification}`, w - 8, 16);
+  if (clipped) ctx.fillText("(clipped)", w - 8, 31);
+  if (hop) {
+    ctx.fillStyle = c.warn;
+    ctx.textAlign = "center";
+    ctx.font = "600 12px system-ui, sans-serif";
+    ctx.fillText("F_floor < 0: the machine would hop", w / 2, h - 4);
+  }
+  ctx.textAlign = "left";
+}
+
+function line(ctx, x0, y0, x1, y1) {
+  ctx.beginPath();
+  ctx.moveTo(x0, y0);
+  ctx.lineTo(x1, y1);
+  ctx.stroke();
+}
+
+function roundRect(ctx, x, y, w, h, r) {
+  ctx.beginPath();
+  ctx.moveTo(x + r, y);
+  ctx.arcTo(x + w, y, x + w, y + h, r);
+  ctx.arcTo(x + w, y + h, x, y + h, r);
+  ctx.arcTo(x, y + h, x, y, r);
+  ctx.arcTo(x, y, x + w, y, r);
+  ctx.closePath();
+}
+
+/** A zig-zag spring from the floor (y0) up to the housing (y1). */
+function spring(ctx, x, y0, y1, half) {
+  const len = y0 - y1;
+  const end = Math.min(6, len * 0.15);
+  const coils = 6;
+  ctx.beginPath();
+  ctx.moveTo(x, y0);
+  ctx.lineTo(x, y0 - end);
+  for (let i = 0; i < coils * 2; i++) {
+    const y = y0 - end - ((i + 0.5) / (coils * 2)) * (len - 2 * end);
+    ctx.lineTo(x + (i % 2 ? -half : half), y);
+  }
+  ctx.lineTo(x, y1 + end);
+  ctx.lineTo(x, y1);
+  ctx.stroke();
+}
+
+/** A dashpot: a cylinder on the floor and a piston rod from the housing. */
+function dashpot(ctx, x, y0, y1, half, rest) {
+  const cylTop = y0 - rest * 0.62;
+  ctx.beginPath();
+  ctx.moveTo(x, y0);
+  ctx.lineTo(x, y0 - rest * 0.12);
+  ctx.moveTo(x - half, cylTop);
+  ctx.lineTo(x - half, y0 - rest * 0.12);
+  ctx.lineTo(x + half, y0 - rest * 0.12);
+  ctx.lineTo(x + half, cylTop);
+  ctx.stroke();
+  // The piston moves with the housing, inside the cylinder.
+  const piston = Math.min(Math.max(y1 + rest * 0.55, cylTop + 3), y0 - rest * 0.16);
+  ctx.beginPath();
+  ctx.moveTo(x, y1);
+  ctx.lineTo(x, piston);
+  ctx.moveTo(x - half + 3, piston);
+  ctx.lineTo(x + half - 3, piston);
+  ctx.stroke();
+}

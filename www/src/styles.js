@@ -1,0 +1,114 @@
+// The widget's stylesheet, scoped to its shadow root so it neither leaks into
+// nor inherits from the textbook page (beyond font and colour scheme). Layout
+// follows the widget's own width (container queries), not the viewport, so a
+// narrow textbook column gets the stacked phone layout.
+export const CSS = `
+:host {
+  --wms-bg: #ffffff;
+  --wms-panel: #f5f6f8;
+  --wms-fg: #1d2330;
+  --wms-muted: #5b6475;
+  --wms-grid: #d9dde5;
+  --wms-accent: #1f6feb;
+  --wms-accent-2: #c2410c;
+  --wms-ok: #15803d;
+  --wms-warn: #b91c1c;
+  --wms-machine: #e8ebf0;
+  --wms-machine-edge: #6b7280;
+  --wms-drum: #cbd5e1;
+  --wms-clothes: #c2410c;
+  --wms-focus: #1f6feb;
+  display: block;
+  container-type: inline-size;
+  color: var(--wms-fg);
+  background: var(--wms-bg);
+  border: 1px solid var(--wms-grid);
+  border-radius: 10px;
+  font: 14px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+  max-width: 100%;
+  overflow: hidden;
+}
+@media (prefers-color-scheme: dark) {
+  :host {
+    --wms-bg: #161b22;
+    --wms-panel: #1f2630;
+    --wms-fg: #e6edf3;
+    --wms-muted: #9aa4b2;
+    --wms-grid: #363e4a;
+    --wms-accent: #58a6ff;
+    --wms-accent-2: #f0883e;
+    --wms-ok: #3fb950;
+    --wms-warn: #ff7b72;
+    --wms-machine: #2b3440;
+    --wms-machine-edge: #9aa4b2;
+    --wms-drum: #475569;
+    --wms-clothes: #f0883e;
+    --wms-focus: #58a6ff;
+  }
+}
+:host([hidden]), [hidden] { display: none !important; }
+* { box-sizing: border-box; }
+.wms { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
+.panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; }
+.panel h3 { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
+canvas { display: block; width: 100%; touch-action: manipulation; }
+.scene canvas { aspect-ratio: 1 / 1; max-height: 380px; }
+.chart canvas { aspect-ratio: 2 / 1; }
+.response canvas { aspect-ratio: 2.2 / 1; }
+.caption { font-size: 12px; color: var(--wms-muted); margin: 4px 0 0; }
+.hop { color: var(--wms-warn); font-weight: 600; }
+@container (max-width: 480px) {
+  .chart canvas { aspect-ratio: 1.3 / 1; }
+  .response canvas { aspect-ratio: 1.6 / 1; }
+}
+@container (min-width: 720px) {
+  .wms.full {
+    grid-template-columns: minmax(260px, 2fr) 3fr;
+    grid-template-areas: "error error" "scene chart" "response transport" "controls controls";
+  }
+  .wms.full .scene { grid-area: scene; }
+  .wms.full .chart { grid-area: chart; }
+  .wms.full .response { grid-area: response; }
+  .wms.full .transport { grid-area: transport; }
+  .wms.full .controls { grid-area: controls; }
+  .wms.full .error { grid-area: error; }
+  .wms:not(.full) { grid-template-columns: repeat(auto-fit, minmax(320px, 1fr)); }
+  .wms:not(.full) .controls, .wms:not(.full) .error { grid-column: 1 / -1; }
+  .scene canvas { max-height: 340px; }
+}
+.transport { display: grid; gap: 8px; align-content: start; }
+.bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
+button, select, input { font: inherit; color: inherit; }
+button {
+  border: 1px solid var(--wms-grid); background: var(--wms-bg); border-radius: 6px;
+  padding: 4px 10px; min-height: 32px; cursor: pointer;
+}
+button.primary { background: var(--wms-accent); border-color: var(--wms-accent); color: #fff; min-width: 76px; }
+select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-radius: 6px; padding: 4px 6px; min-height: 32px; max-width: 100%; }
+:focus-visible { outline: 3px solid var(--wms-focus); outline-offset: 2px; }
+.controls { display: grid; gap: 10px; }
+.sliders { display: grid; gap: 6px 16px; grid-template-columns: 1fr; }
+@container (min-width: 560px) { .sliders { grid-template-columns: 1fr 1fr; } }
+@container (min-width: 960px) { .sliders { grid-template-columns: 1fr 1fr 1fr; } }
+.field { display: grid; grid-template-columns: 1fr auto; gap: 0 8px; align-items: center; }
+.field label { font-size: 13px; }
+.field .extra { font-size: 12px; color: var(--wms-muted); text-align: right; }
+.field input[type="range"] { grid-column: 1 / -1; width: 100%; accent-color: var(--wms-accent); margin: 2px 0; }
+.num { display: flex; gap: 4px; align-items: baseline; justify-content: end; }
+.num input { width: 7.5em; padding: 2px 4px; border: 1px solid var(--wms-grid); border-radius: 4px; background: var(--wms-bg); text-align: right; }
+.num input.short { width: 6em; }
+.num span { font-size: 12px; color: var(--wms-muted); }
+.num input[aria-invalid="true"] { border-color: var(--wms-warn); }
+.field .msg { grid-column: 1 / -1; font-size: 12px; color: var(--wms-warn); min-height: 0; }
+.readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(210px, 1fr)); gap: 2px 14px; margin: 0; }
+.readouts div { display: flex; justify-content: space-between; gap: 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
+.readouts dt { color: var(--wms-muted); }
+.readouts dd { margin: 0; font-variant-numeric: tabular-nums; text-align: right; }
+.view { display: flex; flex-wrap: wrap; gap: 6px 16px; align-items: center; font-size: 13px; }
+.view label { display: inline-flex; gap: 6px; align-items: center; }
+.view input[type="range"] { width: 120px; accent-color: var(--wms-accent); }
+.note { font-size: 13px; color: var(--wms-muted); margin: 0; }
+.error { color: var(--wms-warn); font-weight: 600; padding: 12px; margin: 0; }
+.sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
+@media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
+`;
