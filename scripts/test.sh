@@ -31,7 +31,12 @@ cargo test --quiet
   CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web
 )
 
-bash scripts/build-wasm.sh
+WMS_STEP=js
+say "front-end type check (tsc --checkJs)"
+node_modules/.bin/tsc -p tsconfig.json
+bash scripts/build.sh
 WMS_STEP=js
 say "node --test (the generated bindings as JS sees them)"
 node --test tests/js/
+say "Playwright: the built pages in headless Chromium"
+CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test

@@ -144,7 +144,7 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   attributeChangedCallback() {
-    if (!this.sim || this.applyingAttrs) return;
+    if (!this.sim) return;
     this.configure();
   }
 
@@ -339,7 +339,7 @@ export class WashingMachineSim extends HTMLElement {
     }
     this.timeScale = p.view.timeScale;
     this.magnification = p.view.magnification;
-    this.$('[data-act="preset"]').value = name;
+    /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = name;
     this.$("[data-note]").textContent = p.note;
     this.restart();
     return error;
@@ -383,22 +383,25 @@ export class WashingMachineSim extends HTMLElement {
     this.dTheta = 0;
     this.hopAnnounced = false;
     this.setTimeScale(this.timeScale, false);
-    this.recordSample();
     this.paramsChanged();
   }
 
   setTimeScale(s, redraw = true) {
     this.timeScale = s;
     const width = this.chartSurface.width || 600;
-    const n = Math.max(200, Math.min(1200, Math.round(width * 2)));
+    // About one sample per pixel of plot width: finer is invisible and costs raster time.
+    const n = Math.max(200, Math.min(900, Math.round(width)));
     const window = CHART_WALL_SECONDS * s;
     // Keep the sample grid anchored at t = 0 so samples stay evenly spaced.
     this.sampleStep = window / n;
     this.chartWindow = window;
-    this.sampleIndex = Math.floor(this.sim.time / this.sampleStep) + 1;
+    this.sampleIndex = Math.ceil(this.sim.time / this.sampleStep);
     this.samples.clear();
     this.chart.reset();
-    this.recordSample();
+    if (this.sampleIndex * this.sampleStep === this.sim.time) {
+      this.recordSample();
+      this.sampleIndex++;
+    }
     this.syncView();
     if (redraw) this.draw();
   }

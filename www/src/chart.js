@@ -240,23 +240,21 @@ function axes(ctx, c, p, t0, t1, lo, hi, label) {
   ctx.fillStyle = c.muted;
   ctx.lineWidth = 1;
   ctx.textAlign = "right";
+  ctx.beginPath();
   for (const v of ticks(lo, hi, 4)) {
     const y = p.y + p.h - ((v - lo) / (hi - lo)) * p.h;
-    ctx.beginPath();
     ctx.moveTo(p.x, y);
     ctx.lineTo(p.x + p.w, y);
-    ctx.stroke();
     ctx.fillText(tickLabel(v), p.x - 4, y + 4);
   }
   ctx.textAlign = "center";
   for (const v of ticks(t0, t1, 5)) {
     const x = p.x + ((v - t0) / (t1 - t0)) * p.w;
-    ctx.beginPath();
     ctx.moveTo(x, p.y);
     ctx.lineTo(x, p.y + p.h);
-    ctx.stroke();
     ctx.fillText(tickLabel(v), x, p.y + p.h + 12);
   }
+  ctx.stroke();
   ctx.strokeStyle = c.muted;
   ctx.strokeRect(p.x, p.y, p.w, p.h);
   ctx.save();

@@ -13,6 +13,11 @@ export class ResponsePlot {
     this.rMax = 3.5;
     this.unit = 1; // m_c e / m_T, m
     this.trail = { r: new Float64Array(1200), x: new Float64Array(1200), n: 0 };
+    // Axes, grid and curve change only with the parameters, the size or the
+    // theme, so they are drawn once into this layer and copied each frame.
+    this.layer = document.createElement("canvas");
+    this.layerKey = "";
+    this.version = 0;
   }
 
   /** @param {(omega: number) => number} amplitudeAt @param {number} wn @param {number} rMax @param {number} unit */
@@ -26,7 +31,7 @@ export class ResponsePlot {
       this.r[i] = r;
       this.x[i] = amplitudeAt(r * wn);
     }
-    // Undamped resonance is infinite: make sure the peak is sampled near r = 1.
+    this.version++;
   }
 
   clearTrail() {
@@ -48,7 +53,57 @@ export class ResponsePlot {
    */
   draw(s, c, o) {
     const { ctx, width: w, height: h } = s;
+    const layer = this.layer;
+    const key = `${s.canvas.width}x${s.canvas.height}:${w}:${this.version}:${c.fg}`;
+    if (key !== this.layerKey) {
+      this.layerKey = key;
+      layer.width = s.canvas.width;
+      layer.height = s.canvas.height;
+      const lctx = /** @type {CanvasRenderingContext2D} */ (layer.getContext("2d"));
+      lctx.setTransform(layer.width / Math.max(w, 1), 0, 0, layer.height / Math.max(h, 1), 0, 0);
+      this.geometry = this.drawStatic(lctx, w, h, c);
+    }
     s.clear();
+    ctx.drawImage(layer, 0, 0, w, h);
+    const { X, Y, p, yMax } = this.geometry;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(p.x, p.y, p.w, p.h);
+    ctx.clip();
+    const t = this.trail;
+    if (t.n > 1) {
+      ctx.strokeStyle = c.accent;
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(X(t.r[0]), Y(t.x[0]));
+      for (let i = 1; i < t.n; i++) ctx.lineTo(X(t.r[i]), Y(t.x[i]));
+      ctx.stroke();
+    }
+    if (Math.abs(o.rTarget - o.rNow) > 1e-6) {
+      ctx.strokeStyle = c.muted;
+      ctx.beginPath();
+      ctx.arc(X(o.rTarget), p.y + p.h - 4, 4, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    if (Number.isFinite(o.measured)) {
+      ctx.fillStyle = c.accent;
+      ctx.beginPath();
+      ctx.arc(X(o.rNow), Y(o.measured), 4, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+    ctx.fillStyle = c.ok;
+    ctx.strokeStyle = c.bg;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(X(o.rNow), Y(Number.isFinite(o.xNow) ? o.xNow : yMax * 2), 5.5, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  /** Axes, grid, the theory curve and the legend; returns the mapping. */
+  drawStatic(ctx, w, h, c) {
+    ctx.clearRect(0, 0, w, h);
     const p = { x: 52, y: 8, w: w - 52 - 44, h: h - 8 - 30 };
     let peak = 0;
     for (const v of this.x) if (Number.isFinite(v)) peak = Math.max(peak, v);
@@ -70,14 +125,14 @@ export class ResponsePlot {
     ctx.textAlign = "left";
     for (const v of ticks(0, yMax / this.unit, 4)) ctx.fillText(tickLabel(v), p.x + p.w + 4, Y(v * this.unit) + 4);
     ctx.textAlign = "center";
+    ctx.beginPath();
     for (const v of ticks(0, this.rMax, 6)) {
       const x = X(v);
-      ctx.beginPath();
       ctx.moveTo(x, p.y);
       ctx.lineTo(x, p.y + p.h);
-      ctx.stroke();
       ctx.fillText(tickLabel(v), x, p.y + p.h + 12);
     }
+    ctx.stroke();
     ctx.fillText("frequency ratio r = θ̇ / ω_n", p.x + p.w / 2, h - 3);
     ctx.strokeStyle = c.muted;
     ctx.strokeRect(p.x, p.y, p.w, p.h);
@@ -115,34 +170,6 @@ export class ResponsePlot {
       else ctx.lineTo(X(this.r[i]), y);
     }
     ctx.stroke();
-    const t = this.trail;
-    if (t.n > 1) {
-      ctx.strokeStyle = c.accent;
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      ctx.moveTo(X(t.r[0]), Y(t.x[0]));
-      for (let i = 1; i < t.n; i++) ctx.lineTo(X(t.r[i]), Y(t.x[i]));
-      ctx.stroke();
-    }
-    if (Math.abs(o.rTarget - o.rNow) > 1e-6) {
-      ctx.strokeStyle = c.muted;
-      ctx.beginPath();
-      ctx.arc(X(o.rTarget), p.y + p.h - 4, 4, 0, 2 * Math.PI);
-      ctx.stroke();
-    }
-    if (Number.isFinite(o.measured)) {
-      ctx.fillStyle = c.accent;
-      ctx.beginPath();
-      ctx.arc(X(o.rNow), Y(o.measured), 4, 0, 2 * Math.PI);
-      ctx.fill();
-    }
-    ctx.fillStyle = c.ok;
-    ctx.strokeStyle = c.bg;
-    ctx.lineWidth = 2;
-    ctx.beginPath();
-    ctx.arc(X(o.rNow), Y(Number.isFinite(o.xNow) ? o.xNow : yMax * 2), 5.5, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.stroke();
     ctx.restore();
 
     ctx.textAlign = "right";
@@ -151,6 +178,7 @@ export class ResponsePlot {
     ctx.fillStyle = c.accent;
     ctx.fillText("● measured from Δy", p.x + p.w - 4, p.y + 26);
     ctx.textAlign = "left";
+    return { X, Y, p, yMax };
   }
 }
 

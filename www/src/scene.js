@@ -38,7 +38,12 @@ export function drawScene(s, c, st) {
   line(ctx, 0, floorY, w, floorY);
   ctx.lineWidth = 1;
   ctx.strokeStyle = c.grid;
-  for (let x = -10; x < w; x += 12) line(ctx, x + 10, floorY + 1, x, floorY + 11);
+  ctx.beginPath();
+  for (let x = -10; x < w; x += 12) {
+    ctx.moveTo(x + 10, floorY + 1);
+    ctx.lineTo(x, floorY + 11);
+  }
+  ctx.stroke();
 
   // Equilibrium marker: where the housing's bottom rests when Δy = 0.
   const eqY = floorY - feetRest;
@@ -88,10 +93,13 @@ export function drawScene(s, c, st) {
   ctx.globalAlpha = fast ? Math.max(0.15, 0.35 / Math.abs(st.dTheta)) : 1;
   ctx.strokeStyle = c["machine-edge"];
   ctx.lineWidth = 2;
+  ctx.beginPath();
   for (let k = 0; k < 3; k++) {
     const a = st.theta + (k * 2 * Math.PI) / 3;
-    line(ctx, dcx + 0.25 * R * Math.cos(a), dcy - 0.25 * R * Math.sin(a), dcx + R * Math.cos(a), dcy - R * Math.sin(a));
+    ctx.moveTo(dcx + 0.25 * R * Math.cos(a), dcy - 0.25 * R * Math.sin(a));
+    ctx.lineTo(dcx + R * Math.cos(a), dcy - R * Math.sin(a));
   }
+  ctx.stroke();
   ctx.globalAlpha = 1;
   // Clothes lump at radius e.
   const re = Math.min(st.eccentricity / DRUM_VIEW_RADIUS, 0.92) * R;

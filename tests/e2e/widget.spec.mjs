@@ -1,0 +1,215 @@
+// The widget as a student and a textbook author use it, in headless Chromium
+// against the built dist/ pages.
+import { test, expect } from "@playwright/test";
+import { PRESETS } from "../../www/src/presets.js";
+
+/** Waits until every widget on the page has drawn its first frame. */
+async function ready(page) {
+  await page.waitForFunction(() => {
+    const all = [...document.querySelectorAll("washing-machine-sim")];
+    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
+  });
+}
+const widget = (page, i = 0) => page.locator("washing-machine-sim").nth(i);
+const pixels = (w, panel) => w.locator(`.${panel} canvas`).evaluate((c) => c.toDataURL());
+const readout = (w, key) => w.locator(`[data-out="${key}"]`).textContent();
+const simTime = (w) => w.evaluate((el) => el.sim.time);
+
+test("the scene's pixels change from frame to frame", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  const a = await pixels(widget(page), "scene");
+  await page.waitForTimeout(150);
+  const b = await pixels(widget(page), "scene");
+  expect(a).not.toBe(b);
+});
+
+test("moving the drum-speed slider changes the readouts and the chart", async ({ page }) => {
+  await page.goto("/index.html?preset=below");
+  await ready(page);
+  const w = widget(page);
+  await w.locator('[data-act="play"]').click(); // pause
+  await expect(w.locator('[data-act="play"]')).toHaveText("Play");
+  const before = { r: await readout(w, "r"), x: await readout(w, "x"), chart: await pixels(w, "chart") };
+  const slider = w.locator('.field[data-key="drumSpeed"] input[type="range"]');
+  await slider.focus();
+  for (let i = 0; i < 60; i++) await page.keyboard.press("ArrowRight");
+  await expect.poll(() => readout(w, "r")).not.toBe(before.r);
+  expect(await readout(w, "x")).not.toBe(before.x);
+  await w.locator('[data-act="step"]').click();
+  expect(await pixels(w, "chart")).not.toBe(before.chart);
+  const last = await w.evaluate((el) => {
+    const s = el.samples;
+    return s.data.speed[s.at(s.length - 1)];
+  });
+  expect(last).toBeCloseTo(await w.evaluate((el) => el.sim.params().drumSpeed), 9);
+});
+
+test("reset restores the initial picture", async ({ page }) => {
+  await page.goto("/textbook.html");
+  await ready(page);
+  const w = widget(page, 2); // the beats figure: no autoplay
+  await w.scrollIntoViewIfNeeded();
+  await page.waitForTimeout(200);
+  const initial = [await pixels(w, "scene"), await pixels(w, "chart")];
+  await w.locator('[data-act="play"]').click();
+  await expect.poll(() => simTime(w)).toBeGreaterThan(0.3);
+  await w.locator('[data-act="play"]').click();
+  expect(await pixels(w, "scene")).not.toBe(initial[0]);
+  await w.locator('[data-act="reset"]').click();
+  expect(await simTime(w)).toBe(0);
+  expect([await pixels(w, "scene"), await pixels(w, "chart")]).toEqual(initial);
+});
+
+test("each preset loads", async ({ page }) => {
+  await page.goto("/index.html");
+  await ready(page);
+  const w = widget(page);
+  for (const [name, preset] of Object.entries(PRESETS)) {
+    await w.locator('[data-act="preset"]').selectOption(name);
+    await expect(w.locator("[data-note]")).toHaveText(preset.note);
+    const p = await w.evaluate((el) => ({ params: el.sim.params(), d: el.sim.derived(), t: el.sim.time }));
+    expect(p.t).toBeLessThan(0.2);
+    for (const [k, v] of Object.entries(preset.params)) expect(p.params[k]).toBe(v);
+    if (preset.ratio !== undefined) expect(p.d.frequencyRatio).toBeCloseTo(preset.ratio, 12);
+    expect(await w.locator('[data-act="timescale"]').inputValue()).toBe(String(preset.view.timeScale));
+  }
+});
+
+test("two widgets on one page do not affect each other", async ({ page }) => {
+  await page.goto("/textbook.html");
+  await ready(page);
+  const [a, c] = [widget(page, 0), widget(page, 2)];
+  const aParams = await a.evaluate((el) => JSON.stringify(el.sim.params()));
+  await c.scrollIntoViewIfNeeded();
+  const damping = c.locator('.field[data-key="damping"] input[type="number"]');
+  await damping.fill("300");
+  await damping.press("Enter");
+  expect(await c.evaluate((el) => el.sim.params().damping)).toBe(300);
+  expect(await a.evaluate((el) => JSON.stringify(el.sim.params()))).toBe(aParams);
+  expect(await simTime(c)).toBe(0); // c is paused; a ran (until scrolled away)
+  expect(await simTime(a)).toBeGreaterThan(0);
+});
+
+test("the whole widget works from the keyboard alone", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  const w = widget(page);
+  const focused = () => w.evaluate((el) => {
+    const f = el.shadowRoot.activeElement;
+    return f ? { act: f.getAttribute("data-act"), id: f.id, outline: getComputedStyle(f).outlineStyle } : null;
+  });
+  // Tab from the page into the widget until the play button has focus.
+  let f = null;
+  for (let i = 0; i < 10 && f?.act !== "play"; i++) {
+    await page.keyboard.press("Tab");
+    f = await focused();
+  }
+  expect(f?.act).toBe("play");
+  expect(f.outline).not.toBe("none");
+  await page.keyboard.press("Space");
+  await expect(w.locator('[data-act="play"]')).toHaveText("Play");
+  const t = await simTime(w);
+  await page.keyboard.press("Tab"); // step
+  await page.keyboard.press("Enter");
+  expect(await simTime(w)).toBeGreaterThan(t);
+  for (let i = 0; i < 10 && (await focused())?.act !== "preset"; i++) await page.keyboard.press("Tab");
+  await page.keyboard.press("ArrowDown");
+  await expect.poll(() => w.evaluate((el) => el.preset)).not.toBe("resonance");
+  for (let i = 0; i < 10 && !(await focused())?.id.endsWith("drumSpeed-n"); i++) await page.keyboard.press("Tab");
+  await page.keyboard.press("Control+A");
+  await page.keyboard.type("55");
+  await page.keyboard.press("Enter");
+  expect(await w.evaluate((el) => el.sim.params().drumSpeed)).toBe(55);
+  await page.keyboard.press("Tab"); // rpm box
+  await page.keyboard.press("Tab"); // the slider
+  await page.keyboard.press("ArrowRight");
+  expect(await w.evaluate((el) => el.sim.params().drumSpeed)).toBeCloseTo(55.1, 9);
+  await expect(w.locator("[data-live]")).not.toBeEmpty();
+});
+
+for (const path of ["/index.html", "/textbook.html"]) {
+  test(`${path}: no console errors or warnings, no requests beyond its own files`, async ({ page, baseURL }) => {
+    const messages = [];
+    const foreign = [];
+    page.on("console", (m) => ["error", "warning"].includes(m.type()) && messages.push(m.text()));
+    page.on("pageerror", (e) => messages.push(String(e)));
+    page.on("request", (r) => !r.url().startsWith(baseURL) && !r.url().startsWith("blob:") && !r.url().startsWith("data:") && foreign.push(r.url()));
+    await page.goto(path);
+    await ready(page);
+    await page.mouse.wheel(0, 3000);
+    await page.waitForTimeout(1500);
+    expect(messages).toEqual([]);
+    expect(foreign).toEqual([]);
+  });
+}
+
+test("a widget that cannot load WebAssembly says so", async ({ page }) => {
+  await page.route("**/*.wasm", (route) => route.abort());
+  await page.goto("/index.html");
+  await expect(widget(page).locator(".error")).toContainText("WebAssembly failed to load");
+});
+
+test("reduced motion: nothing plays by itself", async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: "reduce" });
+  await page.goto("/index.html");
+  await ready(page);
+  await page.waitForTimeout(300);
+  await expect(widget(page).locator('[data-act="play"]')).toHaveText("Play");
+  expect(await simTime(widget(page))).toBe(0);
+});
+
+test("the chart's data downloads as CSV", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  await page.waitForTimeout(500);
+  const [download] = await Promise.all([page.waitForEvent("download"), widget(page).locator('[data-act="csv"]').click()]);
+  const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
+  const lines = text.trim().split("\n");
+  expect(lines[0]).toBe("t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m");
+  expect(lines.length).toBeGreaterThan(20);
+  const times = lines.slice(1).map((l) => Number(l.split(",")[0]));
+  const steps = times.slice(1).map((t, i) => t - times[i]);
+  // Evenly spaced in simulated time, whatever the frame rate was.
+  expect(Math.max(...steps) - Math.min(...steps)).toBeLessThan(1e-9);
+});
+
+test("an off-screen widget stops and resumes where it was", async ({ page }) => {
+  await page.setViewportSize({ width: 1000, height: 700 });
+  await page.goto("/textbook.html");
+  await ready(page);
+  const a = widget(page, 0);
+  await expect.poll(() => simTime(a)).toBeGreaterThan(0.02);
+  await page.locator("h2").last().scrollIntoViewIfNeeded();
+  await page.waitForTimeout(200);
+  const parked = await simTime(a);
+  await page.waitForTimeout(400);
+  expect(await simTime(a)).toBe(parked);
+  await a.scrollIntoViewIfNeeded();
+  await expect.poll(() => simTime(a)).toBeGreaterThan(parked);
+});
+
+test("settings survive in the URL", async ({ page }) => {
+  await page.goto("/index.html?preset=above");
+  await ready(page);
+  const damping = widget(page).locator('.field[data-key="damping"] input[type="number"]');
+  await damping.fill("1234");
+  await damping.press("Enter");
+  await expect.poll(() => page.url()).toContain("damping=1234");
+  await page.reload();
+  await ready(page);
+  expect(await widget(page).evaluate((el) => [el.preset, el.sim.params().damping])).toEqual(["above", 1234]);
+});
+
+test("a hopping machine is flagged", async ({ page }) => {
+  await page.goto("/index.html?preset=hop");
+  await ready(page);
+  await expect(widget(page).locator('[data-out="floor"]')).toContainText("hops", { timeout: 5000 });
+  await expect(widget(page).locator("[data-live]")).toContainText("hop");
+});
+
+test("bad attributes are reported in the widget, not thrown", async ({ page }) => {
+  await page.goto("/index.html?preset=nope&stiffness=-3");
+  await expect(widget(page).locator(".error")).toContainText('unknown preset "nope"');
+  await expect(widget(page).locator(".error")).toContainText("stiffness = -3 is out of range");
+});
