@@ -31,11 +31,11 @@ cargo test --quiet
   CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web
 )
 
-WMS_STEP=js
-say "front-end type check (tsc --checkJs)"
-node_modules/.bin/tsc -p tsconfig.json
 bash scripts/build.sh
 WMS_STEP=js
+# After the build: the type check reads the generated www/pkg/*.d.ts.
+say "front-end type check (tsc --checkJs)"
+node_modules/.bin/tsc -p tsconfig.json
 say "node --test (the generated bindings as JS sees them)"
 node --test tests/js/
 say "Playwright: the built pages in headless Chromium"
