@@ -26,6 +26,30 @@ const WASM_URL = new URL("./pkg/washing_machine_sim_bg.wasm", import.meta.url);
 let wasmReady = null;
 const loadWasm = () => (wasmReady ??= init({ module_or_path: WASM_URL }));
 
+/** @type {Record<string, number> | null} */
+let defaults = null;
+/** The API's default parameters (read once; the probe is freed at once). */
+function defaultParams() {
+  if (!defaults) {
+    const probe = new Simulation();
+    defaults = probe.params();
+    probe.free();
+  }
+  return defaults;
+}
+
+/** A preset's full parameter set: defaults, its overrides, and r·ω_n if it asks for a ratio. */
+function presetParams(name) {
+  const p = PRESETS[name];
+  const params = { ...defaultParams(), ...p.params };
+  if (p.ratio !== undefined) {
+    const probe = new Simulation(params);
+    params.drumSpeed = p.ratio * probe.derived().naturalFrequency;
+    probe.free();
+  }
+  return params;
+}
+
 const RPM = 60 / (2 * Math.PI);
 const TIME_SCALES = [1, 0.5, 0.25, 0.1, 0.05, 0.02];
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
@@ -323,16 +347,9 @@ export class WashingMachineSim extends HTMLElement {
   applyPreset(name, overrides) {
     const p = PRESETS[name];
     this.preset = name;
-    const base = new Simulation().params();
-    const params = { ...base, ...p.params };
     let error = "";
     try {
-      if (p.ratio !== undefined) {
-        const probe = new Simulation(params);
-        params.drumSpeed = p.ratio * probe.derived().naturalFrequency;
-        probe.free();
-      }
-      this.sim.setParams(params);
+      this.sim.setParams(presetParams(name));
       this.sim.setParams(overrides);
     } catch (e) {
       error = /** @type {Error} */ (e).message;
@@ -593,13 +610,7 @@ export class WashingMachineSim extends HTMLElement {
   /** A user-made change: tell screen readers and the page (for URL state). */
   changed(text) {
     this.announce(text);
-    const base = new Simulation().params();
-    let preset = { ...base, ...PRESETS[this.preset].params };
-    if (PRESETS[this.preset].ratio !== undefined) {
-      const probe = new Simulation(preset);
-      preset.drumSpeed = PRESETS[this.preset].ratio * probe.derived().naturalFrequency;
-      probe.free();
-    }
+    const preset = presetParams(this.preset);
     const p = this.sim.params();
     /** @type {Record<string, number>} */
     const params = {};

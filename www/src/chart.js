@@ -112,7 +112,7 @@ export class StripChart {
     const gap = 26;
     const topH = (h - 22 - gap) * 0.62;
     const botH = h - 22 - gap - topH;
-    const pane1 = { x: padL, y: 6, w: w - padL - padR, h: topH };
+    const pane1 = { x: padL, y: 18, w: w - padL - padR, h: topH - 12 };
     const pane2 = { x: padL, y: 6 + topH + gap, w: w - padL - padR, h: botH };
     const t1 = Math.max(o.now, o.window);
     const t0 = t1 - o.window;
@@ -137,8 +137,8 @@ export class StripChart {
     axes(ctx, c, pane1, t0, t1, -dyS * 1000, dyS * 1000, "Δy (mm)");
     axes(ctx, c, pane2, t0, t1, (o.weight - fS), (o.weight + fS), "F_floor (N)");
     ctx.fillStyle = c.muted;
-    ctx.textAlign = "center";
-    ctx.fillText("t (s)", pane1.x + pane1.w / 2, h - 3);
+    ctx.textAlign = "right";
+    ctx.fillText("t (s)", pane2.x - 6, pane2.y + pane2.h + 12);
 
     const yDy = (v) => pane1.y + pane1.h / 2 - (v / dyS) * (pane1.h / 2);
     const yF = (v) => pane2.y + pane2.h / 2 - ((v - o.weight) / fS) * (pane2.h / 2);
@@ -191,7 +191,7 @@ export class StripChart {
     let lx = pane1.x + pane1.w - 4;
     const legend = (label, color) => {
       ctx.fillStyle = color;
-      ctx.fillText(label, lx, pane1.y + 11);
+      ctx.fillText(label, lx, pane1.y - 5);
       lx -= ctx.measureText(label).width + 12;
     };
     legend("Δy", c.accent);
@@ -199,7 +199,7 @@ export class StripChart {
     if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
     ctx.fillStyle = c.muted;
     ctx.textAlign = "left";
-    ctx.fillText("weight m_T g", pane2.x + 4, yF(o.weight) - 3);
+    ctx.fillText(`weight ${Math.round(o.weight)} N`, pane2.x + 4, yF(o.weight) - 3);
     ctx.textAlign = "right";
     if (zeroY <= pane2.y + pane2.h && zeroY >= pane2.y) {
       ctx.fillStyle = c.warn;

@@ -73,7 +73,7 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
   .wms:not(.full) { grid-template-columns: repeat(auto-fit, minmax(320px, 1fr)); }
-  .wms:not(.full) .controls, .wms:not(.full) .error { grid-column: 1 / -1; }
+  .wms:not(.full) .controls, .wms:not(.full) .transport, .wms:not(.full) .error { grid-column: 1 / -1; }
   .scene canvas { max-height: 340px; }
 }
 .transport { display: grid; gap: 8px; align-content: start; }
