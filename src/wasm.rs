@@ -208,28 +208,31 @@ impl Simulation {
     /// NaN for a negative or non-finite `omega`.
     #[wasm_bindgen(js_name = steadyAmplitudeAt)]
     pub fn steady_amplitude_at(&self, omega: f64) -> f64 {
-        if omega.is_finite() && omega >= 0.0 {
-            self.inner.params().steady_response(omega).0
-        } else {
-            f64::NAN
-        }
+        self.response_at(omega).0
     }
 
     /// Phase lag φ (rad, 0..π) of the steady response at `omega` rad/s; NaN
     /// for a negative or non-finite `omega`.
     #[wasm_bindgen(js_name = phaseAt)]
     pub fn phase_at(&self, omega: f64) -> f64 {
-        if omega.is_finite() && omega >= 0.0 {
-            self.inner.params().steady_response(omega).1
-        } else {
-            f64::NAN
-        }
+        self.response_at(omega).1
     }
 
     /// Force of the feet on the floor, N (negative: the machine would hop).
     #[wasm_bindgen(getter, js_name = floorForce)]
     pub fn floor_force(&self) -> f64 {
         self.inner.floor_force()
+    }
+}
+
+impl Simulation {
+    /// `(X, φ)` at `omega`, or NaNs outside `0 ≤ omega < ∞`.
+    fn response_at(&self, omega: f64) -> (f64, f64) {
+        if omega.is_finite() && omega >= 0.0 {
+            self.inner.params().steady_response(omega)
+        } else {
+            (f64::NAN, f64::NAN)
+        }
     }
 }
 

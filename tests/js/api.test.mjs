@@ -17,7 +17,7 @@ const DERIVED_KEYS = [
   "totalMass", "equilibrium", "naturalFrequency", "dampingRatio", "frequencyRatio",
   "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude",
 ];
-const GETTERS = ["time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce"];
+const GETTERS = ["time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce", "forcing"];
 
 test("the class has the documented methods and read-only getters", () => {
   const sim = new Simulation();
@@ -68,6 +68,21 @@ test("bad input throws an Error naming key, value and range, and changes nothing
   expectThrow(() => sim.step(-Infinity), /dt = -Infinity is out of range/);
   expectThrow(() => sim.step("1"), /dt must be a number/);
   assert.throws(() => new Simulation({ washerMass: 0 }), /washerMass = 0 is out of range: it must be > 0 and ≤ 1e4 kg/);
+  sim.free();
+});
+
+test("extensions for the widget: forcing, steadyAmplitudeAt, phaseAt", () => {
+  const sim = new Simulation({ drumSpeed: 30 });
+  const d = sim.derived();
+  assert.equal(sim.steadyAmplitudeAt(30), d.steadyAmplitude);
+  assert.equal(sim.phaseAt(30), d.phase);
+  assert.ok(Number.isNaN(sim.steadyAmplitudeAt(-1)) && Number.isNaN(sim.phaseAt(NaN)));
+  sim.step(0.3);
+  const p = sim.params();
+  // At constant speed the forcing is m_c e ω² sin ωt.
+  const want = p.clothesMass * p.eccentricity * 30 * 30 * Math.sin(sim.drumAngle);
+  assert.ok(Math.abs(sim.forcing - want) <= 1e-12 * Math.abs(p.clothesMass * p.eccentricity * 900));
+  assert.equal(sim.drumAngle, 30 * sim.time);
   sim.free();
 });
 
