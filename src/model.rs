@@ -408,6 +408,16 @@ impl Params {
         (self.clothes_mass * self.eccentricity * omega * omega / re.hypot(im), im.atan2(re))
     }
 
+    /// Initial conditions `(Δy(0), Δẏ(0))` that put the machine on its steady
+    /// motion `X sin(ωt − φ)` at the target speed from `θ(0) = 0`, so a run at
+    /// constant speed starts without a start-up transient: `(−X sin φ, X ω cos φ)`.
+    /// `None` at undamped resonance, where no steady motion exists.
+    pub fn steady_start(&self) -> Option<(f64, f64)> {
+        let w = self.drum_speed;
+        let (x, phi) = self.steady_response(w);
+        x.is_finite().then(|| (-x * phi.sin(), x * w * phi.cos()))
+    }
+
     /// The quantities [`Derived`] lists, for the target drum speed `ω`.
     pub fn derived(&self) -> Derived {
         let (k, c, w) = (self.stiffness, self.damping, self.drum_speed);
@@ -529,6 +539,19 @@ mod tests {
         let expect = d.forcing_amplitude / (p.damping * wn);
         assert!((d.steady_amplitude - expect).abs() <= 1e-9 * expect);
         assert!((d.phase - std::f64::consts::FRAC_PI_2).abs() < 1e-6);
+    }
+
+    #[test]
+    fn steady_start_lies_on_the_steady_solution() {
+        let p = Params::default();
+        let (x0, v0) = p.steady_start().unwrap();
+        let (x, phi) = p.steady_response(p.drum_speed);
+        assert!((x0 - x * (-phi).sin()).abs() < 1e-18 && (v0 - x * p.drum_speed * phi.cos()).abs() < 1e-15);
+        let mut undamped = p;
+        undamped.set(Param::Damping, 0.0).unwrap();
+        undamped.set(Param::WasherMass, 47.0).unwrap();
+        undamped.set(Param::DrumSpeed, 40.0).unwrap();
+        assert_eq!(undamped.steady_start(), None);
     }
 
     #[test]

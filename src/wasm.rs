@@ -225,6 +225,24 @@ impl Simulation {
     }
 }
 
+#[wasm_bindgen]
+impl Simulation {
+    /// `{ initialDisplacement, initialVelocity }` that start the machine on its
+    /// steady motion at the current drumSpeed (no start-up transient); pass it
+    /// to `setParams` and `reset()`. Throws at undamped resonance, where the
+    /// amplitude grows without bound and no steady motion exists.
+    #[wasm_bindgen(js_name = steadyStart)]
+    pub fn steady_start(&self) -> Result<JsValue, JsValue> {
+        let (x0, v0) = self.inner.params().steady_start().ok_or_else(|| {
+            js_err("no steady motion exists at undamped resonance (damping = 0 and drumSpeed = natural frequency)")
+        })?;
+        let o = Object::new();
+        Reflect::set(&o, &"initialDisplacement".into(), &x0.into())?;
+        Reflect::set(&o, &"initialVelocity".into(), &v0.into())?;
+        Ok(o.into())
+    }
+}
+
 impl Simulation {
     /// `(X, φ)` at `omega`, or NaNs outside `0 ≤ omega < ∞`.
     fn response_at(&self, omega: f64) -> (f64, f64) {

@@ -55,17 +55,34 @@ const TIME_SCALES = [1, 0.5, 0.25, 0.1, 0.05, 0.02];
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
 const MAX_FRAME = 0.1; // s of wall time integrated per frame at most (tab switches, stalls)
 
-/** The sliders: key, label, unit, range, step. Number boxes accept anything the API does. */
+/**
+ * The sliders: key, label, unit, range, step; `log` sliders move through
+ * [lo, hi] geometrically (with 0 at the far left when `zero`), so light
+ * damping gets as much travel as heavy. Number boxes accept anything the API does.
+ */
+const SLIDER_STEPS = 1000;
 const FIELDS = [
   { key: "drumSpeed", label: "Drum speed ω", unit: "rad/s", min: 0, max: 180, step: 0.1 },
   { key: "clothesMass", label: "Clothes lump m_c", unit: "kg", min: 0.1, max: 8, step: 0.1 },
   { key: "eccentricity", label: "Eccentricity e", unit: "m", min: 0, max: 0.3, step: 0.005 },
-  { key: "damping", label: "Damping c", unit: "N·s/m", min: 0, max: 5000, step: 5 },
-  { key: "stiffness", label: "Stiffness k", unit: "N/m", min: 10000, max: 400000, step: 1000 },
+  { key: "damping", label: "Damping c", unit: "N·s/m", log: { lo: 2, hi: 1e4, zero: true } },
+  { key: "stiffness", label: "Stiffness k", unit: "N/m", log: { lo: 1e4, hi: 1e6 } },
   { key: "washerMass", label: "Housing mass m_w", unit: "kg", min: 10, max: 150, step: 1 },
   { key: "drumMass", label: "Drum mass m_d", unit: "kg", min: 2, max: 50, step: 0.5 },
   { key: "spinUpTime", label: "Spin-up time T_s", unit: "s", min: 0, max: 30, step: 0.5 },
 ];
+
+/** Slider position → parameter value, and back. */
+function fromSlider(f, pos) {
+  if (!f.log) return pos;
+  if (f.log.zero && pos <= 0) return 0;
+  return Number((f.log.lo * (f.log.hi / f.log.lo) ** (pos / SLIDER_STEPS)).toPrecision(3));
+}
+function toSlider(f, v) {
+  if (!f.log) return v;
+  if (v <= 0) return 0;
+  return Math.round((Math.log(v / f.log.lo) / Math.log(f.log.hi / f.log.lo)) * SLIDER_STEPS);
+}
 
 const PARAM_KEYS = [
   "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
@@ -107,7 +124,7 @@ let uid = 0;
 
 export class WashingMachineSim extends HTMLElement {
   static get observedAttributes() {
-    return ["preset", "panels", "autoplay", "time-scale", "magnification", ...ATTR_TO_KEY.keys()];
+    return ["preset", "panels", "sliders", "autoplay", "time-scale", "magnification", ...ATTR_TO_KEY.keys()];
   }
 
   constructor() {
@@ -183,7 +200,8 @@ export class WashingMachineSim extends HTMLElement {
           aria-describedby="${id}-${f.key}-m"><span>${f.unit}</span>${f.key === "drumSpeed"
             ? `<input id="${id}-rpm" class="short" type="number" inputmode="decimal" step="any" aria-label="Drum speed in rpm"><span>rpm</span>`
             : ""}</span>
-        <input type="range" min="${f.min}" max="${f.max}" step="${f.step}" aria-label="${f.label} slider" id="${id}-${f.key}-r">
+        <input type="range" min="${f.log ? 0 : f.min}" max="${f.log ? SLIDER_STEPS : f.max}" step="${f.log ? 1 : f.step}"
+          aria-label="${f.label} slider${f.log ? " (logarithmic)" : ""}" id="${id}-${f.key}-r">
         ${f.key === "damping" ? `<span class="extra" id="${id}-zeta"></span>` : ""}
         <span class="msg" id="${id}-${f.key}-m" role="status"></span>
       </div>`;
@@ -193,7 +211,12 @@ export class WashingMachineSim extends HTMLElement {
         <div class="panel scene" data-panel="scene"><canvas role="img" aria-label="Animated washing machine on its feet"></canvas></div>
         <div class="panel chart" data-panel="chart"><h3>Displacement Δy(t) and floor force</h3><canvas role="img" aria-label="Strip chart of displacement and floor force against time"></canvas></div>
         <div class="panel response" data-panel="response"><h3>Frequency response</h3><canvas role="img" aria-label="Steady amplitude against frequency ratio"></canvas>
-          <p class="caption">Green: the steady amplitude theory predicts; blue: what the motion shows (traced during a spin-up).</p></div>
+          <p class="caption">Green: the steady amplitude theory predicts for each speed; blue: the amplitude measured from the motion (traced while the speed changes); ring: the target speed.</p></div>
+        <div class="panel mini bar" data-panel="mini">
+          <button class="primary" data-act="play" aria-pressed="false">Play</button>
+          <button data-act="reset">Reset</button>
+          <span class="summary" data-out="summary"></span>
+        </div>
         <div class="panel transport" data-panel="controls">
           <div class="bar">
             <button class="primary" data-act="play" aria-pressed="false">Play</button>
@@ -246,6 +269,7 @@ export class WashingMachineSim extends HTMLElement {
   wire() {
     const $ = this.$;
     this.root.addEventListener("click", (e) => {
+      // Several buttons share an action (the compact bar repeats play and reset).
       const act = /** @type {HTMLElement} */ (e.target).closest?.("[data-act]")?.getAttribute("data-act");
       if (act === "play") this.setPlaying(!this.playing);
       else if (act === "step") this.singleStep();
@@ -275,7 +299,7 @@ export class WashingMachineSim extends HTMLElement {
     for (const f of FIELDS) {
       const range = /** @type {HTMLInputElement} */ ($(`#${this.id_}-${f.key}-r`));
       const num = /** @type {HTMLInputElement} */ ($(`#${this.id_}-${f.key}-n`));
-      range.addEventListener("input", () => this.setParam(f.key, Number(range.value), num));
+      range.addEventListener("input", () => this.setParam(f.key, fromSlider(f, Number(range.value)), num));
       num.addEventListener("change", () => this.setParam(f.key, num.value.trim() === "" ? NaN : Number(num.value), num));
     }
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
@@ -325,6 +349,13 @@ export class WashingMachineSim extends HTMLElement {
     for (const p of ALL_PANELS) {
       for (const el of this.root.querySelectorAll(`[data-panel="${p}"]`)) /** @type {HTMLElement} */ (el).hidden = !panels.includes(p);
     }
+    // Without the controls panel a compact bar keeps play/pause, reset and the
+    // key numbers, so no figure is stuck or silent.
+    this.$('[data-panel="mini"]').hidden = panels.includes("controls");
+    const sliders = this.getAttribute("sliders")?.split(/[\s,]+/).filter(Boolean);
+    for (const el of this.root.querySelectorAll(".field")) {
+      /** @type {HTMLElement} */ (el).hidden = !!sliders && !sliders.includes(el.getAttribute("data-key") ?? "");
+    }
     this.$(".wms").classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
     this.showProblems(problems);
     this.syncView();
@@ -351,12 +382,15 @@ export class WashingMachineSim extends HTMLElement {
     try {
       this.sim.setParams(presetParams(name));
       this.sim.setParams(overrides);
+      const ownStart = "initialDisplacement" in overrides || "initialVelocity" in overrides;
+      if (p.steady && !ownStart) this.sim.setParams(this.sim.steadyStart());
     } catch (e) {
       error = /** @type {Error} */ (e).message;
     }
     this.timeScale = p.view.timeScale;
     this.magnification = p.view.magnification;
     /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = name;
+    this.modified = false;
     this.$("[data-note]").textContent = p.note;
     this.restart();
     return error;
@@ -374,8 +408,16 @@ export class WashingMachineSim extends HTMLElement {
       return;
     }
     this.paramsChanged();
+    this.markModified();
     const d = this.derived;
     this.changed(`${FIELDS.find((f) => f.key === key)?.label} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${mm(d.steadyAmplitude)}.`);
+  }
+
+  /** The preset's note no longer describes what is on screen: say so. */
+  markModified() {
+    if (this.modified) return;
+    this.modified = true;
+    this.$("[data-note]").textContent = `Changed from “${PRESETS[this.preset].label}”: ${PRESETS[this.preset].note}`;
   }
 
   /** After any parameter change: derived values, response curve, controls. */
@@ -405,9 +447,9 @@ export class WashingMachineSim extends HTMLElement {
 
   setTimeScale(s, redraw = true) {
     this.timeScale = s;
-    const width = this.chartSurface.width || 600;
-    // About one sample per pixel of plot width: finer is invisible and costs raster time.
-    const n = Math.max(200, Math.min(900, Math.round(width)));
+    // Dense enough for ~18 samples per cycle at 1000 rpm in real time; the
+    // chart draws at most four points per pixel column, so density is cheap.
+    const n = 1500;
     const window = CHART_WALL_SECONDS * s;
     // Keep the sample grid anchored at t = 0 so samples stay evenly spaced.
     this.sampleStep = window / n;
@@ -430,7 +472,8 @@ export class WashingMachineSim extends HTMLElement {
       const range = /** @type {HTMLInputElement} */ (this.$(`#${this.id_}-${f.key}-r`));
       if (this.root.activeElement !== num) num.value = String(Number(v.toPrecision(5)));
       num.removeAttribute("aria-invalid");
-      range.value = String(v);
+      range.value = String(toSlider(f, v));
+      range.setAttribute("aria-valuetext", `${Number(v.toPrecision(4))} ${f.unit}`);
       this.$(`#${this.id_}-${f.key}-m`).textContent = "";
     }
     const rpm = /** @type {HTMLInputElement} */ (this.$(`#${this.id_}-rpm`));
@@ -455,9 +498,10 @@ export class WashingMachineSim extends HTMLElement {
   // ---- running ----------------------------------------------------------------
   setPlaying(on) {
     this.playing = on;
-    const b = this.$('[data-act="play"]');
-    b.textContent = on ? "Pause" : "Play";
-    b.setAttribute("aria-pressed", String(on));
+    for (const b of this.root.querySelectorAll('[data-act="play"]')) {
+      b.textContent = on ? "Pause" : "Play";
+      b.setAttribute("aria-pressed", String(on));
+    }
     this.updateRunning();
   }
 
@@ -472,9 +516,16 @@ export class WashingMachineSim extends HTMLElement {
 
   spinUp() {
     if (!(this.sim.params().spinUpTime > 0)) this.sim.setParams({ spinUpTime: 12 });
+    // A spin-up is about the chart and the response curve: show it in real time.
+    this.timeScale = 1;
+    this.sim.setParams({ initialDisplacement: 0, initialVelocity: 0 });
     this.restart();
+    this.markModified();
     this.setPlaying(true);
-    this.changed(`Spin-up from rest to ${fmt(this.sim.params().drumSpeed * RPM)} rpm over ${fmt(this.sim.params().spinUpTime)} s.`);
+    this.changed(
+      `Spin-up from rest to ${fmt(this.sim.params().drumSpeed * RPM)} rpm over ${fmt(this.sim.params().spinUpTime)} s, in real time. ` +
+        "Speed changes now ramp over the spin-up time; set it to 0 for instant changes.",
+    );
   }
 
   singleStep() {
@@ -518,7 +569,11 @@ export class WashingMachineSim extends HTMLElement {
     // During a speed change, trace the measured amplitude over the response curve.
     if (this.derived && Math.abs(speed - this.targetSpeed()) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
       this.lastTrail = t;
-      this.response.addTrail(speed / this.derived.naturalFrequency, this.measuredAmplitude(speed));
+      // The amplitude measured over the last few periods belongs to the speed
+      // at the middle of that window, not at its end.
+      const span = this.measureSpan(speed);
+      const mid = this.samples.speedAt(t - span / 2);
+      this.response.addTrail(mid / this.derived.naturalFrequency, this.measuredAmplitude(speed));
     }
   }
 
@@ -526,9 +581,14 @@ export class WashingMachineSim extends HTMLElement {
     return this.derived ? this.derived.frequencyRatio * this.derived.naturalFrequency : 0;
   }
 
+  /** The window the measured amplitude looks back over: three forcing periods, s. */
+  measureSpan(speed) {
+    return Math.min(Math.max(speed > 0 ? (3 * 2 * Math.PI) / speed : 0.3, 0.3 * this.timeScale), this.chartWindow);
+  }
+
   /** Half the peak-to-peak Δy over the last three forcing periods (or 0.3 s). */
   measuredAmplitude(speed) {
-    const span = Math.min(Math.max(speed > 0 ? (3 * 2 * Math.PI) / speed : 0.3, 0.3 * this.timeScale), this.chartWindow);
+    const span = this.measureSpan(speed);
     if (this.sim.time < span * 0.99) return NaN;
     return this.samples.amplitudeSince(this.sim.time - span);
   }
@@ -597,6 +657,9 @@ export class WashingMachineSim extends HTMLElement {
     const floor = this.$('[data-out="floor"]');
     floor.textContent = `${Math.round(ff)} N${hop ? " — hops!" : ""}`;
     floor.classList.toggle("hop", hop);
+    const summary = this.$('[data-out="summary"]');
+    summary.textContent = `r = ${fmt(speed / d.naturalFrequency)} · X = ${mm(sim.steadyAmplitudeAt(speed))} · measured ${mm(this.measuredAmplitude(speed))} · F_floor ${Math.round(ff)} N${hop ? " (hops!)" : ""}`;
+    summary.classList.toggle("hop", hop);
     if (hop && !this.hopAnnounced) {
       this.hopAnnounced = true;
       this.announce("The floor force went below zero: the machine would hop, so the model's no-lift-off assumption fails.");

@@ -28,8 +28,8 @@ test("moving the drum-speed slider changes the readouts and the chart", async ({
   await page.goto("/index.html?preset=below");
   await ready(page);
   const w = widget(page);
-  await w.locator('[data-act="play"]').click(); // pause
-  await expect(w.locator('[data-act="play"]')).toHaveText("Play");
+  await w.locator('[data-act="play"]:visible').click(); // pause
+  await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
   const before = { r: await readout(w, "r"), x: await readout(w, "x"), chart: await pixels(w, "chart") };
   const slider = w.locator('.field[data-key="drumSpeed"] input[type="range"]');
   await slider.focus();
@@ -52,11 +52,11 @@ test("reset restores the initial picture", async ({ page }) => {
   await w.scrollIntoViewIfNeeded();
   await page.waitForTimeout(200);
   const initial = [await pixels(w, "scene"), await pixels(w, "chart")];
-  await w.locator('[data-act="play"]').click();
+  await w.locator('[data-act="play"]:visible').click();
   await expect.poll(() => simTime(w)).toBeGreaterThan(0.3);
-  await w.locator('[data-act="play"]').click();
+  await w.locator('[data-act="play"]:visible').click();
   expect(await pixels(w, "scene")).not.toBe(initial[0]);
-  await w.locator('[data-act="reset"]').click();
+  await w.locator('[data-act="reset"]:visible').click();
   expect(await simTime(w)).toBe(0);
   expect([await pixels(w, "scene"), await pixels(w, "chart")]).toEqual(initial);
 });
@@ -108,7 +108,7 @@ test("the whole widget works from the keyboard alone", async ({ page }) => {
   expect(f?.act).toBe("play");
   expect(f.outline).not.toBe("none");
   await page.keyboard.press("Space");
-  await expect(w.locator('[data-act="play"]')).toHaveText("Play");
+  await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
   const t = await simTime(w);
   await page.keyboard.press("Tab"); // step
   await page.keyboard.press("Enter");
@@ -155,7 +155,7 @@ test("reduced motion: nothing plays by itself", async ({ page }) => {
   await page.goto("/index.html");
   await ready(page);
   await page.waitForTimeout(300);
-  await expect(widget(page).locator('[data-act="play"]')).toHaveText("Play");
+  await expect(widget(page).locator('[data-act="play"]:visible')).toHaveText("Play");
   expect(await simTime(widget(page))).toBe(0);
 });
 
@@ -212,4 +212,22 @@ test("bad attributes are reported in the widget, not thrown", async ({ page }) =
   await page.goto("/index.html?preset=nope&stiffness=-3");
   await expect(widget(page).locator(".error")).toContainText('unknown preset "nope"');
   await expect(widget(page).locator(".error")).toContainText("stiffness = -3 is out of range");
+});
+
+test("a figure without the controls panel can still be paused, reset and read", async ({ page }) => {
+  await page.goto("/textbook.html");
+  await ready(page);
+  const w = widget(page, 0); // panels="scene chart", autoplay
+  const pause = w.locator('.mini [data-act="play"]');
+  await expect(pause).toBeVisible();
+  await expect(pause).toHaveText("Pause");
+  await pause.click();
+  await expect(pause).toHaveText("Play");
+  await expect(w.locator('[data-out="summary"]')).toContainText("r = ");
+  await w.locator('.mini [data-act="reset"]').click();
+  expect(await simTime(w)).toBe(0);
+  // The third figure keeps only the sliders it names.
+  const c = widget(page, 2);
+  await expect(c.locator('.field[data-key="damping"]')).toBeVisible();
+  await expect(c.locator('.field[data-key="stiffness"]')).toBeHidden();
 });

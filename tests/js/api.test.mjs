@@ -86,6 +86,23 @@ test("extensions for the widget: forcing, steadyAmplitudeAt, phaseAt", () => {
   sim.free();
 });
 
+test("steadyStart begins on the steady motion X sin(ωt − φ)", () => {
+  const sim = new Simulation({ drumSpeed: 90 });
+  sim.setParams(sim.steadyStart());
+  sim.reset();
+  const { steadyAmplitude: X, phase } = sim.derived();
+  let worst = 0;
+  for (let i = 0; i < 120; i++) {
+    sim.step(1 / 60);
+    worst = Math.max(worst, Math.abs(sim.displacement - X * Math.sin(90 * sim.time - phase)));
+  }
+  assert.ok(worst < 1e-9 * X, `off the steady motion by ${worst / X} of X`);
+  const undamped = new Simulation({ damping: 0, washerMass: 47, drumSpeed: 40 });
+  assert.throws(() => undamped.steadyStart(), /no steady motion exists at undamped resonance/);
+  sim.free();
+  undamped.free();
+});
+
 test("reset replays the trajectory bit for bit", () => {
   const sim = new Simulation({ spinUpTime: 3, initialVelocity: 0.02 });
   const run = () => Array.from({ length: 200 }, (_, i) => (sim.step(0.003 + (i % 4) * 0.004), sim.displacement));

@@ -9,7 +9,7 @@ import { ticks, tickLabel } from "./canvas.js";
 export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory"];
 
 export class SampleBuffer {
-  constructor(capacity = 2400) {
+  constructor(capacity = 3000) {
     this.capacity = capacity;
     /** @type {Record<string, Float64Array>} */
     this.data = Object.fromEntries(CHANNELS.map((k) => [k, new Float64Array(capacity)]));
@@ -49,6 +49,12 @@ export class SampleBuffer {
     }
     return lo;
   }
+  /** θ̇ of the first sample at or after t0 (the latest if none), rad/s. */
+  speedAt(t0) {
+    if (!this.length) return NaN;
+    return this.data.speed[this.at(Math.min(this.firstAfter(t0), this.length - 1))];
+  }
+
   /** Half the peak-to-peak Δy over samples with t ≥ t0: the measured amplitude. */
   amplitudeSince(t0) {
     let lo = Infinity;
@@ -108,7 +114,7 @@ export class StripChart {
     const { ctx, width: w, height: h } = s;
     s.clear();
     const padL = 52;
-    const padR = 8;
+    const padR = 16;
     const gap = 26;
     const topH = (h - 22 - gap) * 0.62;
     const botH = h - 22 - gap - topH;
@@ -123,9 +129,12 @@ export class StripChart {
     let dyMax = 0;
     let fMax = 0;
     let forcingMax = 0;
+    let theoryMax = 0;
     for (let k = first; k < buf.length; k++) {
       const i = buf.at(k);
-      dyMax = Math.max(dyMax, Math.abs(d.dy[i]), o.envelope && Number.isFinite(d.theory[i]) ? d.theory[i] : 0);
+      const x = Number.isFinite(d.theory[i]) ? d.theory[i] : 0;
+      theoryMax = Math.max(theoryMax, x);
+      dyMax = Math.max(dyMax, Math.abs(d.dy[i]), o.envelope ? x : 0);
       fMax = Math.max(fMax, Math.abs(d.floor[i] - o.weight));
       forcingMax = Math.max(forcingMax, Math.abs(d.forcing[i]));
     }
@@ -153,8 +162,9 @@ export class StripChart {
       ctx.setLineDash([]);
     }
     if (o.forcing && forcingMax > 0) {
-      // Shape and phase of the forcing, scaled onto the envelope's height.
-      const scale = (dyMax > 0 ? dyMax : dyS) / forcingMax;
+      // Shape and phase of the forcing, its peak scaled to the largest steady
+      // amplitude X in view, so it neither dwarfs Δy nor hides under it.
+      const scale = (theoryMax > 0 ? theoryMax : dyS) / forcingMax;
       ctx.strokeStyle = c["accent-2"];
       ctx.lineWidth = 1.2;
       trace(ctx, buf, first, xOf, (i) => yDy(d.forcing[i] * scale));
@@ -198,12 +208,10 @@ export class StripChart {
     if (o.envelope) legend("±X steady", c.ok);
     if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
     ctx.fillStyle = c.muted;
-    ctx.textAlign = "left";
-    ctx.fillText(`weight ${Math.round(o.weight)} N`, pane2.x + 4, yF(o.weight) - 3);
-    ctx.textAlign = "right";
-    if (zeroY <= pane2.y + pane2.h && zeroY >= pane2.y) {
+    tag(ctx, c, `weight ${Math.round(o.weight)} N`, pane2.x + 4, yF(o.weight) - 3, "left");
+    if (zeroY <= pane2.y + pane2.h && zeroY >= pane2.y + 10) {
       ctx.fillStyle = c.warn;
-      ctx.fillText("0: lift-off", pane2.x + pane2.w - 4, zeroY - 3);
+      tag(ctx, c, "0: lift-off", pane2.x + pane2.w - 4, Math.min(zeroY + 12, pane2.y + pane2.h - 2), "right");
     }
     ctx.textAlign = "left";
   }
@@ -222,17 +230,61 @@ function hline(ctx, p, y) {
   ctx.stroke();
 }
 
+/**
+ * Polyline through the samples from `first`, reduced to the first, lowest,
+ * highest and last point of each pixel column (M4 aggregation): the picture is
+ * the same as drawing every sample, at a cost bounded by the width.
+ */
 function trace(ctx, buf, first, xOf, yOf) {
   ctx.beginPath();
   const t = buf.data.t;
+  let col = NaN;
+  let lo = 0;
+  let hi = 0;
+  let last = 0;
+  let x = 0;
+  let started = false;
+  const flush = () => {
+    ctx.lineTo(x, lo);
+    ctx.lineTo(x, hi);
+    ctx.lineTo(x, last);
+  };
   for (let k = first; k < buf.length; k++) {
     const i = buf.at(k);
-    const x = xOf(t[i]);
+    const px = xOf(t[i]);
     const y = yOf(i);
-    if (k === first) ctx.moveTo(x, y);
-    else ctx.lineTo(x, y);
+    const c = Math.floor(px);
+    if (c !== col) {
+      if (started) flush();
+      if (!started) ctx.moveTo(px, y);
+      else ctx.lineTo(px, y);
+      started = true;
+      col = c;
+      lo = hi = last = y;
+      x = px;
+    } else {
+      if (y < lo) lo = y;
+      if (y > hi) hi = y;
+      last = y;
+      x = px;
+    }
   }
+  if (started) flush();
   ctx.stroke();
+}
+
+/** A label with the panel's colour behind it, so traces never strike it out. */
+function tag(ctx, c, text, x, y, align) {
+  ctx.textAlign = align;
+  const w = ctx.measureText(text).width;
+  const x0 = align === "right" ? x - w : x;
+  const fill = ctx.fillStyle;
+  ctx.fillStyle = c.panel;
+  ctx.globalAlpha = 0.85;
+  ctx.fillRect(x0 - 2, y - 10, w + 4, 13);
+  ctx.globalAlpha = 1;
+  ctx.fillStyle = fill;
+  ctx.fillText(text, x, y);
 }
 
 function axes(ctx, c, p, t0, t1, lo, hi, label) {

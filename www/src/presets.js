@@ -2,15 +2,18 @@
 // overrides on top of the defaults (so switching presets never inherits a
 // leftover value), plus how to show it. `ratio` asks for a drum speed of
 // r·ω_n for the preset's own machine, so "at resonance" stays at resonance
-// whatever the masses are.
+// whatever the masses are. `steady` starts the machine on its steady motion
+// (Simulation.steadyStart), so a lesson about steady behaviour is not
+// opened by a start-up transient.
 
-/** @typedef {{label: string, params: Record<string, number>, ratio?: number, view: {timeScale: number, magnification: number}, note: string}} Preset */
+/** @typedef {{label: string, params: Record<string, number>, ratio?: number, steady?: boolean, view: {timeScale: number, magnification: number}, note: string}} Preset */
 
 /** @type {Record<string, Preset>} */
 export const PRESETS = {
   spin: {
     label: "Spin at 1000 rpm",
     params: { drumSpeed: (1000 * 2 * Math.PI) / 60 },
+    steady: true,
     view: { timeScale: 0.05, magnification: 20 },
     note: "A normal spin, well above resonance: the machine moves a few millimetres, opposite to the clothes.",
   },
@@ -18,6 +21,7 @@ export const PRESETS = {
     label: "Below resonance (r = 0.5)",
     params: {},
     ratio: 0.5,
+    steady: true,
     view: { timeScale: 0.25, magnification: 40 },
     note: "Slow drum: the housing follows the clothes, in phase, and barely moves.",
   },
@@ -26,12 +30,13 @@ export const PRESETS = {
     params: {},
     ratio: 1,
     view: { timeScale: 0.25, magnification: 10 },
-    note: "Drum speed equal to the natural frequency: only damping limits the shaking; Δy lags the forcing by 90°.",
+    note: "Drum speed equal to the natural frequency: the shaking builds up until only damping limits it, and Δy lags the forcing by 90°.",
   },
   above: {
     label: "Above resonance (r = 3)",
     params: {},
     ratio: 3,
+    steady: true,
     view: { timeScale: 0.05, magnification: 20 },
     note: "Fast drum: the amplitude settles near m_c e / m_T and Δy moves against the forcing (phase near 180°).",
   },
@@ -43,7 +48,7 @@ export const PRESETS = {
   },
   beats: {
     label: "Light damping: beats",
-    params: { damping: 25 },
+    params: { damping: 25, clothesMass: 0.2 },
     ratio: 0.9,
     view: { timeScale: 1, magnification: 5 },
     note: "Almost no damping and a speed near ω_n: free and forced motion drift in and out of phase, so the amplitude swells and fades.",
@@ -51,6 +56,7 @@ export const PRESETS = {
   hop: {
     label: "Overloaded: the machine would hop",
     params: { clothesMass: 4, eccentricity: 0.25, drumSpeed: (1400 * 2 * Math.PI) / 60 },
+    steady: true,
     view: { timeScale: 0.05, magnification: 5 },
     note: "A big lump at 1400 rpm: the floor force dips below zero, so the feet would leave the floor and the model no longer holds.",
   },

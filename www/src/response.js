@@ -85,12 +85,6 @@ export class ResponsePlot {
       ctx.arc(X(o.rTarget), p.y + p.h - 4, 4, 0, 2 * Math.PI);
       ctx.stroke();
     }
-    if (Number.isFinite(o.measured)) {
-      ctx.fillStyle = c.accent;
-      ctx.beginPath();
-      ctx.arc(X(o.rNow), Y(o.measured), 4, 0, 2 * Math.PI);
-      ctx.fill();
-    }
     ctx.fillStyle = c.ok;
     ctx.strokeStyle = c.bg;
     ctx.lineWidth = 2;
@@ -98,13 +92,22 @@ export class ResponsePlot {
     ctx.arc(X(o.rNow), Y(Number.isFinite(o.xNow) ? o.xNow : yMax * 2), 5.5, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
+    // The measured amplitude as a ring on top, so it shows even where it
+    // coincides with the theory point (the steady state).
+    if (Number.isFinite(o.measured)) {
+      ctx.strokeStyle = c.accent;
+      ctx.lineWidth = 2.5;
+      ctx.beginPath();
+      ctx.arc(X(o.rNow), Y(o.measured), 8, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
     ctx.restore();
   }
 
   /** Axes, grid, the theory curve and the legend; returns the mapping. */
   drawStatic(ctx, w, h, c) {
     ctx.clearRect(0, 0, w, h);
-    const p = { x: 52, y: 8, w: w - 52 - 44, h: h - 8 - 30 };
+    const p = { x: 52, y: 22, w: w - 52 - 44, h: h - 22 - 30 };
     let peak = 0;
     for (const v of this.x) if (Number.isFinite(v)) peak = Math.max(peak, v);
     const cap = 25 * this.unit;
@@ -172,11 +175,14 @@ export class ResponsePlot {
     ctx.stroke();
     ctx.restore();
 
+    // Legend above the plot, where no trace can cover it.
     ctx.textAlign = "right";
-    ctx.fillStyle = c.ok;
-    ctx.fillText("● theory X(r)", p.x + p.w - 4, p.y + 12);
-    ctx.fillStyle = c.accent;
-    ctx.fillText("● measured from Δy", p.x + p.w - 4, p.y + 26);
+    let lx = p.x + p.w;
+    for (const [text, color] of [["○ target speed", c.muted], ["◯ measured", c.accent], ["● theory X(r)", c.ok]]) {
+      ctx.fillStyle = color;
+      ctx.fillText(text, lx, p.y - 7);
+      lx -= ctx.measureText(text).width + 12;
+    }
     ctx.textAlign = "left";
     return { X, Y, p, yMax };
   }

@@ -73,7 +73,7 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
   .wms:not(.full) { grid-template-columns: repeat(auto-fit, minmax(320px, 1fr)); }
-  .wms:not(.full) .controls, .wms:not(.full) .transport, .wms:not(.full) .error { grid-column: 1 / -1; }
+  .wms:not(.full) .controls, .wms:not(.full) .transport, .wms:not(.full) .mini, .wms:not(.full) .error { grid-column: 1 / -1; }
   .scene canvas { max-height: 340px; }
 }
 .transport { display: grid; gap: 8px; align-content: start; }
@@ -100,10 +100,12 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 .num span { font-size: 12px; color: var(--wms-muted); }
 .num input[aria-invalid="true"] { border-color: var(--wms-warn); }
 .field .msg { grid-column: 1 / -1; font-size: 12px; color: var(--wms-warn); min-height: 0; }
-.readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(210px, 1fr)); gap: 2px 14px; margin: 0; }
+.readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(230px, 1fr)); gap: 2px 14px; margin: 0; }
 .readouts div { display: flex; justify-content: space-between; gap: 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
 .readouts dt { color: var(--wms-muted); }
-.readouts dd { margin: 0; font-variant-numeric: tabular-nums; text-align: right; }
+.readouts dd { margin: 0; font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; }
+.mini .summary { font-size: 13px; font-variant-numeric: tabular-nums; color: var(--wms-muted); }
+.mini .summary.hop { color: var(--wms-warn); font-weight: 600; }
 .view { display: flex; flex-wrap: wrap; gap: 6px 16px; align-items: center; font-size: 13px; }
 .view label { display: inline-flex; gap: 6px; align-items: center; }
 .view input[type="range"] { width: 120px; accent-color: var(--wms-accent); }
