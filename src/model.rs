@@ -194,7 +194,7 @@ pub const SPECS: [Spec; 13] = {
         s(ClothesMass, "clothesMass", "kg", Above(0.0), 1e3, "> 0 and ≤ 1e3 kg"),
         s(DrumInertia, "drumInertia", "kg·m²", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 kg·m²"),
         s(Eccentricity, "eccentricity", "m", AtLeast(0.0), 10.0, "≥ 0 and ≤ 10 m"),
-        s(Stiffness, "stiffness", "N/m", Above(0.0), 1e9, "> 0 and ≤ 1e9 N/m"),
+        s(Stiffness, "stiffness", "N/m", AtLeast(1e-3), 1e9, "≥ 1e-3 and ≤ 1e9 N/m"),
         s(Damping, "damping", "N·s/m", AtLeast(0.0), 1e8, "≥ 0 and ≤ 1e8 N·s/m"),
         s(DrumSpeed, "drumSpeed", "rad/s", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 rad/s"),
         s(Gravity, "gravity", "m/s²", AtLeast(0.0), 1e3, "≥ 0 and ≤ 1e3 m/s²"),
@@ -405,7 +405,10 @@ impl Params {
     pub fn steady_response(&self, omega: f64) -> (f64, f64) {
         let re = self.stiffness - self.total_mass() * omega * omega;
         let im = self.damping * omega;
-        (self.clothes_mass * self.eccentricity * omega * omega / re.hypot(im), im.atan2(re))
+        let force = self.clothes_mass * self.eccentricity * omega * omega;
+        // No forcing, no motion, even where the dynamic stiffness vanishes.
+        let x = if force == 0.0 { 0.0 } else { force / re.hypot(im) };
+        (x, im.atan2(re))
     }
 
     /// Initial conditions `(Δy(0), Δẏ(0))` that put the machine on its steady
@@ -486,7 +489,7 @@ mod tests {
     fn out_of_range_message_names_key_value_and_range() {
         let mut p = Params::default();
         let err = p.set(Param::Stiffness, -5.0).unwrap_err();
-        assert_eq!(err.to_string(), "stiffness = -5 is out of range: it must be > 0 and ≤ 1e9 N/m");
+        assert_eq!(err.to_string(), "stiffness = -5 is out of range: it must be ≥ 1e-3 and ≤ 1e9 N/m");
         assert_eq!(p, Params::default());
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(p.set(Param::Damping, bad).is_err());

@@ -85,8 +85,14 @@ impl Simulation {
         if !(dt > 0.0 && dt <= MAX_STEP) {
             return Err(StepError { dt });
         }
-        self.integrator.advance(&mut self.state, &self.spin, self.time, dt);
-        self.time += dt;
+        // Advance the state over exactly the interval the clock moves, which
+        // differs from dt by the rounding of `time + dt` (the subtraction is
+        // exact). Otherwise that rounding accumulates into a phase slip
+        // between the motion and the drum angle, which shows at high r and in
+        // long runs.
+        let end = self.time + dt;
+        self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+        self.time = end;
         Ok(())
     }
 
@@ -119,8 +125,12 @@ impl Simulation {
     /// Installs already validated parameters.
     fn apply(&mut self, next: Params) {
         let before = self.params;
-        let y = before.equilibrium() + self.state[DISPLACEMENT];
-        self.state[DISPLACEMENT] = y - next.equilibrium();
+        // y stays put: Δy moves by the shift of the equilibrium (computed as a
+        // difference, so no precision is lost to the size of y itself).
+        let (old_eq, new_eq) = (before.equilibrium(), next.equilibrium());
+        if old_eq != new_eq {
+            self.state[DISPLACEMENT] += old_eq - new_eq;
+        }
         if coefficients(&next) != *self.integrator.coefficients() {
             self.integrator = Integrator::new(coefficients(&next));
         }
@@ -258,8 +268,23 @@ mod tests {
         assert!((sim.position() - y).abs() < 1e-15);
         assert_eq!(sim.velocity(), v);
         assert_eq!(sim.drum_angle(), theta);
-        assert_eq!(sim.displacement(), y - sim.params().equilibrium());
+        assert!((sim.displacement() - (y - sim.params().equilibrium())).abs() < 1e-15);
         assert_eq!(sim.drum_speed_now(), 20.0);
+    }
+
+    #[test]
+    fn a_change_that_moves_nothing_changes_nothing() {
+        let mut p = Params::default();
+        p.set(Param::FreeLength, 1000.0).unwrap();
+        let (mut a, mut b) = (Simulation::new(p).unwrap(), Simulation::new(p).unwrap());
+        a.step(0.3).unwrap();
+        b.step(0.3).unwrap();
+        b.set_params(&[(Param::DrumInertia, 1.0)]).unwrap();
+        for _ in 0..100 {
+            a.step(0.01).unwrap();
+            b.step(0.01).unwrap();
+        }
+        assert_eq!(a.state, b.state);
     }
 
     #[test]

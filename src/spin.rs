@@ -13,7 +13,13 @@
 //! `(t0, θ0, ω0, ω1, T) = (0, 0, 0, ω, T_s)`; a later change of speed starts a
 //! new segment from the current angle and speed, so `θ` and `θ̇` stay
 //! continuous (`θ̈` jumps at segment ends). `T = 0` means the speed is `ω1`
-//! from `t0` on. Angles are cumulative radians, not wrapped.
+//! from `t0` on, and so does any ramp shorter than [`MIN_RAMP`] (relative to
+//! `t0`): such a ramp is a step change to within what `f64` time can resolve,
+//! and an even shorter one would make `θ̈` overflow. Angles are cumulative
+//! radians, not wrapped.
+
+/// Ramps shorter than `MIN_RAMP · (1 + |t0|)` seconds are instant changes.
+pub const MIN_RAMP: f64 = 1e-9;
 
 /// One segment of the motor's programme (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,7 +39,7 @@ pub struct Spin {
 impl Spin {
     /// A segment from `(t0, θ0, ω0)` to speed `ω1` over `ramp` seconds.
     pub fn new(t0: f64, theta0: f64, omega0: f64, omega1: f64, ramp: f64) -> Spin {
-        if ramp > 0.0 && omega0 != omega1 {
+        if ramp > MIN_RAMP * (1.0 + t0.abs()) && omega0 != omega1 {
             Spin { t0, theta0, omega0, omega1, ramp }
         } else {
             Spin { t0, theta0, omega0: omega1, omega1, ramp: 0.0 }
@@ -106,6 +112,15 @@ mod tests {
             assert!((theta - angle).abs() < 1e-12 * angle.max(1.0), "t={t}");
             assert_eq!(accel, if t < ts { w / ts } else { 0.0 });
         }
+    }
+
+    #[test]
+    fn vanishing_ramps_are_instant_changes() {
+        for ramp in [5e-324, 1e-310, 1e-12] {
+            let spin = Spin::new(1.0, 0.0, 0.0, 100.0, ramp);
+            assert_eq!((spin.ramp, spin.omega0, spin.accel()), (0.0, 100.0, 0.0), "ramp {ramp}");
+        }
+        assert!(Spin::new(1.0, 0.0, 0.0, 100.0, 1e-6).accel().is_finite());
     }
 
     #[test]

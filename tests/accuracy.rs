@@ -63,6 +63,19 @@ fn run(p: Params, steps: &[f64]) -> (Vec<f64>, Vec<f64>) {
     (times, disp)
 }
 
+/// Like [`run`], also returning the velocities.
+fn run_with_velocity(p: Params, steps: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let mut sim = Simulation::new(p).unwrap();
+    let (mut times, mut disp, mut vel) = (Vec::new(), Vec::new(), Vec::new());
+    for &dt in steps {
+        sim.step(dt).unwrap();
+        times.push(sim.time());
+        disp.push(sim.displacement());
+        vel.push(sim.velocity());
+    }
+    (times, disp, vel)
+}
+
 fn relative_error(got: &[f64], want: &[f64]) -> f64 {
     let worst = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     worst / want.iter().map(|v| v.abs()).fold(0.0, f64::max)
@@ -81,11 +94,16 @@ fn constant_speed_matches_closed_form_in_every_regime() {
     for (name, r, zeta) in REGIMES {
         let p = with_initial_conditions(machine(r, zeta));
         for (sched, steps) in schedules() {
-            let (times, got) = run(p, &steps);
-            let want: Vec<f64> = times.iter().map(|&t| exact::constant_speed(&p, t).0).collect();
+            let (times, got, got_v) = run_with_velocity(p, &steps);
+            let (want, want_v): (Vec<f64>, Vec<f64>) = times.iter().map(|&t| exact::constant_speed(&p, t)).unzip();
             let err = relative_error(&got, &want);
-            report.push(format!("{name:26} {sched:18} {err:.2e}"));
-            assert!(err <= 1e-9, "{name}, {sched}: relative error {err:e} > 1e-9\n{}", report.join("\n"));
+            let err_v = relative_error(&got_v, &want_v);
+            report.push(format!("{name:26} {sched:18} {err:.2e}  (velocity {err_v:.2e})"));
+            assert!(
+                err <= 1e-9 && err_v <= 1e-9,
+                "{name}, {sched}: relative errors {err:e}, {err_v:e} > 1e-9\n{}",
+                report.join("\n")
+            );
         }
     }
     println!("constant speed, max |error| / max |Δy|:\n{}", report.join("\n"));
@@ -156,4 +174,47 @@ fn spin_up_agrees_with_a_fine_rk4() {
     let (_, got) = run(p, &vec![1e-3; 8000]);
     let err = relative_error(&got, &rk_disp);
     assert!(err < 1e-10, "integrator and fine RK4 differ by {err:e}");
+}
+
+#[test]
+fn steady_motion_far_above_resonance_stays_accurate() {
+    // Starting on the steady motion leaves no transient to inflate max |Δy|,
+    // so any slip between the clock and the drum angle would show here.
+    // (At r = 200, 76 000 rpm, the error is about 5e-9: see the README.)
+    for r in [3.0, 20.0] {
+        let mut p = machine(r, 0.05);
+        let (x0, v0) = p.steady_start().unwrap();
+        p.set(Param::InitialDisplacement, x0).unwrap();
+        p.set(Param::InitialVelocity, v0).unwrap();
+        for (sched, steps) in schedules() {
+            let (times, got) = run(p, &steps);
+            let want: Vec<f64> = times.iter().map(|&t| exact::constant_speed(&p, t).0).collect();
+            let err = relative_error(&got, &want);
+            assert!(err <= 1e-9, "r = {r}, {sched}: relative error {err:e} > 1e-9");
+        }
+    }
+}
+
+#[test]
+fn a_day_of_motion_keeps_its_phase() {
+    // Step one simulated day at 60 Hz, then compare the next 12 s with the
+    // closed form: the error may not grow with the length of the run.
+    let mut p = machine(2.7, 0.05);
+    let (x0, v0) = p.steady_start().unwrap();
+    p.set(Param::InitialDisplacement, x0).unwrap();
+    p.set(Param::InitialVelocity, v0).unwrap();
+    let mut sim = Simulation::new(p).unwrap();
+    for _ in 0..(86_400 * 60) {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    let (mut got, mut want) = (Vec::new(), Vec::new());
+    for _ in 0..720 {
+        sim.step(1.0 / 60.0).unwrap();
+        got.push(sim.displacement());
+        want.push(exact::constant_speed(&p, sim.time()).0);
+    }
+    let err = relative_error(&got, &want);
+    // The closed form itself evaluates sin(ωt) at t ≈ 9e4 s, which costs about
+    // ωt·ε ≈ 5e-10 of the amplitude: the bar is set above that.
+    assert!(err <= 5e-9, "after a day: relative error {err:e}");
 }

@@ -123,14 +123,14 @@ fn bad_values_throw_naming_key_value_and_range_and_change_nothing() {
         ("washerMass", num(0.0), "washerMass = 0 is out of range: it must be > 0 and ≤ 1e4 kg"),
         ("drumMass", num(-3.0), "drumMass = -3 is out of range"),
         ("clothesMass", num(-1.0), "clothesMass = -1 is out of range"),
-        ("stiffness", num(0.0), "stiffness = 0 is out of range: it must be > 0 and ≤ 1e9 N/m"),
+        ("stiffness", num(0.0), "stiffness = 0 is out of range: it must be ≥ 1e-3 and ≤ 1e9 N/m"),
         ("damping", num(-0.5), "damping = -0.5 is out of range: it must be ≥ 0"),
         ("eccentricity", num(-0.1), "eccentricity = -0.1 is out of range"),
         ("spinUpTime", num(-2.0), "spinUpTime = -2 is out of range"),
         ("drumSpeed", num(f64::NAN), "drumSpeed = NaN is out of range"),
         ("gravity", num(f64::INFINITY), "gravity = Infinity is out of range"),
         ("freeLength", num(f64::NEG_INFINITY), "freeLength = -Infinity is out of range"),
-        ("stiffness", "12".into(), "stiffness must be a number > 0 and ≤ 1e9 N/m, got the string \"12\""),
+        ("stiffness", "12".into(), "stiffness must be a number ≥ 1e-3 and ≤ 1e9 N/m, got the string \"12\""),
         ("damping", JsValue::TRUE, "damping must be a number ≥ 0 and ≤ 1e8 N·s/m, got the boolean true"),
         ("drumSpeed", JsValue::NULL, "got null"),
         ("eccentricity", JsValue::UNDEFINED, "got undefined"),
@@ -217,7 +217,7 @@ fn set_params_keeps_y_velocity_and_angle_continuous() {
     assert_eq!(sim.velocity(), v);
     assert_eq!(sim.drum_angle(), theta);
     let eq = get(&sim.derived().unwrap(), "equilibrium");
-    assert_eq!(sim.displacement(), sim.position() - eq);
+    assert!((sim.displacement() - (sim.position() - eq)).abs() <= 1e-15);
     assert_eq!(get(&sim.params().unwrap(), "gravity"), 1.62);
 }
 

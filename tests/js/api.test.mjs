@@ -60,7 +60,7 @@ test("bad input throws an Error naming key, value and range, and changes nothing
     assert.deepEqual(state(), before);
   };
   expectThrow(() => sim.setParams({ stifness: 2e5 }), /unknown parameter "stifness" \(did you mean "stiffness"\?\)/);
-  expectThrow(() => sim.setParams({ damping: 10, stiffness: -1 }), /^stiffness = -1 is out of range: it must be > 0 and ≤ 1e9 N\/m$/);
+  expectThrow(() => sim.setParams({ damping: 10, stiffness: -1 }), /^stiffness = -1 is out of range: it must be ≥ 1e-3 and ≤ 1e9 N\/m$/);
   expectThrow(() => sim.setParams({ clothesMass: "heavy" }), /clothesMass must be a number .* got the string "heavy"/);
   expectThrow(() => sim.setParams({ eccentricity: NaN }), /eccentricity = NaN is out of range/);
   expectThrow(() => sim.setParams(42), /params must be an object/);
