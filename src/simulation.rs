@@ -15,18 +15,30 @@ use std::fmt;
 /// the bound only keeps the work of one call finite.
 pub const MAX_STEP: f64 = 10.0;
 
-/// A `dt` that [`Simulation::step`] refused.
+/// An argument that [`Simulation::step`] or [`Simulation::advance_sampled`]
+/// refused: its name, the value given and the valid range.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepError {
-    pub dt: f64,
+    pub name: &'static str,
+    pub value: f64,
+    pub range: &'static str,
 }
 
 impl StepError {
-    /// The message, with `dt` written by `num` (see [`ParamError::message`]).
+    fn dt(dt: f64) -> StepError {
+        StepError { name: "dt", value: dt, range: STEP_RANGE }
+    }
+
+    /// The message, with the value written by `num` (see [`ParamError::message`]).
     pub fn message(&self, num: &dyn Fn(f64) -> String) -> String {
-        format!("dt = {} is out of range: it must be a number {STEP_RANGE}", num(self.dt))
+        format!("{} = {} is out of range: it must be a number {}", self.name, num(self.value), self.range)
     }
 }
+
+/// Values in one record of [`Simulation::advance_sampled`]:
+/// `t` (s), `Δy` (m), `F_floor` (N), forcing (N), `θ̇` (rad/s), and the steady
+/// amplitude `X` at that `θ̇` (m).
+pub const SAMPLE_FIELDS: usize = 6;
 
 /// [`MAX_STEP`]'s range as text (a test keeps the two in step).
 pub const STEP_RANGE: &str = "> 0 and ≤ 10 s";
@@ -83,17 +95,76 @@ impl Simulation {
     /// [`StepError`] unless `0 < dt ≤ MAX_STEP`; nothing changes then.
     pub fn step(&mut self, dt: f64) -> Result<(), StepError> {
         if !(dt > 0.0 && dt <= MAX_STEP) {
-            return Err(StepError { dt });
+            return Err(StepError::dt(dt));
         }
-        // Advance the state over exactly the interval the clock moves, which
-        // differs from dt by the rounding of `time + dt` (the subtraction is
-        // exact). Otherwise that rounding accumulates into a phase slip
-        // between the motion and the drum angle, which shows at high r and in
-        // long runs.
-        let end = self.time + dt;
-        self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
-        self.time = end;
+        self.advance_to(self.time + dt);
         Ok(())
+    }
+
+    /// Advances the state over exactly the interval the clock moves, which
+    /// differs from a requested dt by the rounding of `time + dt` (the
+    /// subtraction is exact). Otherwise that rounding accumulates into a phase
+    /// slip between the motion and the drum angle, which shows at high r and
+    /// in long runs.
+    fn advance_to(&mut self, end: f64) {
+        if end > self.time {
+            self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+            self.time = end;
+        }
+    }
+
+    /// Advances to time `until`, stopping exactly at every sample time
+    /// `(first_index + k) · interval` on the way (k = 0, 1, …) to write one
+    /// record of [`SAMPLE_FIELDS`] values into `out`. Returns the number of
+    /// records; if `out` fills up first, the run stops at the last record's
+    /// time, so a caller can continue with the next index. This is how a chart
+    /// gets samples evenly spaced in simulated time with one call per frame.
+    ///
+    /// # Errors
+    /// [`StepError`] unless `0 ≤ until − t ≤ MAX_STEP`, `interval > 0` and
+    /// `first_index ≥ 0` are finite; nothing changes then.
+    pub fn advance_sampled(
+        &mut self,
+        until: f64,
+        interval: f64,
+        first_index: f64,
+        out: &mut [f64],
+    ) -> Result<usize, StepError> {
+        let span = until - self.time;
+        if !(0.0..=MAX_STEP).contains(&span) {
+            return Err(StepError { name: "until", value: until, range: "from the current time to 10 s later" });
+        }
+        if !(interval > 0.0 && interval.is_finite()) {
+            return Err(StepError { name: "interval", value: interval, range: "> 0 s" });
+        }
+        if !(first_index >= 0.0 && first_index.is_finite()) {
+            return Err(StepError { name: "firstIndex", value: first_index, range: "≥ 0" });
+        }
+        let mut count = 0;
+        for record in out.chunks_exact_mut(SAMPLE_FIELDS) {
+            let at = (first_index + count as f64) * interval;
+            if at > until {
+                break;
+            }
+            self.advance_to(at);
+            let speed = self.drum_speed_now();
+            record.copy_from_slice(&[
+                self.time,
+                self.displacement(),
+                self.floor_force(),
+                self.forcing(),
+                speed,
+                self.params.steady_response(speed).0,
+            ]);
+            count += 1;
+        }
+        // Full with another sample due: leave the rest for the next call.
+        let next = (first_index + count as f64) * interval;
+        if count == out.len() / SAMPLE_FIELDS && next <= until {
+            return Ok(count);
+        }
+        self.advance_to(until);
+        Ok(count)
     }
 
     /// Back to `t = 0` and the initial conditions; parameters kept.
@@ -214,6 +285,43 @@ mod tests {
     #[test]
     fn step_range_text_matches_max_step() {
         assert_eq!(STEP_RANGE, format!("> 0 and ≤ {MAX_STEP} s"));
+    }
+
+    #[test]
+    fn sampled_advance_matches_stepping_to_each_sample_time() {
+        let mut p = Params::default();
+        p.set(Param::SpinUpTime, 2.0).unwrap();
+        let (mut a, mut b) = (Simulation::new(p).unwrap(), Simulation::new(p).unwrap());
+        let interval = 0.004;
+        let mut out = [0.0; SAMPLE_FIELDS * 4];
+        let (mut index, mut seen) = (0.0, Vec::new());
+        for frame in 0..200 {
+            let until = a.time() + 1.0 / 60.0 + 1e-4 * f64::from(frame % 3);
+            loop {
+                let n = a.advance_sampled(until, interval, index, &mut out).unwrap();
+                seen.extend(out.chunks(SAMPLE_FIELDS).take(n).map(|r| (r[0], r[1])));
+                index += n as f64;
+                if a.time() >= until {
+                    break;
+                }
+            }
+        }
+        for (k, &(t, dy)) in seen.iter().enumerate() {
+            let at = k as f64 * interval;
+            assert_eq!(t, at.max(b.time()), "sample {k} time");
+            if at > b.time() {
+                b.step(at - b.time()).unwrap();
+            }
+            // Frame ends split some steps in `a`, so agreement is to rounding.
+            assert!((dy - b.displacement()).abs() <= 1e-15, "sample {k}: {dy} vs {}", b.displacement());
+        }
+        assert!(seen.len() > 800, "{} samples", seen.len());
+        let before = a.clone();
+        let err = a.advance_sampled(a.time() - 1.0, interval, index, &mut out).unwrap_err();
+        assert!(err.to_string().starts_with("until = "), "{err}");
+        let err = a.advance_sampled(a.time() + 0.1, 0.0, index, &mut out).unwrap_err();
+        assert_eq!(err.to_string(), "interval = 0 is out of range: it must be a number > 0 s");
+        assert_eq!(a.state, before.state);
     }
 
     #[test]

@@ -13,7 +13,7 @@
 //! readouts, not for the hot path.
 
 use crate::model::{Param, ParamError, Params};
-use crate::simulation::{StepError, STEP_RANGE};
+use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
 use crate::{rk4, spin::Spin};
 use js_sys::{Array, Object, Reflect};
 use serde::Serialize;
@@ -114,10 +114,16 @@ fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
     })
 }
 
+/// Records one `advanceSampled` call can write (a frame needs a handful).
+const SAMPLE_RECORDS: usize = 256;
+
 /// One washing machine: `new Simulation(params?)`, then `step(dt)` each frame.
 #[wasm_bindgen]
 pub struct Simulation {
     inner: crate::Simulation,
+    /// Where `advanceSampled` writes; allocated once, read by JS through a
+    /// `Float64Array` view on wasm memory.
+    records: Vec<f64>,
 }
 
 #[wasm_bindgen]
@@ -128,12 +134,30 @@ impl Simulation {
     pub fn new(params: JsValue) -> Result<Simulation, JsValue> {
         install_panic_hook();
         let inner = crate::Simulation::new(params_from(&params)?).map_err(param_err)?;
-        Ok(Simulation { inner })
+        Ok(Simulation { inner, records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS] })
     }
 
     /// Advances exactly `dt` simulated seconds (0 < dt ≤ 10).
     pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
         self.inner.step(step_length(&dt)?).map_err(step_err)
+    }
+
+    /// For charts: advances to time `until`, stopping exactly at each sample
+    /// time `(firstIndex + k) · interval` to record `[t, Δy, F_floor, forcing,
+    /// θ̇, X(θ̇)]`. Returns how many records it wrote; read them with
+    /// `new Float64Array(memory.buffer, sim.sampleRecords(), 6 * count)`. If
+    /// the record buffer (256) fills, it stops at the last record: call again.
+    /// One call per frame replaces a step and six getters per sample.
+    #[wasm_bindgen(js_name = advanceSampled)]
+    pub fn advance_sampled(&mut self, until: f64, interval: f64, first_index: f64) -> Result<u32, JsValue> {
+        let n = self.inner.advance_sampled(until, interval, first_index, &mut self.records).map_err(step_err)?;
+        Ok(n as u32)
+    }
+
+    /// Address of the record buffer in wasm memory (see `advanceSampled`).
+    #[wasm_bindgen(js_name = sampleRecords)]
+    pub fn sample_records(&self) -> *const f64 {
+        self.records.as_ptr()
     }
 
     /// Back to t = 0 and the initial conditions, parameters kept.
@@ -281,7 +305,7 @@ impl Rk4Baseline {
     pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
         let dt = step_length(&dt)?;
         if !(dt > 0.0 && dt <= crate::MAX_STEP) {
-            return Err(step_err(StepError { dt }));
+            return Err(step_err(StepError { name: "dt", value: dt, range: STEP_RANGE }));
         }
         rk4::step(&self.coeffs, &self.spin, self.time, &mut self.state, dt);
         self.time += dt;

@@ -36,6 +36,12 @@ fn stepping_allocates_nothing() {
     }
     sim.reset();
     sim.step(1.0 / 60.0).unwrap();
+    let mut out = [0.0; washing_machine_sim::simulation::SAMPLE_FIELDS * 16];
+    let mut index = 5.0;
+    for _ in 0..1000 {
+        let until = sim.time() + 1.0 / 60.0;
+        index += sim.advance_sampled(until, 0.004, index, &mut out).unwrap() as f64;
+    }
     let after = ALLOCATIONS.load(Ordering::Relaxed);
     assert_eq!(after - before, 0, "{} allocations while stepping", after - before);
 }

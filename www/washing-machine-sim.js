@@ -24,7 +24,13 @@ import { PRESETS, DEFAULT_PRESET } from "./src/presets.js";
 const WASM_URL = new URL("./pkg/washing_machine_sim_bg.wasm", import.meta.url);
 /** @type {Promise<unknown> | null} */
 let wasmReady = null;
-const loadWasm = () => (wasmReady ??= init({ module_or_path: WASM_URL }));
+/** The wasm instance's memory, for typed-array views of sample records. */
+let memory = /** @type {WebAssembly.Memory | null} */ (null);
+const loadWasm = () =>
+  (wasmReady ??= init({ module_or_path: WASM_URL }).then((exports) => {
+    memory = exports.memory;
+  }));
+const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 
 /** @type {Record<string, number> | null} */
 let defaults = null;
@@ -154,7 +160,7 @@ export class WashingMachineSim extends HTMLElement {
     this.frameCount = 0;
     this.firstFrameAt = NaN;
     this.hopAnnounced = false;
-    this.configDirty = false;
+    this.shown = { scene: true, chart: true, response: true };
   }
 
   connectedCallback() {
@@ -357,6 +363,7 @@ export class WashingMachineSim extends HTMLElement {
       /** @type {HTMLElement} */ (el).hidden = !!sliders && !sliders.includes(el.getAttribute("data-key") ?? "");
     }
     this.$(".wms").classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
+    this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response") };
     this.showProblems(problems);
     this.syncView();
     this.draw();
@@ -447,9 +454,9 @@ export class WashingMachineSim extends HTMLElement {
 
   setTimeScale(s, redraw = true) {
     this.timeScale = s;
-    // Dense enough for ~18 samples per cycle at 1000 rpm in real time; the
-    // chart draws at most four points per pixel column, so density is cheap.
-    const n = 1500;
+    // About 24 samples per cycle of the fastest drum the sliders reach
+    // (180 rad/s), at most 1200 per window; slow motion needs far fewer.
+    const n = Math.round(Math.min(1200, Math.max(300, (24 * CHART_WALL_SECONDS * s * 180) / (2 * Math.PI))));
     const window = CHART_WALL_SECONDS * s;
     // Keep the sample grid anchored at t = 0 so samples stay evenly spaced.
     this.sampleStep = window / n;
@@ -457,10 +464,7 @@ export class WashingMachineSim extends HTMLElement {
     this.sampleIndex = Math.ceil(this.sim.time / this.sampleStep);
     this.samples.clear();
     this.chart.reset();
-    if (this.sampleIndex * this.sampleStep === this.sim.time) {
-      this.recordSample();
-      this.sampleIndex++;
-    }
+    this.advance(0); // records a sample now if now is on the grid
     this.syncView();
     if (redraw) this.draw();
   }
@@ -544,36 +548,40 @@ export class WashingMachineSim extends HTMLElement {
     this.frameCosts[this.frameCount++ % this.frameCosts.length] = performance.now() - t0;
   }
 
-  /** Advances `span` simulated seconds, stopping exactly at each sample time. */
+  /**
+   * Advances `span` simulated seconds. The simulation stops exactly at each
+   * chart sample time itself and hands the records over in wasm memory: one
+   * call per frame, however many samples fall in it.
+   */
   advance(span) {
     const sim = this.sim;
-    const end = sim.time + span;
+    const until = sim.time + span;
     const theta0 = sim.drumAngle;
-    let guard = this.samples.capacity;
-    while (guard-- > 0) {
-      const next = this.sampleIndex * this.sampleStep;
-      if (next > end) break;
-      if (next > sim.time) sim.step(next - sim.time);
-      this.sampleIndex++;
-      this.recordSample();
+    for (let calls = 0; calls < 64; calls++) {
+      const n = sim.advanceSampled(until, this.sampleStep, this.sampleIndex);
+      if (n) this.consume(n);
+      this.sampleIndex += n;
+      if (sim.time >= until) break;
     }
-    if (end > sim.time) sim.step(end - sim.time);
     this.dTheta = sim.drumAngle - theta0;
   }
 
-  recordSample() {
-    const sim = this.sim;
-    const speed = sim.drumSpeedNow;
-    const t = sim.time;
-    this.samples.push(t, sim.displacement, sim.floorForce, sim.forcing, speed, sim.steadyAmplitudeAt(speed));
-    // During a speed change, trace the measured amplitude over the response curve.
-    if (this.derived && Math.abs(speed - this.targetSpeed()) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
-      this.lastTrail = t;
-      // The amplitude measured over the last few periods belongs to the speed
-      // at the middle of that window, not at its end.
-      const span = this.measureSpan(speed);
-      const mid = this.samples.speedAt(t - span / 2);
-      this.response.addTrail(mid / this.derived.naturalFrequency, this.measuredAmplitude(speed));
+  /** Copies `n` fresh records into the chart's buffer (the view is made anew: memory may have grown). */
+  consume(n) {
+    const rec = new Float64Array(memory.buffer, this.sim.sampleRecords(), n * RECORD);
+    for (let o = 0; o < rec.length; o += RECORD) {
+      const t = rec[o];
+      const speed = rec[o + 4];
+      this.samples.push(t, rec[o + 1], rec[o + 2], rec[o + 3], speed, rec[o + 5]);
+      // During a speed change, trace the measured amplitude over the response curve.
+      if (this.derived && Math.abs(speed - this.targetSpeed()) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
+        this.lastTrail = t;
+        // The amplitude measured over the last few periods belongs to the
+        // speed at the middle of that window, not at its end.
+        const span = this.measureSpan(speed);
+        const mid = this.samples.speedAt(t - span / 2);
+        this.response.addTrail(mid / this.derived.naturalFrequency, this.measuredAmplitude(speed, t));
+      }
     }
   }
 
@@ -586,11 +594,11 @@ export class WashingMachineSim extends HTMLElement {
     return Math.min(Math.max(speed > 0 ? (3 * 2 * Math.PI) / speed : 0.3, 0.3 * this.timeScale), this.chartWindow);
   }
 
-  /** Half the peak-to-peak Δy over the last three forcing periods (or 0.3 s). */
-  measuredAmplitude(speed) {
+  /** Half the peak-to-peak Δy over the three forcing periods (or 0.3 s) before `now`. */
+  measuredAmplitude(speed, now = this.sim.time) {
     const span = this.measureSpan(speed);
-    if (this.sim.time < span * 0.99) return NaN;
-    return this.samples.amplitudeSince(this.sim.time - span);
+    if (now < span * 0.99) return NaN;
+    return this.samples.amplitudeSince(now - span);
   }
 
   // ---- drawing ----------------------------------------------------------------
@@ -601,7 +609,7 @@ export class WashingMachineSim extends HTMLElement {
     const p = this.params;
     const speed = sim.drumSpeedNow;
     const d = this.derived;
-    if (!this.$('[data-panel="scene"]').hidden) {
+    if (this.shown.scene) {
       drawScene(this.sceneSurface, c, {
         dy: sim.displacement,
         magnification: this.magnification,
@@ -613,7 +621,7 @@ export class WashingMachineSim extends HTMLElement {
         timeScale: this.timeScale,
       });
     }
-    if (!this.$('[data-panel="chart"]').hidden) {
+    if (this.shown.chart) {
       this.chart.draw(this.chartSurface, c, this.samples, {
         now: sim.time,
         window: this.chartWindow,
@@ -622,7 +630,7 @@ export class WashingMachineSim extends HTMLElement {
         envelope: this.overlays.envelope,
       });
     }
-    if (!this.$('[data-panel="response"]').hidden) {
+    if (this.shown.response) {
       this.response.draw(this.responseSurface, c, {
         rNow: speed / d.naturalFrequency,
         xNow: sim.steadyAmplitudeAt(speed),
@@ -636,10 +644,10 @@ export class WashingMachineSim extends HTMLElement {
     }
   }
 
-  /** Text readouts, at most 8 times a second unless forced. */
+  /** Text readouts, at most 4 times a second unless forced (each change costs a layout). */
   readouts(force) {
     const now = performance.now();
-    if (!force && now - this.lastReadout < 125) return;
+    if (!force && now - this.lastReadout < 250) return;
     this.lastReadout = now;
     const sim = this.sim;
     const d = this.derived;

@@ -165,13 +165,11 @@ export class StripChart {
       // Shape and phase of the forcing, its peak scaled to the largest steady
       // amplitude X in view, so it neither dwarfs Δy nor hides under it.
       const scale = (theoryMax > 0 ? theoryMax : dyS) / forcingMax;
-      ctx.strokeStyle = c["accent-2"];
-      ctx.lineWidth = 1.2;
-      trace(ctx, buf, first, xOf, (i) => yDy(d.forcing[i] * scale));
+      ctx.fillStyle = c["accent-2"];
+      band(ctx, buf, first, xOf, (i) => yDy(d.forcing[i] * scale), pane1.x, Math.ceil(pane1.w), 1.2);
     }
-    ctx.strokeStyle = c.accent;
-    ctx.lineWidth = 1.8;
-    trace(ctx, buf, first, xOf, (i) => yDy(d.dy[i]));
+    ctx.fillStyle = c.accent;
+    band(ctx, buf, first, xOf, (i) => yDy(d.dy[i]), pane1.x, Math.ceil(pane1.w), 1.8);
     ctx.restore();
 
     ctx.save();
@@ -190,9 +188,8 @@ export class StripChart {
       ctx.strokeStyle = c.warn;
       hline(ctx, pane2, zeroY);
     }
-    ctx.strokeStyle = c.fg;
-    ctx.lineWidth = 1.5;
-    trace(ctx, buf, first, xOf, (i) => yF(d.floor[i]));
+    ctx.fillStyle = c.fg;
+    band(ctx, buf, first, xOf, (i) => yF(d.floor[i]), pane2.x, Math.ceil(pane2.w), 1.5);
     ctx.restore();
 
     // Legends.
@@ -230,46 +227,81 @@ function hline(ctx, p, y) {
   ctx.stroke();
 }
 
+/** Scratch columns for `band`, grown once to the widest chart. */
+let colTop = new Float64Array(0);
+let colBottom = new Float64Array(0);
+
 /**
- * Polyline through the samples from `first`, reduced to the first, lowest,
- * highest and last point of each pixel column (M4 aggregation): the picture is
- * the same as drawing every sample, at a cost bounded by the width.
+ * Draws a signal as a filled band of vertical thickness `width`: per pixel
+ * column, from the lowest to the highest sample in it (and the previous
+ * column's last sample, so steep stretches stay joined). Where the trace is
+ * sparse this is a line; where a column holds many cycles it is the solid band
+ * those cycles make. One polygon fill costs far less to rasterize than
+ * stroking thousands of tiny segments, which is what held twelve widgets
+ * below 60 frames per second.
  */
+function band(ctx, buf, first, xOf, yOf, x0, columns, width) {
+  if (colTop.length < columns + 1) {
+    colTop = new Float64Array(columns + 1);
+    colBottom = new Float64Array(columns + 1);
+  }
+  colTop.fill(Infinity, 0, columns + 1);
+  colBottom.fill(-Infinity, 0, columns + 1);
+  const t = buf.data.t;
+  let prev = NaN;
+  let prevCol = -1;
+  for (let k = first; k < buf.length; k++) {
+    const i = buf.at(k);
+    const c = Math.min(columns, Math.max(0, Math.floor(xOf(t[i]) - x0)));
+    const y = yOf(i);
+    if (c !== prevCol && !Number.isNaN(prev)) {
+      // Join to the previous sample across any skipped columns.
+      for (let j = prevCol + 1; j <= c; j++) {
+        colTop[j] = Math.min(colTop[j], prev, y);
+        colBottom[j] = Math.max(colBottom[j], prev, y);
+      }
+    }
+    if (y < colTop[c]) colTop[c] = y;
+    if (y > colBottom[c]) colBottom[c] = y;
+    prev = y;
+    prevCol = c;
+  }
+  const half = width / 2;
+  ctx.beginPath();
+  let started = false;
+  let lastCol = -1;
+  for (let c = 0; c <= columns; c++) {
+    if (colTop[c] === Infinity) continue;
+    if (!started) ctx.moveTo(x0 + c, colTop[c] - half);
+    else ctx.lineTo(x0 + c, colTop[c] - half);
+    started = true;
+    lastCol = c;
+  }
+  if (!started) return;
+  ctx.lineTo(x0 + lastCol + 1, colTop[lastCol] - half);
+  ctx.lineTo(x0 + lastCol + 1, colBottom[lastCol] + half);
+  for (let c = lastCol; c >= 0; c--) {
+    if (colTop[c] === Infinity) continue;
+    ctx.lineTo(x0 + c, colBottom[c] + half);
+  }
+  ctx.closePath();
+  ctx.fill();
+}
+
+/** A dashed or smooth curve: one point per pixel column. */
 function trace(ctx, buf, first, xOf, yOf) {
   ctx.beginPath();
   const t = buf.data.t;
   let col = NaN;
-  let lo = 0;
-  let hi = 0;
-  let last = 0;
-  let x = 0;
-  let started = false;
-  const flush = () => {
-    ctx.lineTo(x, lo);
-    ctx.lineTo(x, hi);
-    ctx.lineTo(x, last);
-  };
   for (let k = first; k < buf.length; k++) {
     const i = buf.at(k);
-    const px = xOf(t[i]);
-    const y = yOf(i);
-    const c = Math.floor(px);
-    if (c !== col) {
-      if (started) flush();
-      if (!started) ctx.moveTo(px, y);
-      else ctx.lineTo(px, y);
-      started = true;
-      col = c;
-      lo = hi = last = y;
-      x = px;
-    } else {
-      if (y < lo) lo = y;
-      if (y > hi) hi = y;
-      last = y;
-      x = px;
-    }
+    const x = xOf(t[i]);
+    const c = Math.floor(x);
+    if (c === col) continue;
+    if (Number.isNaN(col)) ctx.moveTo(x, yOf(i));
+    else ctx.lineTo(x, yOf(i));
+    col = c;
   }
-  if (started) flush();
   ctx.stroke();
 }
 

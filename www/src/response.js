@@ -17,6 +17,7 @@ export class ResponsePlot {
     // theme, so they are drawn once into this layer and copied each frame.
     this.layer = document.createElement("canvas");
     this.layerKey = "";
+    this.lastFrame = "";
     this.version = 0;
   }
 
@@ -36,6 +37,7 @@ export class ResponsePlot {
 
   clearTrail() {
     this.trail.n = 0;
+    this.lastFrame = "";
   }
 
   addTrail(r, x) {
@@ -62,7 +64,14 @@ export class ResponsePlot {
       const lctx = /** @type {CanvasRenderingContext2D} */ (layer.getContext("2d"));
       lctx.setTransform(layer.width / Math.max(w, 1), 0, 0, layer.height / Math.max(h, 1), 0, 0);
       this.geometry = this.drawStatic(lctx, w, h, c);
+      this.lastFrame = "";
     }
+    // Skip the redraw when nothing would move by half a pixel (steady running).
+    const { X: gx, Y: gy } = this.geometry;
+    const q = (v) => (Number.isFinite(v) ? Math.round(v * 2) : -1);
+    const frame = `${q(gx(o.rNow))},${q(gy(o.xNow))},${q(gy(o.measured))},${q(gx(o.rTarget))},${this.trail.n},${key}`;
+    if (frame === this.lastFrame) return;
+    this.lastFrame = frame;
     s.clear();
     ctx.drawImage(layer, 0, 0, w, h);
     const { X, Y, p, yMax } = this.geometry;

@@ -49,7 +49,7 @@ export const CSS = `
 :host([hidden]), [hidden] { display: none !important; }
 * { box-sizing: border-box; }
 .wms { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
-.panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; }
+.panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
 .panel h3 { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
 canvas { display: block; width: 100%; touch-action: manipulation; }
 .scene canvas { aspect-ratio: 1 / 1; max-height: 380px; }
