@@ -7,7 +7,7 @@ import { readFileSync } from "node:fs";
 import { initSync, Simulation } from "../../www/pkg/washing_machine_sim.js";
 import { constantSpeedDisplacement } from "./closed-form.mjs";
 
-initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
+const wasm = initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
 
 const PARAM_KEYS = [
   "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
@@ -101,6 +101,39 @@ test("steadyStart begins on the steady motion X sin(ωt − φ)", () => {
   assert.throws(() => undamped.steadyStart(), /no steady motion exists at undamped resonance/);
   sim.free();
   undamped.free();
+});
+
+test("advanceSampled records evenly spaced samples through a view on wasm memory", () => {
+  const sim = new Simulation({ spinUpTime: 2 });
+  const interval = 0.005;
+  let index = 0;
+  const times = [];
+  for (let frame = 0; frame < 120; frame++) {
+    const until = sim.time + 1 / 60;
+    const n = sim.advanceSampled(until, interval, index);
+    const rec = new Float64Array(wasm.memory.buffer, sim.sampleRecords(), 6 * n);
+    for (let k = 0; k < n; k++) {
+      times.push(rec[6 * k]);
+      assert.equal(rec[6 * k], (index + k) * interval);
+    }
+    index += n;
+    assert.equal(sim.time, until);
+  }
+  let expected = 0;
+  while (expected * interval <= sim.time) expected++;
+  assert.equal(times.length, expected);
+  // The last record of a frame is the state at that time: compare with a
+  // simulation stepped straight there.
+  const ref = new Simulation({ spinUpTime: 2 });
+  ref.step(times.at(-1));
+  const probe = new Simulation({ spinUpTime: 2 });
+  const n = probe.advanceSampled(times.at(-1), times.at(-1), 1);
+  const rec = new Float64Array(wasm.memory.buffer, probe.sampleRecords(), 6 * n);
+  assert.equal(n, 1);
+  assert.deepEqual([...rec], [ref.time, ref.displacement, ref.floorForce, ref.forcing, ref.drumSpeedNow, ref.steadyAmplitudeAt(ref.drumSpeedNow)]);
+  assert.throws(() => sim.advanceSampled(sim.time + 1, 0, index), /interval = 0 is out of range: it must be a number > 0 s/);
+  assert.throws(() => sim.advanceSampled(sim.time - 1, interval, index), /until = .* is out of range/);
+  for (const s of [sim, ref, probe]) s.free();
 });
 
 test("reset replays the trajectory bit for bit", () => {
