@@ -190,6 +190,7 @@ fn steady_motion_far_above_resonance_stays_accurate() {
             let (times, got) = run(p, &steps);
             let want: Vec<f64> = times.iter().map(|&t| exact::constant_speed(&p, t).0).collect();
             let err = relative_error(&got, &want);
+            println!("steady start, r = {r:5}, {sched:18} {err:.2e}");
             assert!(err <= 1e-9, "r = {r}, {sched}: relative error {err:e} > 1e-9");
         }
     }
@@ -214,6 +215,7 @@ fn a_day_of_motion_keeps_its_phase() {
         want.push(exact::constant_speed(&p, sim.time()).0);
     }
     let err = relative_error(&got, &want);
+    println!("12 s after one simulated day at 60 Hz: {err:.2e}");
     // The closed form itself evaluates sin(ωt) at t ≈ 9e4 s, which costs about
     // ωt·ε ≈ 5e-10 of the amplitude: the bar is set above that.
     assert!(err <= 5e-9, "after a day: relative error {err:e}");
