@@ -152,7 +152,6 @@ export class WashingMachineSim extends HTMLElement {
     this.sampleStep = 0.005;
     this.lastTrail = -Infinity;
     this.lastReadout = 0;
-    this.prevTheta = 0;
     this.dTheta = 0;
     this.derived = null;
     this.preset = DEFAULT_PRESET;
@@ -445,7 +444,6 @@ export class WashingMachineSim extends HTMLElement {
     this.response.clearTrail();
     this.sampleIndex = 0;
     this.lastTrail = -Infinity;
-    this.prevTheta = this.sim.drumAngle;
     this.dTheta = 0;
     this.hopAnnounced = false;
     this.setTimeScale(this.timeScale, false);
@@ -574,7 +572,7 @@ export class WashingMachineSim extends HTMLElement {
       const speed = rec[o + 4];
       this.samples.push(t, rec[o + 1], rec[o + 2], rec[o + 3], speed, rec[o + 5]);
       // During a speed change, trace the measured amplitude over the response curve.
-      if (this.derived && Math.abs(speed - this.targetSpeed()) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
+      if (this.params && Math.abs(speed - this.params.drumSpeed) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
         this.lastTrail = t;
         // The amplitude measured over the last few periods belongs to the
         // speed at the middle of that window, not at its end.
@@ -583,10 +581,6 @@ export class WashingMachineSim extends HTMLElement {
         this.response.addTrail(mid / this.derived.naturalFrequency, this.measuredAmplitude(speed, t));
       }
     }
-  }
-
-  targetSpeed() {
-    return this.derived ? this.derived.frequencyRatio * this.derived.naturalFrequency : 0;
   }
 
   /** The window the measured amplitude looks back over: three forcing periods, s. */
