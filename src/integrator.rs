@@ -214,8 +214,15 @@ impl Integrator {
         let amp = self.coeffs.unbalance * omega * omega / self.coeffs.stiffness;
         let wn = self.omega_n;
         let mut z = DVec2::new(state[DISPLACEMENT], state[VELOCITY] / wn);
+        // The drum angle at each substep is θ(from) + ω·i·h. Taking sin and cos
+        // of θ(from) once and of the small ω·i·h per substep (angle addition)
+        // keeps each substep's phase to ~1e-16 rad instead of one ulp of a
+        // large θ (1e-11 rad at θ ~ 1e5), which at high r would random-walk
+        // into the motion over the many substeps of a step.
+        let (s0, c0) = spin.at(from).0.sin_cos();
         for i in 0..n {
-            let (s, c) = spin.at(from + i as f64 * h).0.sin_cos();
+            let (si, ci) = (omega * (i as f64 * h)).sin_cos();
+            let (s, c) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
             let next = phi * DVec4::new(z.x, z.y, amp * s, amp * c);
             z = DVec2::new(next.x, next.y);
         }

@@ -216,7 +216,9 @@ fn a_day_of_motion_keeps_its_phase() {
     }
     let err = relative_error(&got, &want);
     println!("12 s after one simulated day at 60 Hz: {err:.2e}");
-    // The closed form itself evaluates sin(ωt) at t ≈ 9e4 s, which costs about
-    // ωt·ε ≈ 5e-10 of the amplitude: the bar is set above that.
-    assert!(err <= 5e-9, "after a day: relative error {err:e}");
+    // At t ≈ 9e4 s an f64 resolves ωt ≈ 9e6 rad only to ωt·ε ≈ 2e-9 rad, in
+    // the closed form as in the simulation, and a phase error δ is a relative
+    // error δ: allow four such ulps, far below anything a longer run could add.
+    let ulp = p.drum_speed * sim.time() * f64::EPSILON;
+    assert!(err <= 4.0 * ulp, "after a day: relative error {err:e} > 4 ulp of ωt ({:e})", 4.0 * ulp);
 }

@@ -3,15 +3,23 @@
 //! lengths, a parameter change between steps).
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use washing_machine_sim::{Param, Params, Simulation};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    // Only the test's own thread counts: the harness may allocate on others.
+    static WATCHING: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        if WATCHING.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -28,6 +36,7 @@ fn stepping_allocates_nothing() {
     p.set(Param::SpinUpTime, 3.0).unwrap();
     let mut sim = Simulation::new(p).unwrap();
     let before = ALLOCATIONS.load(Ordering::Relaxed);
+    WATCHING.with(|w| w.set(true));
     for i in 0..100_000u32 {
         sim.step(0.001 + 0.0001 * f64::from(i % 97)).unwrap();
         if i == 50_000 {
@@ -42,6 +51,7 @@ fn stepping_allocates_nothing() {
         let until = sim.time() + 1.0 / 60.0;
         index += sim.advance_sampled(until, 0.004, index, &mut out).unwrap() as f64;
     }
+    WATCHING.with(|w| w.set(false));
     let after = ALLOCATIONS.load(Ordering::Relaxed);
     assert_eq!(after - before, 0, "{} allocations while stepping", after - before);
 }
