@@ -25,8 +25,13 @@ pub struct StepError {
 }
 
 impl StepError {
-    fn dt(dt: f64) -> StepError {
-        StepError { name: "dt", value: dt, range: STEP_RANGE }
+    /// `Ok(dt)` if `0 < dt ≤ MAX_STEP`, else the error naming it.
+    pub fn check_dt(dt: f64) -> Result<f64, StepError> {
+        if dt > 0.0 && dt <= MAX_STEP {
+            Ok(dt)
+        } else {
+            Err(StepError { name: "dt", value: dt, range: STEP_RANGE })
+        }
     }
 
     /// The message, with the value written by `num` (see [`ParamError::message`]).
@@ -94,9 +99,7 @@ impl Simulation {
     /// # Errors
     /// [`StepError`] unless `0 < dt ≤ MAX_STEP`; nothing changes then.
     pub fn step(&mut self, dt: f64) -> Result<(), StepError> {
-        if !(dt > 0.0 && dt <= MAX_STEP) {
-            return Err(StepError::dt(dt));
-        }
+        let dt = StepError::check_dt(dt)?;
         self.advance_to(self.time + dt);
         Ok(())
     }

@@ -303,10 +303,7 @@ impl Rk4Baseline {
     }
 
     pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
-        let dt = step_length(&dt)?;
-        if !(dt > 0.0 && dt <= crate::MAX_STEP) {
-            return Err(step_err(StepError { name: "dt", value: dt, range: STEP_RANGE }));
-        }
+        let dt = StepError::check_dt(step_length(&dt)?).map_err(step_err)?;
         rk4::step(&self.coeffs, &self.spin, self.time, &mut self.state, dt);
         self.time += dt;
         Ok(())

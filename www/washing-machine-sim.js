@@ -6,12 +6,14 @@
 //
 // Attributes: `preset` (see src/presets.js), any simulation parameter by its
 // API name (`drumSpeed="40"`; HTML folds it to `drumspeed`, and `drum-speed`
-// works too), `panels` (any of: scene chart response controls), `autoplay`,
-// `time-scale`, `magnification`. It fires `wms-change` when a user changes it.
+// works too), `panels` (any of: scene chart response controls), `sliders`,
+// `autoplay`, `time-scale`, `magnification`. It fires `wms-change` when a user
+// changes it.
 //
 // The element owns the DOM and the frame loop; the physics is all in the wasm
-// `Simulation`: one batch of `step` calls per frame (stepping exactly to each
-// chart sample time) and a few numeric getters.
+// `Simulation`: per frame one `advanceSampled` call (the simulation stops at
+// each chart sample time itself and leaves the records in wasm memory) and a
+// few numeric getters.
 
 import init, { Simulation } from "./pkg/washing_machine_sim.js";
 import { CSS } from "./src/styles.js";
@@ -176,8 +178,9 @@ export class WashingMachineSim extends HTMLElement {
       this.draw();
     };
     this.scheme.addEventListener("change", this.onScheme);
+    // A widget moved in the page keeps its simulation; only a new one starts.
     loadWasm().then(
-      () => this.isConnected && this.start(),
+      () => this.isConnected && (this.sim ? this.updateRunning() : this.start()),
       (err) => this.fail(err),
     );
   }
@@ -258,7 +261,7 @@ export class WashingMachineSim extends HTMLElement {
     const $ = (sel) => /** @type {HTMLElement} */ (this.root.querySelector(sel));
     this.$ = $;
     this.surfaces = [];
-    const surface = (panel, draw) => {
+    const surface = (panel) => {
       const canvas = /** @type {HTMLCanvasElement} */ ($(`.${panel} canvas`));
       const s = new Surface(canvas, () => this.draw());
       this.surfaces.push(s);
@@ -439,14 +442,11 @@ export class WashingMachineSim extends HTMLElement {
 
   restart() {
     this.sim.reset();
-    this.samples.clear();
-    this.chart.reset();
     this.response.clearTrail();
-    this.sampleIndex = 0;
     this.lastTrail = -Infinity;
     this.dTheta = 0;
     this.hopAnnounced = false;
-    this.setTimeScale(this.timeScale, false);
+    this.setTimeScale(this.timeScale, false); // clears the chart and re-anchors sampling at t = 0
     this.paramsChanged();
   }
 
@@ -646,13 +646,16 @@ export class WashingMachineSim extends HTMLElement {
     const sim = this.sim;
     const d = this.derived;
     const speed = sim.drumSpeedNow;
+    const r = fmt(speed / d.naturalFrequency);
+    const x = mm(sim.steadyAmplitudeAt(speed));
+    const measured = mm(this.measuredAmplitude(speed));
     const out = (k, v) => (this.$(`[data-out="${k}"]`).textContent = v);
     out("wn", `${fmt(d.naturalFrequency)} rad/s · ${Math.round(d.naturalFrequency * RPM)} rpm`);
     out("zeta", fmt(d.dampingRatio));
     out("speed", `${fmt(speed)} rad/s · ${Math.round(speed * RPM)} rpm`);
-    out("r", fmt(speed / d.naturalFrequency));
-    out("x", mm(sim.steadyAmplitudeAt(speed)));
-    out("xm", mm(this.measuredAmplitude(speed)));
+    out("r", r);
+    out("x", x);
+    out("xm", measured);
     out("phase", `${Math.round((sim.phaseAt(speed) * 180) / Math.PI)}°`);
     const ff = sim.floorForce;
     const hop = ff < 0;
@@ -660,7 +663,7 @@ export class WashingMachineSim extends HTMLElement {
     floor.textContent = `${Math.round(ff)} N${hop ? " — hops!" : ""}`;
     floor.classList.toggle("hop", hop);
     const summary = this.$('[data-out="summary"]');
-    summary.textContent = `r = ${fmt(speed / d.naturalFrequency)} · X = ${mm(sim.steadyAmplitudeAt(speed))} · measured ${mm(this.measuredAmplitude(speed))} · F_floor ${Math.round(ff)} N${hop ? " (hops!)" : ""}`;
+    summary.textContent = `r = ${r} · X = ${x} · measured ${measured} · F_floor ${Math.round(ff)} N${hop ? " (hops!)" : ""}`;
     summary.classList.toggle("hop", hop);
     if (hop && !this.hopAnnounced) {
       this.hopAnnounced = true;
