@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `npm run build`: dist/ is static files any server can host: the embed module
-# (one minified ES module), the wasm beside it, and both pages.
+# (one minified ES module), the wasm beside it, and both pages (index.js is
+# the standalone page's script).
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 WMS_STEP=build
@@ -12,5 +13,7 @@ mkdir -p dist/pkg
 node_modules/.bin/esbuild www/washing-machine-sim.js --bundle --format=esm --minify --target=es2022 \
   --legal-comments=none --log-level=warning --outfile=dist/washing-machine-sim.js
 cp www/pkg/washing_machine_sim_bg.wasm dist/pkg/
-cp www/index.html www/textbook.html dist/
+# index.js is the standalone page's own script (URL state); it imports the
+# embed module, so it is copied as written rather than bundled.
+cp www/index.html www/index.js www/textbook.html dist/
 say "dist/: $(cd dist && find . -type f | sort | tr '\n' ' ')"

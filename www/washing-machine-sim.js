@@ -4,24 +4,38 @@
 //   <script type="module" src="washing-machine-sim.js"></script>
 //   <washing-machine-sim preset="spinup" panels="scene chart" autoplay></washing-machine-sim>
 //
-// Attributes: `preset` (see src/presets.js), any simulation parameter by its
-// API name (`drumSpeed="40"`; HTML folds it to `drumspeed`, and `drum-speed`
-// works too), `panels` (any of: scene chart response controls), `sliders`,
-// `autoplay`, `time-scale`, `magnification`. It fires `wms-change` when a user
-// changes it.
+// Attributes (src/attributes.js has the list and the checks): `preset` (see
+// src/presets.js), any simulation parameter by its API name (`drumSpeed="40"`;
+// HTML folds it to `drumspeed`, and `drum-speed` works too), `panels` (any of:
+// scene chart response controls), `sliders`, `autoplay` (read once, at
+// start), `time-scale` (1e-3 to 1), `magnification` (1 to 1000). Changing
+// `preset` restarts the run; changing a parameter applies it mid-run as a
+// slider does; the view attributes never touch the run. It fires `wms-change`
+// when a user changes it.
 //
-// The element owns the DOM and the frame loop; the physics is all in the wasm
-// `Simulation`: per frame one `advanceSampled` call (the simulation stops at
-// each chart sample time itself and leaves the records in wasm memory) and a
-// few numeric getters.
+// The element conducts: the DOM is in src/markup.js, the frame loop in
+// src/loop.js, the physics all in the wasm `Simulation`: per frame one
+// `advanceSampled` call (the simulation stops at each chart sample time
+// itself and leaves the records in wasm memory) and a few numeric getters.
 
 import init, { Simulation } from "./pkg/washing_machine_sim.js";
-import { CSS } from "./src/styles.js";
 import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
 import { SampleBuffer, StripChart } from "./src/chart.js";
 import { ResponsePlot } from "./src/response.js";
-import { PRESETS, DEFAULT_PRESET } from "./src/presets.js";
+import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
+import * as attrs from "./src/attributes.js";
+import { FIELDS, RPM, RPM_LABEL, fromSlider, toSlider } from "./src/fields.js";
+import { widgetHtml, TIME_SCALES } from "./src/markup.js";
+import { CSS } from "./src/styles.js";
+import { fmt, amplitude, mm, whole } from "./src/numbers.js";
+import { run } from "./src/loop.js";
+
+/** For the standalone page: which query keys may set which attributes. */
+export const attributesFromQuery = attrs.attributesFromQuery;
+
+const { ATTR_TO_KEY, PARAM_KEYS, ALL_PANELS } = attrs;
+const SLIDER_NAMES = FIELDS.map((f) => f.key);
 
 const WASM_URL = new URL("./pkg/washing_machine_sim_bg.wasm", import.meta.url);
 /** @type {Promise<unknown> | null} */
@@ -48,7 +62,7 @@ function defaultParams() {
 
 /** A preset's full parameter set: defaults, its overrides, and r·ω_n if it asks for a ratio. */
 function presetParams(name) {
-  const p = PRESETS[name];
+  const p = presetNamed(name) ?? PRESETS[DEFAULT_PRESET];
   const params = { ...defaultParams(), ...p.params };
   if (p.ratio !== undefined) {
     const probe = new Simulation(params);
@@ -58,81 +72,14 @@ function presetParams(name) {
   return params;
 }
 
-const RPM = 60 / (2 * Math.PI);
-const TIME_SCALES = [1, 0.5, 0.25, 0.1, 0.05, 0.02];
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
-const MAX_FRAME = 0.1; // s of wall time integrated per frame at most (tab switches, stalls)
-
-/**
- * The sliders: key, label, unit, range, step; `log` sliders move through
- * [lo, hi] geometrically (with 0 at the far left when `zero`), so light
- * damping gets as much travel as heavy. Number boxes accept anything the API does.
- */
-const SLIDER_STEPS = 1000;
-const FIELDS = [
-  { key: "drumSpeed", label: "Drum speed ω", unit: "rad/s", min: 0, max: 180, step: 0.1 },
-  { key: "clothesMass", label: "Clothes lump m_c", unit: "kg", min: 0.1, max: 8, step: 0.1 },
-  { key: "eccentricity", label: "Eccentricity e", unit: "m", min: 0, max: 0.3, step: 0.005 },
-  { key: "damping", label: "Damping c", unit: "N·s/m", log: { lo: 2, hi: 1e4, zero: true } },
-  { key: "stiffness", label: "Stiffness k", unit: "N/m", log: { lo: 1e4, hi: 1e6 } },
-  { key: "washerMass", label: "Housing mass m_w", unit: "kg", min: 10, max: 150, step: 1 },
-  { key: "drumMass", label: "Drum mass m_d", unit: "kg", min: 2, max: 50, step: 0.5 },
-  { key: "spinUpTime", label: "Spin-up time T_s", unit: "s", min: 0, max: 30, step: 0.5 },
-];
-
-/** Slider position → parameter value, and back. */
-function fromSlider(f, pos) {
-  if (!f.log) return pos;
-  if (f.log.zero && pos <= 0) return 0;
-  return Number((f.log.lo * (f.log.hi / f.log.lo) ** (pos / SLIDER_STEPS)).toPrecision(3));
-}
-function toSlider(f, v) {
-  if (!f.log) return v;
-  if (v <= 0) return 0;
-  return Math.round((Math.log(v / f.log.lo) / Math.log(f.log.hi / f.log.lo)) * SLIDER_STEPS);
-}
-
-const PARAM_KEYS = [
-  "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
-  "drumSpeed", "gravity", "freeLength", "spinUpTime", "initialDisplacement", "initialVelocity",
-];
-const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
-const ATTR_TO_KEY = new Map(PARAM_KEYS.flatMap((k) => [[k.toLowerCase(), k], [kebab(k), k]]));
-const ALL_PANELS = ["scene", "chart", "response", "controls"];
-
-// ---- one frame loop for every widget on the page -------------------------
-/** @type {Set<WashingMachineSim>} */
-const running = new Set();
-let rafHandle = 0;
-let lastFrame = 0;
-function tick(now) {
-  const dt = lastFrame ? Math.min((now - lastFrame) / 1000, MAX_FRAME) : 1 / 60;
-  lastFrame = now;
-  for (const w of running) w.frame(dt);
-  rafHandle = running.size ? requestAnimationFrame(tick) : 0;
-  if (!rafHandle) lastFrame = 0;
-}
-function run(w, on) {
-  if (on) running.add(w);
-  else running.delete(w);
-  if (running.size && !rafHandle) {
-    lastFrame = 0;
-    rafHandle = requestAnimationFrame(tick);
-  }
-}
-document.addEventListener("visibilitychange", () => {
-  lastFrame = 0; // a hidden tab resumes where it was, not with one huge step
-});
-
-// ---- formatting -----------------------------------------------------------
-const fmt = (v, digits = 3) => (Number.isFinite(v) ? String(Number(v.toPrecision(digits))) : v > 0 ? "∞" : "—");
-const mm = (v) => (Number.isFinite(v) ? `${(v * 1000).toFixed(Math.abs(v) < 0.01 ? 2 : 1)} mm` : v > 0 ? "∞" : "—");
+const message = (err) => (err instanceof Error ? err.message : String(err));
 
 let uid = 0;
 
 export class WashingMachineSim extends HTMLElement {
   static get observedAttributes() {
-    return ["preset", "panels", "sliders", "autoplay", "time-scale", "magnification", ...ATTR_TO_KEY.keys()];
+    return attrs.ELEMENT_ATTRIBUTES;
   }
 
   constructor() {
@@ -162,6 +109,11 @@ export class WashingMachineSim extends HTMLElement {
     this.firstFrameAt = NaN;
     this.hopAnnounced = false;
     this.shown = { scene: true, chart: true, response: true };
+    /** Attribute name → what is wrong with its value. @type {Map<string, string>} */
+    this.problems = new Map();
+    /** Why the frame loop stopped this widget, or "" while it is healthy. */
+    this.halted = "";
+    this.resumeAfterHalt = false;
   }
 
   connectedCallback() {
@@ -175,7 +127,7 @@ export class WashingMachineSim extends HTMLElement {
     this.scheme = matchMedia("(prefers-color-scheme: dark)");
     this.onScheme = () => {
       this.colors = readColors(this);
-      this.draw();
+      this.guard(() => this.draw());
     };
     this.scheme.addEventListener("change", this.onScheme);
     // A widget moved in the page keeps its simulation; only a new one starts.
@@ -192,78 +144,55 @@ export class WashingMachineSim extends HTMLElement {
     this.scheme?.removeEventListener("change", this.onScheme);
   }
 
-  attributeChangedCallback() {
-    if (!this.sim) return;
-    this.configure();
+  /** A preset restarts; a parameter applies mid-run; a view attribute only redraws. */
+  attributeChangedCallback(name, old, value) {
+    if (!this.sim || old === value) return;
+    const resume = this.unhalt(); // a fixed attribute may be what it needed
+    this.guard(() => {
+      if (name === "preset") this.configure();
+      else if (ATTR_TO_KEY.has(name)) this.paramAttribute(name);
+      else if (name !== "autoplay") this.viewAttribute(name);
+      this.showProblems();
+      if (resume) this.setPlaying(true);
+    });
+  }
+
+  /** Runs `fn`; if it throws, this widget stops and says why, and nothing escapes to the page. */
+  guard(fn) {
+    try {
+      fn();
+    } catch (err) {
+      this.halt(err);
+    }
+  }
+
+  /** Stops this widget with a message inside it (the frame loop calls this too). */
+  halt(err) {
+    const wasPlaying = this.playing || this.resumeAfterHalt;
+    this.setPlaying(false);
+    this.halted = `This widget stopped: ${message(err)}. Change an attribute, press Play or press Reset to try again.`;
+    this.resumeAfterHalt = wasPlaying;
+    this.showProblems();
+  }
+
+  /** Clears a stop; returns whether the widget was playing when it stopped. */
+  unhalt() {
+    const resume = !!this.halted && this.resumeAfterHalt;
+    this.halted = "";
+    this.resumeAfterHalt = false;
+    return resume;
   }
 
   // ---- DOM ------------------------------------------------------------------
   build() {
     this.built = true;
-    const id = this.id_;
-    const field = (f) => `
-      <div class="field" data-key="${f.key}">
-        <label for="${id}-${f.key}-n">${f.label}</label>
-        <span class="num"><input id="${id}-${f.key}-n" type="number" inputmode="decimal" step="any" ${f.key === "drumSpeed" ? 'class="short"' : ""}
-          aria-describedby="${id}-${f.key}-m"><span>${f.unit}</span>${f.key === "drumSpeed"
-            ? `<input id="${id}-rpm" class="short" type="number" inputmode="decimal" step="any" aria-label="Drum speed in rpm"><span>rpm</span>`
-            : ""}</span>
-        <input type="range" min="${f.log ? 0 : f.min}" max="${f.log ? SLIDER_STEPS : f.max}" step="${f.log ? 1 : f.step}"
-          aria-label="${f.label} slider${f.log ? " (logarithmic)" : ""}" id="${id}-${f.key}-r">
-        ${f.key === "damping" ? `<span class="extra" id="${id}-zeta"></span>` : ""}
-        <span class="msg" id="${id}-${f.key}-m" role="status"></span>
-      </div>`;
-    const presetOptions = Object.entries(PRESETS).map(([k, p]) => `<option value="${k}">${p.label}</option>`).join("");
-    this.root.innerHTML = `<style>${CSS}</style>
-      <div class="wms" part="widget">
-        <div class="panel scene" data-panel="scene"><canvas role="img" aria-label="Animated washing machine on its feet"></canvas></div>
-        <div class="panel chart" data-panel="chart"><h3>Displacement Δy(t) and floor force</h3><canvas role="img" aria-label="Strip chart of displacement and floor force against time"></canvas></div>
-        <div class="panel response" data-panel="response"><h3>Frequency response</h3><canvas role="img" aria-label="Steady amplitude against frequency ratio"></canvas>
-          <p class="caption">Green: the steady amplitude theory predicts for each speed; blue: the amplitude measured from the motion (traced while the speed changes); ring: the target speed.</p></div>
-        <div class="panel mini bar" data-panel="mini">
-          <button class="primary" data-act="play" aria-pressed="false">Play</button>
-          <button data-act="reset">Reset</button>
-          <span class="summary" data-out="summary"></span>
-        </div>
-        <div class="panel transport" data-panel="controls">
-          <div class="bar">
-            <button class="primary" data-act="play" aria-pressed="false">Play</button>
-            <button data-act="step" aria-label="Single step">Step</button>
-            <button data-act="reset">Reset</button>
-            <button data-act="spinup">Spin up from rest</button>
-          </div>
-          <div class="bar"><label for="${id}-preset">Preset</label>
-            <select id="${id}-preset" data-act="preset">${presetOptions}</select></div>
-          <p class="note" data-note></p>
-          <dl class="readouts">
-            <div><dt>natural frequency ω_n</dt><dd data-out="wn"></dd></div>
-            <div><dt>damping ratio ζ</dt><dd data-out="zeta"></dd></div>
-            <div><dt>drum speed now θ̇</dt><dd data-out="speed"></dd></div>
-            <div><dt>frequency ratio r</dt><dd data-out="r"></dd></div>
-            <div><dt>steady amplitude X</dt><dd data-out="x"></dd></div>
-            <div><dt>amplitude measured</dt><dd data-out="xm"></dd></div>
-            <div><dt>phase lag φ</dt><dd data-out="phase"></dd></div>
-            <div><dt>floor force F_floor</dt><dd data-out="floor"></dd></div>
-          </dl>
-        </div>
-        <div class="panel controls" data-panel="controls">
-          <div class="sliders">${FIELDS.map(field).join("")}</div>
-          <div class="view">
-            <label>Motion ×<input type="range" min="0" max="2.3" step="0.01" data-act="mag" aria-label="Motion magnification"><output data-out="mag"></output></label>
-            <label>Time <select data-act="timescale" aria-label="Time scale">${TIME_SCALES.map((s) => `<option value="${s}">${s === 1 ? "real time" : `×${s} slow motion`}</option>`).join("")}</select></label>
-            <label><input type="checkbox" data-act="forcing"> forcing overlay</label>
-            <label><input type="checkbox" data-act="envelope"> ±X envelope</label>
-            <button data-act="csv">Download CSV</button>
-          </div>
-        </div>
-        <p class="sr" aria-live="polite" data-live></p>
-      </div>`;
+    this.root.innerHTML = widgetHtml(this.id_);
     const $ = (sel) => /** @type {HTMLElement} */ (this.root.querySelector(sel));
     this.$ = $;
     this.surfaces = [];
     const surface = (panel) => {
       const canvas = /** @type {HTMLCanvasElement} */ ($(`.${panel} canvas`));
-      const s = new Surface(canvas, () => this.draw());
+      const s = new Surface(canvas, () => this.guard(() => this.draw()));
       this.surfaces.push(s);
       return s;
     };
@@ -274,9 +203,12 @@ export class WashingMachineSim extends HTMLElement {
     this.wire();
   }
 
+  /** The element's own inputs; each handler is guarded like a frame. */
   wire() {
     const $ = this.$;
-    this.root.addEventListener("click", (e) => {
+    const on = (el, type, fn) => el.addEventListener(type, (e) => this.sim && this.guard(() => fn(e)));
+    const value = (e) => /** @type {HTMLInputElement} */ (e.target).value;
+    on(this.root, "click", (e) => {
       // Several buttons share an action (the compact bar repeats play and reset).
       const act = /** @type {HTMLElement} */ (e.target).closest?.("[data-act]")?.getAttribute("data-act");
       if (act === "play") this.setPlaying(!this.playing);
@@ -285,21 +217,21 @@ export class WashingMachineSim extends HTMLElement {
       else if (act === "spinup") this.spinUp();
       else if (act === "csv") this.downloadCsv();
     });
-    $('[data-act="preset"]').addEventListener("change", (e) => {
-      this.applyPreset(/** @type {HTMLSelectElement} */ (e.target).value, {});
+    on($('[data-act="preset"]'), "change", (e) => {
+      this.applyPreset(value(e), {});
       this.changed(`Preset: ${PRESETS[this.preset].label}.`);
     });
-    $('[data-act="mag"]').addEventListener("input", (e) => {
-      this.magnification = Math.round(10 ** Number(/** @type {HTMLInputElement} */ (e.target).value));
+    on($('[data-act="mag"]'), "input", (e) => {
+      this.magnification = Math.round(10 ** Number(value(e)));
       this.syncView();
       this.draw();
     });
-    $('[data-act="timescale"]').addEventListener("change", (e) => {
-      this.setTimeScale(Number(/** @type {HTMLSelectElement} */ (e.target).value));
-      this.changed(`Time scale ×${this.timeScale}.`);
+    on($('[data-act="timescale"]'), "change", (e) => {
+      this.setTimeScale(Number(value(e)));
+      this.changed(`Time scale ×${fmt(this.timeScale)}.`);
     });
     for (const k of ["forcing", "envelope"]) {
-      $(`[data-act="${k}"]`).addEventListener("change", (e) => {
+      on($(`[data-act="${k}"]`), "change", (e) => {
         this.overlays[k] = /** @type {HTMLInputElement} */ (e.target).checked;
         this.draw();
       });
@@ -307,11 +239,11 @@ export class WashingMachineSim extends HTMLElement {
     for (const f of FIELDS) {
       const range = /** @type {HTMLInputElement} */ ($(`#${this.id_}-${f.key}-r`));
       const num = /** @type {HTMLInputElement} */ ($(`#${this.id_}-${f.key}-n`));
-      range.addEventListener("input", () => this.setParam(f.key, fromSlider(f, Number(range.value)), num));
-      num.addEventListener("change", () => this.setParam(f.key, num.value.trim() === "" ? NaN : Number(num.value), num));
+      on(range, "input", () => this.setParam(f.key, fromSlider(f, Number(range.value)), num));
+      on(num, "change", () => this.typed(f.key, num, f.label, 1));
     }
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
-    rpm.addEventListener("change", () => this.setParam("drumSpeed", Number(rpm.value) / RPM, rpm));
+    on(rpm, "change", () => this.typed("drumSpeed", rpm, RPM_LABEL, 1 / RPM));
   }
 
   // ---- configuration ----------------------------------------------------------
@@ -322,104 +254,185 @@ export class WashingMachineSim extends HTMLElement {
       this.fail(err);
       return;
     }
-    this.configure();
+    this.guard(() => {
+      this.configure();
+      this.showProblems();
+    });
     const reduced = matchMedia("(prefers-reduced-motion: reduce)").matches;
-    this.setPlaying(this.hasAttribute("autoplay") && !reduced);
+    const autoplay = this.hasAttribute("autoplay") && !reduced;
+    if (this.halted) this.resumeAfterHalt = autoplay;
+    else this.setPlaying(autoplay);
   }
 
-  /** Reads every attribute: preset first, then parameters, panels and view. */
+  /** Reads every attribute: preset and parameters (a fresh run), then the view. */
   configure() {
-    const preset = this.getAttribute("preset") ?? DEFAULT_PRESET;
+    this.problems.clear();
+    const preset = attrs.readPreset(this.getAttribute("preset"), DEFAULT_PRESET);
+    this.note("preset", preset.problem);
     /** @type {Record<string, number>} */
     const overrides = {};
-    const problems = [];
+    /** Parameter key → [attribute, as written], for messages. @type {Map<string, [string, string]>} */
+    const typed = new Map();
     for (const attr of this.getAttributeNames()) {
       const key = ATTR_TO_KEY.get(attr);
       if (!key) continue;
       const raw = this.getAttribute(attr) ?? "";
-      const v = raw.trim() === "" ? NaN : Number(raw);
-      overrides[key] = v;
+      const r = attrs.readParam(key, raw);
+      if (r.problem) this.note(attr, `${r.problem} (attribute ${attr})`);
+      else {
+        overrides[key] = r.value;
+        typed.set(key, [attr, raw]);
+      }
     }
-    if (!PRESETS[preset]) problems.push(`unknown preset "${preset}" (choose one of ${Object.keys(PRESETS).join(", ")})`);
-    const err = this.applyPreset(PRESETS[preset] ? preset : DEFAULT_PRESET, overrides);
-    if (err) problems.push(err);
-    const ts = Number(this.getAttribute("time-scale"));
-    if (this.hasAttribute("time-scale")) {
-      if (ts > 0 && ts <= 1) this.setTimeScale(ts);
-      else problems.push(`time-scale="${this.getAttribute("time-scale")}" must be a number > 0 and ≤ 1`);
+    this.applyPreset(preset.value, overrides, typed);
+    for (const name of attrs.VIEW_ATTRIBUTES) this.viewAttribute(name);
+  }
+
+  /** A parameter attribute changed mid-run: applied as a slider would be, without a restart. */
+  paramAttribute(attr) {
+    const key = /** @type {string} */ (ATTR_TO_KEY.get(attr));
+    this.problems.delete(attr);
+    let raw = this.getAttribute(attr);
+    if (raw === null) {
+      // Removed: another spelling of the same parameter, else the preset's value.
+      const other = this.getAttributeNames().find((a) => a !== attr && ATTR_TO_KEY.get(a) === key);
+      if (other) return this.paramAttribute(other);
+      raw = String(presetParams(this.preset)[key]);
     }
-    const mag = Number(this.getAttribute("magnification"));
-    if (this.hasAttribute("magnification")) {
-      if (mag >= 1 && mag <= 1000) this.magnification = mag;
-      else problems.push(`magnification="${this.getAttribute("magnification")}" must be a number from 1 to 1000`);
+    const r = attrs.readParam(key, raw);
+    if (r.problem) return this.note(attr, `${r.problem} (attribute ${attr})`);
+    try {
+      this.sim.setParams({ [key]: r.value });
+    } catch (err) {
+      return this.note(attr, `${attrs.refusal(key, raw, err)} (attribute ${attr})`);
     }
-    const panels = (this.getAttribute("panels") ?? ALL_PANELS.join(" ")).split(/[\s,]+/).filter(Boolean);
+    this.paramsChanged();
+  }
+
+  /** One view attribute (or its absence, which means the preset's choice). */
+  viewAttribute(name) {
+    const raw = this.getAttribute(name);
+    this.problems.delete(name);
+    if (name === "panels") {
+      const r = raw === null ? { value: ALL_PANELS } : attrs.readList("panels", raw, ALL_PANELS);
+      this.note(name, r.problem);
+      this.showPanels(r.value);
+    } else if (name === "sliders") {
+      const r = raw === null ? { value: SLIDER_NAMES } : attrs.readList("sliders", raw, SLIDER_NAMES);
+      this.note(name, r.problem);
+      for (const el of this.root.querySelectorAll(".field")) {
+        /** @type {HTMLElement} */ (el).hidden = !r.value.includes(el.getAttribute("data-key") ?? "");
+      }
+    } else if (name === "time-scale") {
+      const r = raw === null ? { value: presetNamed(this.preset).view.timeScale } : attrs.readRange(name, raw, attrs.TIME_SCALE);
+      this.note(name, r.problem);
+      if (r.value !== undefined && r.value !== this.timeScale) this.setTimeScale(r.value);
+    } else if (name === "magnification") {
+      const r = raw === null ? { value: presetNamed(this.preset).view.magnification } : attrs.readRange(name, raw, attrs.MAGNIFICATION);
+      this.note(name, r.problem);
+      if (r.value !== undefined) this.magnification = r.value;
+      this.syncView();
+      this.draw();
+    }
+  }
+
+  showPanels(panels) {
     for (const p of ALL_PANELS) {
       for (const el of this.root.querySelectorAll(`[data-panel="${p}"]`)) /** @type {HTMLElement} */ (el).hidden = !panels.includes(p);
     }
     // Without the controls panel a compact bar keeps play/pause, reset and the
     // key numbers, so no figure is stuck or silent.
     this.$('[data-panel="mini"]').hidden = panels.includes("controls");
-    const sliders = this.getAttribute("sliders")?.split(/[\s,]+/).filter(Boolean);
-    for (const el of this.root.querySelectorAll(".field")) {
-      /** @type {HTMLElement} */ (el).hidden = !!sliders && !sliders.includes(el.getAttribute("data-key") ?? "");
-    }
     this.$(".wms").classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
     this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response") };
-    this.showProblems(problems);
-    this.syncView();
     this.draw();
   }
 
-  showProblems(problems) {
-    let box = this.root.querySelector(".error");
-    if (!problems.length) return box?.remove();
-    if (!box) {
-      box = document.createElement("p");
-      box.className = "error";
-      box.setAttribute("role", "alert");
-      this.$(".wms").prepend(box);
-    }
-    box.textContent = `Check this widget's attributes: ${problems.join("; ")}.`;
+  /** Records (or, with no text, clears) what is wrong with one attribute. */
+  note(name, problem) {
+    if (problem) this.problems.set(name, problem);
+    else this.problems.delete(name);
   }
 
-  /** Loads a preset with extra parameter overrides; returns an error message or "". */
-  applyPreset(name, overrides) {
-    const p = PRESETS[name];
-    this.preset = name;
-    let error = "";
+  /** The attribute problems and a stop, if any, as text in the widget (never as markup). */
+  showProblems() {
+    const box = this.$("[data-problems]");
+    const lines = [...this.problems.values()];
+    box.replaceChildren();
+    if (this.halted) box.append(Object.assign(document.createElement("p"), { textContent: this.halted }));
+    if (lines.length) {
+      box.append(Object.assign(document.createElement("p"), { textContent: "Check this widget's attributes:" }));
+      const list = document.createElement("ul");
+      for (const l of lines) list.append(Object.assign(document.createElement("li"), { textContent: l }));
+      box.append(list);
+    }
+    box.hidden = !box.childElementCount;
+  }
+
+  /**
+   * Loads a preset with extra parameter overrides (restarting the run). A
+   * refused set of overrides is retried one at a time, so each refusal names
+   * its own attribute.
+   * @param {string} name @param {Record<string, number>} overrides
+   * @param {Map<string, [string, string]>} [typed]
+   */
+  applyPreset(name, overrides, typed = new Map()) {
+    const p = presetNamed(name) ?? PRESETS[DEFAULT_PRESET];
+    this.preset = presetNamed(name) ? name : DEFAULT_PRESET;
+    this.sim.setParams(presetParams(this.preset));
     try {
-      this.sim.setParams(presetParams(name));
       this.sim.setParams(overrides);
-      const ownStart = "initialDisplacement" in overrides || "initialVelocity" in overrides;
-      if (p.steady && !ownStart) this.sim.setParams(this.sim.steadyStart());
-    } catch (e) {
-      error = /** @type {Error} */ (e).message;
+    } catch {
+      for (const [key, v] of Object.entries(overrides)) {
+        try {
+          this.sim.setParams({ [key]: v });
+        } catch (err) {
+          const [attr, raw] = typed.get(key) ?? [key, String(v)];
+          this.note(attr, `${attrs.refusal(key, raw, err)} (attribute ${attr})`);
+        }
+      }
+    }
+    const ownStart = Object.hasOwn(overrides, "initialDisplacement") || Object.hasOwn(overrides, "initialVelocity");
+    if (p.steady && !ownStart) {
+      try {
+        this.sim.setParams(this.sim.steadyStart());
+      } catch (err) {
+        this.note("preset", `preset "${this.preset}" cannot start on its steady motion: ${message(err)}`);
+      }
     }
     this.timeScale = p.view.timeScale;
     this.magnification = p.view.magnification;
-    /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = name;
+    /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = this.preset;
     this.modified = false;
     this.$("[data-note]").textContent = p.note;
     this.restart();
-    return error;
   }
 
-  setParam(key, value, input) {
-    const msg = this.$(`#${this.id_}-${key}-m`);
+  /** A number box's text, parsed as written, times `scale` (1/RPM for the rpm box). */
+  typed(key, input, label, scale) {
+    const r = attrs.readParam(key, input.value, label);
+    if (r.problem) return this.inputProblem(key, input, r.problem);
+    const v = r.value * scale;
+    this.setParam(key, v, input, input.value, label, scale === 1 ? "" : ` (that is ${fmt(v)} rad/s)`);
+  }
+
+  inputProblem(key, input, text) {
+    input.setAttribute("aria-invalid", "true");
+    this.$(`#${this.id_}-${key}-m`).textContent = text;
+  }
+
+  setParam(key, value, input, raw = String(value), label = undefined, aside = "") {
     try {
       this.sim.setParams({ [key]: value });
-      input.removeAttribute("aria-invalid");
-      msg.textContent = "";
-    } catch (e) {
-      input.setAttribute("aria-invalid", "true");
-      msg.textContent = /** @type {Error} */ (e).message;
-      return;
+    } catch (err) {
+      return this.inputProblem(key, input, attrs.refusal(key, raw, err, label) + aside);
     }
+    input.removeAttribute("aria-invalid");
+    this.$(`#${this.id_}-${key}-m`).textContent = "";
     this.paramsChanged();
     this.markModified();
     const d = this.derived;
-    this.changed(`${FIELDS.find((f) => f.key === key)?.label} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${mm(d.steadyAmplitude)}.`);
+    this.changed(`${attrs.PARAM_LABELS.get(key)} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${amplitude(d.steadyAmplitude)}.`);
   }
 
   /** The preset's note no longer describes what is on screen: say so. */
@@ -450,7 +463,9 @@ export class WashingMachineSim extends HTMLElement {
     this.paramsChanged();
   }
 
+  /** Changes the time scale without touching the run: the chart restarts its sampling at the present t. */
   setTimeScale(s, redraw = true) {
+    if (!(s >= attrs.TIME_SCALE.min && s <= attrs.TIME_SCALE.max)) throw new Error(`time scale ${s} is outside 1e-3 to 1`);
     this.timeScale = s;
     // About 24 samples per cycle of the fastest drum the sliders reach
     // (180 rad/s), at most 1200 per window; slow motion needs far fewer.
@@ -475,10 +490,11 @@ export class WashingMachineSim extends HTMLElement {
       if (this.root.activeElement !== num) num.value = String(Number(v.toPrecision(5)));
       num.removeAttribute("aria-invalid");
       range.value = String(toSlider(f, v));
-      range.setAttribute("aria-valuetext", `${Number(v.toPrecision(4))} ${f.unit}`);
+      range.setAttribute("aria-valuetext", `${fmt(v, 4)} ${f.unit}`);
       this.$(`#${this.id_}-${f.key}-m`).textContent = "";
     }
     const rpm = /** @type {HTMLInputElement} */ (this.$(`#${this.id_}-rpm`));
+    rpm.removeAttribute("aria-invalid");
     if (this.root.activeElement !== rpm) rpm.value = String(Math.round(p.drumSpeed * RPM));
     this.$(`#${this.id_}-zeta`).textContent = `ζ = ${fmt(d.dampingRatio)}`;
   }
@@ -486,12 +502,14 @@ export class WashingMachineSim extends HTMLElement {
   syncView() {
     const mag = /** @type {HTMLInputElement} */ (this.$('[data-act="mag"]'));
     mag.value = String(Math.log10(this.magnification));
-    mag.setAttribute("aria-valuetext", `×${this.magnification}`);
-    this.$('[data-out="mag"]').textContent = String(this.magnification);
+    mag.setAttribute("aria-valuetext", `×${fmt(this.magnification)}`);
+    this.$('[data-out="mag"]').textContent = fmt(this.magnification);
+    // A scale off the menu shows in its one spare option, so syncing never adds options.
     const ts = /** @type {HTMLSelectElement} */ (this.$('[data-act="timescale"]'));
-    if (!TIME_SCALES.includes(this.timeScale)) {
-      ts.insertAdjacentHTML("beforeend", `<option value="${this.timeScale}">×${this.timeScale} slow motion</option>`);
-    }
+    const custom = /** @type {HTMLOptionElement} */ (ts.querySelector("[data-custom]"));
+    custom.hidden = TIME_SCALES.includes(this.timeScale);
+    custom.value = custom.hidden ? "" : String(this.timeScale);
+    custom.textContent = custom.hidden ? "" : `×${fmt(this.timeScale)} slow motion`;
     ts.value = String(this.timeScale);
     /** @type {HTMLInputElement} */ (this.$('[data-act="forcing"]')).checked = this.overlays.forcing;
     /** @type {HTMLInputElement} */ (this.$('[data-act="envelope"]')).checked = this.overlays.envelope;
@@ -500,19 +518,24 @@ export class WashingMachineSim extends HTMLElement {
   // ---- running ----------------------------------------------------------------
   setPlaying(on) {
     this.playing = on;
+    if (on) this.unhalt();
     for (const b of this.root.querySelectorAll('[data-act="play"]')) {
       b.textContent = on ? "Pause" : "Play";
       b.setAttribute("aria-pressed", String(on));
     }
+    this.showProblems();
     this.updateRunning();
   }
 
   updateRunning() {
-    run(this, this.playing && this.visible && !!this.sim);
+    run(this, this.playing && this.visible && !!this.sim && !this.halted);
   }
 
   reset() {
+    const resume = this.unhalt();
     this.restart();
+    this.showProblems();
+    if (resume) this.setPlaying(true);
     this.changed("Reset to t = 0.");
   }
 
@@ -537,7 +560,7 @@ export class WashingMachineSim extends HTMLElement {
     this.draw();
   }
 
-  /** Called by the shared loop with the wall-clock frame time, s. */
+  /** Called by the shared loop with the wall-clock frame time, s; a throw halts this widget only. */
   frame(dt) {
     const t0 = performance.now();
     this.advance(dt * this.timeScale);
@@ -597,7 +620,7 @@ export class WashingMachineSim extends HTMLElement {
 
   // ---- drawing ----------------------------------------------------------------
   draw() {
-    if (!this.sim) return;
+    if (!this.sim || !this.derived) return;
     const sim = this.sim;
     const c = this.colors;
     const p = this.params;
@@ -647,23 +670,23 @@ export class WashingMachineSim extends HTMLElement {
     const d = this.derived;
     const speed = sim.drumSpeedNow;
     const r = fmt(speed / d.naturalFrequency);
-    const x = mm(sim.steadyAmplitudeAt(speed));
+    const x = amplitude(sim.steadyAmplitudeAt(speed));
     const measured = mm(this.measuredAmplitude(speed));
     const out = (k, v) => (this.$(`[data-out="${k}"]`).textContent = v);
-    out("wn", `${fmt(d.naturalFrequency)} rad/s · ${Math.round(d.naturalFrequency * RPM)} rpm`);
+    out("wn", `${fmt(d.naturalFrequency)} rad/s · ${whole(d.naturalFrequency * RPM)} rpm`);
     out("zeta", fmt(d.dampingRatio));
-    out("speed", `${fmt(speed)} rad/s · ${Math.round(speed * RPM)} rpm`);
+    out("speed", `${fmt(speed)} rad/s · ${whole(speed * RPM)} rpm`);
     out("r", r);
     out("x", x);
     out("xm", measured);
-    out("phase", `${Math.round((sim.phaseAt(speed) * 180) / Math.PI)}°`);
+    out("phase", `${whole((sim.phaseAt(speed) * 180) / Math.PI)}°`);
     const ff = sim.floorForce;
     const hop = ff < 0;
     const floor = this.$('[data-out="floor"]');
-    floor.textContent = `${Math.round(ff)} N${hop ? " — hops!" : ""}`;
+    floor.textContent = `${whole(ff)} N${hop ? " — hops!" : ""}`;
     floor.classList.toggle("hop", hop);
     const summary = this.$('[data-out="summary"]');
-    summary.textContent = `r = ${r} · X = ${x} · measured ${measured} · F_floor ${Math.round(ff)} N${hop ? " (hops!)" : ""}`;
+    summary.textContent = `r = ${r} · X = ${x} · measured ${measured} · F_floor ${whole(ff)} N${hop ? " (hops!)" : ""}`;
     summary.classList.toggle("hop", hop);
     if (hop && !this.hopAnnounced) {
       this.hopAnnounced = true;
@@ -710,9 +733,13 @@ export class WashingMachineSim extends HTMLElement {
 
   fail(err) {
     run(this, false);
-    const reason = err instanceof Error ? err.message : String(err);
-    this.root.innerHTML = `<style>${CSS}</style><p class="error" role="alert">This simulation could not start:
-      WebAssembly failed to load (${reason.replace(/[<&]/g, "")}). It needs a current browser with WebAssembly enabled.</p>`;
+    const box = Object.assign(document.createElement("p"), {
+      className: "error",
+      textContent: `This simulation could not start: WebAssembly failed to load (${message(err)}). It needs a current browser with WebAssembly enabled.`,
+    });
+    box.setAttribute("role", "alert");
+    const style = Object.assign(document.createElement("style"), { textContent: CSS });
+    this.root.replaceChildren(style, box);
   }
 }
 

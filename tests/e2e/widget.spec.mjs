@@ -82,7 +82,7 @@ test("two widgets on one page do not affect each other", async ({ page }) => {
   const [a, c] = [widget(page, 0), widget(page, 2)];
   const aParams = await a.evaluate((el) => JSON.stringify(el.sim.params()));
   await c.scrollIntoViewIfNeeded();
-  const damping = c.locator('.field[data-key="damping"] input[type="number"]');
+  const damping = c.locator('.field[data-key="damping"] .num input');
   await damping.fill("300");
   await damping.press("Enter");
   expect(await c.evaluate((el) => el.sim.params().damping)).toBe(300);
@@ -192,7 +192,7 @@ test("an off-screen widget stops and resumes where it was", async ({ page }) => 
 test("settings survive in the URL", async ({ page }) => {
   await page.goto("/index.html?preset=above");
   await ready(page);
-  const damping = widget(page).locator('.field[data-key="damping"] input[type="number"]');
+  const damping = widget(page).locator('.field[data-key="damping"] .num input');
   await damping.fill("1234");
   await damping.press("Enter");
   await expect.poll(() => page.url()).toContain("damping=1234");
@@ -211,7 +211,7 @@ test("a hopping machine is flagged", async ({ page }) => {
 test("bad attributes are reported in the widget, not thrown", async ({ page }) => {
   await page.goto("/index.html?preset=nope&stiffness=-3");
   await expect(widget(page).locator(".error")).toContainText('unknown preset "nope"');
-  await expect(widget(page).locator(".error")).toContainText("stiffness = -3 is out of range");
+  await expect(widget(page).locator(".error")).toContainText('Stiffness k: "-3" is out of range');
 });
 
 test("a figure without the controls panel can still be paused, reset and read", async ({ page }) => {

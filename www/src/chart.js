@@ -85,6 +85,7 @@ class AutoScale {
     this.value = min;
   }
   fit(need) {
+    if (!(need < Infinity)) return this.value; // an infinite or NaN sample never sets the scale
     const target = Math.max(need * 1.15, this.min);
     if (target > this.value || target < this.value * 0.5) this.value = target;
     return this.value;

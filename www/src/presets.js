@@ -63,3 +63,11 @@ export const PRESETS = {
 };
 
 export const DEFAULT_PRESET = "resonance";
+
+/**
+ * The preset called `name`, or undefined: own names only, so "constructor",
+ * "__proto__" or "toString" are unknown presets like any other.
+ * @param {string} name
+ * @returns {Preset | undefined}
+ */
+export const presetNamed = (name) => (Object.hasOwn(PRESETS, name) ? PRESETS[name] : undefined);

@@ -110,7 +110,9 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 .view label { display: inline-flex; gap: 6px; align-items: center; }
 .view input[type="range"] { width: 120px; accent-color: var(--wms-accent); }
 .note { font-size: 13px; color: var(--wms-muted); margin: 0; }
-.error { color: var(--wms-warn); font-weight: 600; padding: 12px; margin: 0; }
+.error { color: var(--wms-warn); font-weight: 600; padding: 12px; margin: 0; overflow-wrap: anywhere; }
+.error p { margin: 0; }
+.error ul { margin: 4px 0 0; padding-left: 1.2em; font-weight: 400; }
 .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
 `;

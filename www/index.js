@@ -1,0 +1,28 @@
+// The standalone page (index.html): its settings live in the address bar,
+// ?preset=…&drumSpeed=…&timeScale=…&magnification=…, so a link shares them.
+// Only the element's own attribute names are applied, and each value goes
+// through the element's own checks (it reports a bad one inside itself); any
+// other key is shown on the page and never applied, so a link cannot set an
+// event handler or a style.
+import { attributesFromQuery } from "./washing-machine-sim.js";
+
+const el = /** @type {HTMLElement} */ (document.getElementById("sim"));
+const { apply, ignored } = attributesFromQuery(location.search);
+for (const [name, value] of apply) el.setAttribute(name, value);
+
+if (ignored.length) {
+  const shown = ignored.slice(0, 5).map((k) => `“${k.length > 40 ? k.slice(0, 39) + "…" : k}”`);
+  if (ignored.length > 5) shown.push(`and ${ignored.length - 5} more`);
+  const note = /** @type {HTMLElement} */ (document.getElementById("url-problems"));
+  note.textContent = `This link contains ${ignored.length === 1 ? "a setting" : "settings"} the widget does not have, ignored: ${shown.join(", ")}.`;
+  note.hidden = false;
+}
+
+el.addEventListener("wms-change", (e) => {
+  const { preset, params, timeScale, magnification } = /** @type {CustomEvent} */ (e).detail;
+  const u = new URLSearchParams({ preset });
+  for (const [k, v] of Object.entries(params)) u.set(k, String(Number(Number(v).toPrecision(6))));
+  u.set("timeScale", String(timeScale));
+  u.set("magnification", String(magnification));
+  history.replaceState(null, "", `?${u}`);
+});

@@ -1,0 +1,131 @@
+// The element's attributes: the one list of names it answers to, and how
+// each value is read. The element and the standalone page's URL state both
+// go through here, so a link can set exactly what an attribute can, with the
+// same checks, and nothing else (no event handlers, no style).
+//
+// Every name → thing lookup is a Map or an own-property check, so names such
+// as "constructor" or "__proto__" are unknown like any other.
+
+import { PRESETS, presetNamed } from "./presets.js";
+import { parseNumber, quote, fmt } from "./numbers.js";
+
+/** The simulation's parameters (API names) with the labels a student sees. */
+export const PARAM_LABELS = new Map([
+  ["washerMass", "Housing mass m_w"],
+  ["drumMass", "Drum mass m_d"],
+  ["clothesMass", "Clothes lump m_c"],
+  ["drumInertia", "Drum inertia I_cd"],
+  ["eccentricity", "Eccentricity e"],
+  ["stiffness", "Stiffness k"],
+  ["damping", "Damping c"],
+  ["drumSpeed", "Drum speed ω"],
+  ["gravity", "Gravity g"],
+  ["freeLength", "Free length y0"],
+  ["spinUpTime", "Spin-up time T_s"],
+  ["initialDisplacement", "Initial displacement Δy(0)"],
+  ["initialVelocity", "Initial velocity Δẏ(0)"],
+]);
+export const PARAM_KEYS = [...PARAM_LABELS.keys()];
+
+const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
+/** Attribute name (HTML folds `drumSpeed` to `drumspeed`; `drum-speed` works too) → parameter key. */
+export const ATTR_TO_KEY = new Map(PARAM_KEYS.flatMap((k) => [[k.toLowerCase(), k], [kebab(k), k]]));
+
+export const ALL_PANELS = ["scene", "chart", "response", "controls"];
+
+/**
+ * Time scale: simulated seconds per wall-clock second. The menu's smallest
+ * is 0.02; attributes may go down to 1e-3, where the chart's 5 s window holds
+ * 5 ms of simulated time, still hundreds of representable sample times.
+ */
+export const TIME_SCALE = { min: 1e-3, max: 1 };
+export const MAGNIFICATION = { min: 1, max: 1000 };
+
+/** Attributes that only change how the widget looks; they never restart the run. */
+export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification"];
+/** Every attribute the element reads (its observedAttributes). */
+export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys()];
+const KNOWN = new Set(ELEMENT_ATTRIBUTES);
+
+/**
+ * The attribute a URL query key sets, or null if it is not one of the
+ * element's own. Case does not matter (as in HTML); `timeScale` is the page's
+ * spelling of `time-scale`.
+ * @param {string} key
+ */
+export function attributeForKey(key) {
+  const name = key.toLowerCase();
+  if (name === "timescale") return "time-scale";
+  return KNOWN.has(name) ? name : null;
+}
+
+/**
+ * Splits a query string into the attributes it may set and the keys it may
+ * not (reported by the page, never applied).
+ * @param {string} search
+ * @returns {{ apply: [string, string][], ignored: string[] }}
+ */
+export function attributesFromQuery(search) {
+  /** @type {Map<string, string>} */
+  const apply = new Map();
+  const ignored = [];
+  for (const [key, value] of new URLSearchParams(search)) {
+    const name = attributeForKey(key);
+    if (name) apply.set(name, value);
+    else if (!ignored.includes(key)) ignored.push(key);
+  }
+  return { apply: [...apply], ignored };
+}
+
+// ---- reading values: each returns { value } or { problem } ------------------
+
+/** @param {string | null} raw */
+export function readPreset(raw, fallback) {
+  if (raw === null) return { value: fallback };
+  if (presetNamed(raw)) return { value: raw };
+  return { value: fallback, problem: `unknown preset ${quote(raw)} (choose one of ${Object.keys(PRESETS).join(", ")})` };
+}
+
+/** A number attribute within [min, max]. @param {string} name @param {string} raw */
+export function readRange(name, raw, { min, max }, unit = "") {
+  const n = parseNumber(raw);
+  if (!n.ok) return { problem: `${name}=${quote(raw)} ${n.why}` };
+  if (!(n.value >= min && n.value <= max)) return { problem: `${name}=${quote(raw)} must be from ${fmt(min)} to ${fmt(max)}${unit}` };
+  return { value: n.value };
+}
+
+/**
+ * A list of names out of `allowed` (space or comma separated); unknown names
+ * are reported and left out.
+ * @param {string} name @param {string} raw @param {string[]} allowed
+ */
+export function readList(name, raw, allowed) {
+  const words = raw.split(/[\s,]+/).filter(Boolean);
+  const unknown = words.filter((w) => !allowed.includes(w));
+  const value = words.filter((w) => allowed.includes(w));
+  if (!unknown.length) return { value };
+  return { value, problem: `${name}: unknown ${unknown.map(quote).join(", ")} (choose from ${allowed.join(", ")})` };
+}
+
+/**
+ * A parameter value as typed (attribute or number box), labelled as the
+ * student sees it: `Damping c: "lots" is not a number`.
+ * @param {string} key @param {string} raw
+ */
+export function readParam(key, raw, label = PARAM_LABELS.get(key) ?? key) {
+  const n = parseNumber(raw);
+  return n.ok ? { value: n.value } : { problem: `${label}: ${quote(raw)} ${n.why}` };
+}
+
+/**
+ * The simulation's refusal of a value, restated with the student's label and
+ * what was typed: `stiffness = -3 is out of range: …` becomes
+ * `Stiffness k: "-3" is out of range: …`.
+ * @param {string} key @param {string} raw @param {unknown} err
+ */
+export function refusal(key, raw, err, label = PARAM_LABELS.get(key) ?? key) {
+  const msg = err instanceof Error ? err.message : String(err);
+  const m = /^(\w+) = \S+ (is [^]*)$/.exec(msg);
+  if (m && m[1] === key) return `${label}: ${quote(raw)} ${m[2]}`;
+  return `${label}: ${quote(raw)} was refused: ${msg}`;
+}

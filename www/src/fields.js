@@ -1,0 +1,58 @@
+// The sliders and number boxes: which parameters, their ranges and units.
+// `log` sliders move through [lo, hi] geometrically (with 0 at the far left
+// when `zero`), so light damping gets as much travel as heavy. Number boxes
+// accept anything the API does, written as a decimal or scientific number.
+
+import { PARAM_LABELS } from "./attributes.js";
+
+export const SLIDER_STEPS = 1000;
+export const RPM = 60 / (2 * Math.PI);
+
+/** @typedef {{key: string, label: string, unit: string, min?: number, max?: number, step?: number, log?: {lo: number, hi: number, zero?: boolean}}} Field */
+
+/** @type {Field[]} */
+export const FIELDS = [
+  { key: "drumSpeed", unit: "rad/s", min: 0, max: 180, step: 0.1 },
+  { key: "clothesMass", unit: "kg", min: 0.1, max: 8, step: 0.1 },
+  { key: "eccentricity", unit: "m", min: 0, max: 0.3, step: 0.005 },
+  { key: "damping", unit: "N·s/m", log: { lo: 2, hi: 1e4, zero: true } },
+  { key: "stiffness", unit: "N/m", log: { lo: 1e4, hi: 1e6 } },
+  { key: "washerMass", unit: "kg", min: 10, max: 150, step: 1 },
+  { key: "drumMass", unit: "kg", min: 2, max: 50, step: 0.5 },
+  { key: "spinUpTime", unit: "s", min: 0, max: 30, step: 0.5 },
+].map((f) => ({ ...f, label: PARAM_LABELS.get(f.key) ?? f.key }));
+
+/** The label of the rpm box beside the drum speed. */
+export const RPM_LABEL = "Drum speed (rpm)";
+
+/** Slider position → parameter value. @param {Field} f @param {number} pos */
+export function fromSlider(f, pos) {
+  if (!f.log) return pos;
+  if (f.log.zero && pos <= 0) return 0;
+  return Number((f.log.lo * (f.log.hi / f.log.lo) ** (pos / SLIDER_STEPS)).toPrecision(3));
+}
+
+/** Parameter value → slider position. @param {Field} f @param {number} v */
+export function toSlider(f, v) {
+  if (!f.log) return v;
+  if (v <= 0) return 0;
+  return Math.round((Math.log(v / f.log.lo) / Math.log(f.log.hi / f.log.lo)) * SLIDER_STEPS);
+}
+
+/** The markup of one slider with its number box(es) and message line. @param {Field} f @param {string} id */
+export function fieldHtml(f, id) {
+  const speed = f.key === "drumSpeed";
+  const box = (bid, cls, extra) =>
+    `<input id="${bid}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" ${cls ? `class="${cls}"` : ""} ${extra}>`;
+  return `
+      <div class="field" data-key="${f.key}">
+        <label for="${id}-${f.key}-n">${f.label}</label>
+        <span class="num">${box(`${id}-${f.key}-n`, speed ? "short" : "", `aria-describedby="${id}-${f.key}-m"`)}<span>${f.unit}</span>${speed
+          ? `${box(`${id}-rpm`, "short", `aria-label="${RPM_LABEL}" aria-describedby="${id}-${f.key}-m"`)}<span>rpm</span>`
+          : ""}</span>
+        <input type="range" min="${f.log ? 0 : f.min}" max="${f.log ? SLIDER_STEPS : f.max}" step="${f.log ? 1 : f.step}"
+          aria-label="${f.label} slider${f.log ? " (logarithmic)" : ""}" id="${id}-${f.key}-r">
+        ${f.key === "damping" ? `<span class="extra" id="${id}-zeta"></span>` : ""}
+        <span class="msg" id="${id}-${f.key}-m" role="status"></span>
+      </div>`;
+}
