@@ -211,6 +211,10 @@ pub const SPECS: [Spec; 13] = {
 pub const MAX_RATE: f64 = 1e5;
 const MAX_RATE_TEXT: &str = "1e5";
 
+/// How close to zero, in ulps of `k`, `k − m_T ω²` must be for undamped
+/// resonance (see [`Params::undamped_resonance`]).
+const RESONANCE_ULPS: f64 = 8.0;
+
 impl Param {
     pub fn spec(self) -> &'static Spec {
         SPECS.iter().find(|s| s.param == self).expect("every Param has a Spec")
@@ -402,13 +406,42 @@ impl Params {
 
     /// Steady response to a drum turning at `omega` (rad/s): `(X, φ)`, the
     /// amplitude (m) and the lag of `Δy` behind the forcing (rad, 0..π).
+    ///
+    /// Finite for every finite `omega ≥ 0` except at undamped resonance
+    /// ([`Params::undamped_resonance`]), where it is `(+∞, π/2)`. Above 1 rad/s
+    /// the ratio is formed with numerator and denominator divided by `ω²`,
+    /// `X = m_c e / |k/ω² − m_T + i c/ω|`, so that neither `ω²` nor the forcing
+    /// overflows: at `ω → ∞` X tends to `m_c e / m_T` (the clothes stay put and
+    /// the machine circles them) instead of becoming 0 or NaN.
     pub fn steady_response(&self, omega: f64) -> (f64, f64) {
-        let re = self.stiffness - self.total_mass() * omega * omega;
-        let im = self.damping * omega;
-        let force = self.clothes_mass * self.eccentricity * omega * omega;
+        let (m, k, c) = (self.total_mass(), self.stiffness, self.damping);
+        let unbalance = self.clothes_mass * self.eccentricity;
+        // (numerator, Re D, Im D), all divided by ω² above 1 rad/s.
+        let (force, re, im) = if omega > 1.0 {
+            (unbalance, k / (omega * omega) - m, c / omega)
+        } else {
+            (unbalance * omega * omega, k - m * omega * omega, c * omega)
+        };
+        if self.undamped_resonance(omega) {
+            // No forcing, no motion; otherwise the amplitude grows without bound.
+            return (if force == 0.0 { 0.0 } else { f64::INFINITY }, std::f64::consts::FRAC_PI_2);
+        }
         // No forcing, no motion, even where the dynamic stiffness vanishes.
         let x = if force == 0.0 { 0.0 } else { force / re.hypot(im) };
         (x, im.atan2(re))
+    }
+
+    /// Whether a drum at `omega` (rad/s) drives this machine at undamped
+    /// resonance: `c = 0` and `k − m_T ω²` is zero to within the rounding of
+    /// its terms (8 ulps of `k`; `ω = √(k/m_T)` computed in `f64` lands within
+    /// about three). There the steady amplitude is infinite and the motion
+    /// grows like `t`.
+    pub fn undamped_resonance(&self, omega: f64) -> bool {
+        let m = self.total_mass();
+        let inertia = m * omega * omega;
+        self.damping == 0.0
+            && omega.is_finite()
+            && (self.stiffness - inertia).abs() <= RESONANCE_ULPS * f64::EPSILON * self.stiffness
     }
 
     /// Initial conditions `(Δy(0), Δẏ(0))` that put the machine on its steady
@@ -440,7 +473,9 @@ impl Params {
 }
 
 /// Quantities that follow from the parameters (see the module docs for the
-/// formulas). With no damping at exactly `r = 1` the two amplitudes are `+∞`.
+/// formulas). At undamped resonance (no damping and `r = 1` to within
+/// rounding, [`Params::undamped_resonance`]) the two amplitudes are `+∞` and
+/// `φ = π/2`; otherwise every field is finite.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(target_arch = "wasm32", derive(serde::Serialize), serde(rename_all = "camelCase"))]
 pub struct Derived {
@@ -555,6 +590,74 @@ mod tests {
         undamped.set(Param::WasherMass, 47.0).unwrap();
         undamped.set(Param::DrumSpeed, 40.0).unwrap();
         assert_eq!(undamped.steady_start(), None);
+    }
+
+    /// The textbook form `X = (m_c e / m_T) r² / √((1 − r²)² + (2ζr)²)`,
+    /// `tan φ = 2ζr / (1 − r²)`, written from `r` and `ζ` (valid where `r²`
+    /// and `r⁴` do not overflow).
+    fn textbook_response(p: &Params, omega: f64) -> (f64, f64) {
+        let r = omega / p.natural_frequency();
+        let zeta = p.damping_ratio();
+        let u = p.clothes_mass * p.eccentricity / p.total_mass();
+        let x = u * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+        (x, (2.0 * zeta * r).atan2(1.0 - r * r))
+    }
+
+    #[test]
+    fn steady_amplitude_stays_finite_at_any_finite_speed() {
+        // Up to ω = 1e60 the textbook form is exact to rounding; beyond that
+        // the response is its limit m_c e / m_T, φ = π (k/ω² and c/ω vanish
+        // against m_T), which both ω² and the forcing m_c e ω² overflow on the
+        // way to (they did: X was 0 at ω = 1e154 and NaN at 1e200).
+        let p = Params::default();
+        let limit = p.clothes_mass * p.eccentricity / p.total_mass();
+        let mut omega: f64 = 1e-300;
+        while omega.is_finite() {
+            let (x, phi) = p.steady_response(omega);
+            assert!(
+                x.is_finite() && x >= 0.0 && (0.0..=std::f64::consts::PI).contains(&phi),
+                "ω = {omega:e}: {x}, {phi}"
+            );
+            let (want_x, want_phi) =
+                if omega < 1e60 { textbook_response(&p, omega) } else { (limit, std::f64::consts::PI) };
+            // 1e-13: a few dozen roundings in either form.
+            assert!((x - want_x).abs() <= 1e-13 * want_x, "ω = {omega:e}: X = {x:e}, want {want_x:e}");
+            assert!((phi - want_phi).abs() <= 1e-13, "ω = {omega:e}: φ = {phi}, want {want_phi}");
+            omega *= 1.37;
+        }
+        for omega in [1e154, 1e200, f64::MAX] {
+            let (x, phi) = p.steady_response(omega);
+            assert!((x - limit).abs() <= 1e-15 * limit && phi == std::f64::consts::PI, "ω = {omega:e}: {x}, {phi}");
+        }
+    }
+
+    #[test]
+    fn undamped_resonance_is_infinite() {
+        // ω = √(k/m_T) in f64: k − m_T ω² rounds to about −1e-11 N/m, not 0,
+        // which used to give X = 1e13 m and φ = π.
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        p.set(Param::DrumSpeed, (1e5f64 / 65.5).sqrt()).unwrap();
+        assert!(p.undamped_resonance(p.drum_speed));
+        let d = p.derived();
+        assert_eq!((d.steady_amplitude, d.phase), (f64::INFINITY, std::f64::consts::FRAC_PI_2));
+        assert_eq!(d.floor_force_amplitude, f64::INFINITY);
+        assert_eq!(p.steady_start(), None);
+        // A part in a million off resonance the undamped response is finite,
+        // in phase below and in antiphase above, as the closed form says.
+        for (r, phase) in [(1.0 - 1e-6, 0.0), (1.0 + 1e-6, std::f64::consts::PI)] {
+            let omega = r * p.natural_frequency();
+            assert!(!p.undamped_resonance(omega));
+            let (x, phi) = p.steady_response(omega);
+            let (want, _) = textbook_response(&p, omega);
+            assert!((x - want).abs() <= 1e-8 * want && phi == phase, "r = {r}: X = {x:e}, φ = {phi}");
+            let mut q = p;
+            q.set(Param::DrumSpeed, omega).unwrap();
+            assert!(q.steady_start().is_some());
+        }
+        // Damped, r = 1 is finite: X = F0 / (c ω).
+        p.set(Param::Damping, 1e-6).unwrap();
+        assert!(p.derived().steady_amplitude.is_finite());
     }
 
     #[test]
