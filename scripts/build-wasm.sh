@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# Build www/pkg/washing_machine_sim.{js,_bg.wasm}: wasm-pack with the size-tuned
-# `wasm` profile, then wasm-opt -Oz from the npm package `binaryen`.
+# Build www/pkg/: wasm-pack with the size-tuned `wasm` profile, then wasm-opt
+# -Oz from the npm package `binaryen`. The generated glue becomes
+# washing_machine_sim_glue.js; the entry module washing_machine_sim.js is
+# src/facade.js, which re-exports it with every call checked in JS first (its
+# header says why). The .d.ts describes the entry module unchanged.
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 WMS_STEP=build-wasm
 cd "$ROOT"
 use_wasm_toolchain || die "no Rust here can build wasm32-unknown-unknown: run scripts/provision.sh (npm test does)."
 wasm-pack --quiet build --profile wasm --target web --out-dir www/pkg --no-pack >/dev/null
+mv www/pkg/washing_machine_sim.js www/pkg/washing_machine_sim_glue.js
+cp src/facade.js www/pkg/washing_machine_sim.js
 wasm=www/pkg/washing_machine_sim_bg.wasm
 # Features as rustc emits them for wasm32-unknown-unknown; names and debug
 # info are dropped here rather than by `strip`, which would also drop the

@@ -31,14 +31,44 @@ fn install_panic_hook() {
     });
 }
 
-/// What a non-number JS value was, for error messages.
+// A JS exception must never unwind through wasm: it would skip restoring the
+// shadow-stack pointer and leave the object's borrow flag set, poisoning the
+// instance. So the facade calls no import that can run user code except
+// through these two, which cannot throw: `Array.isArray` is `catch` (it
+// throws only for a revoked Proxy, and returns no JS value, so wasm-bindgen's
+// catch path leaks nothing), and `readParams` catches everything in JS.
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray(v)`.
+    #[wasm_bindgen(js_namespace = Array, js_name = isArray, catch)]
+    fn try_is_array(v: &JsValue) -> Result<bool, JsValue>;
+}
+
+#[wasm_bindgen(module = "/src/read-params.js")]
+extern "C" {
+    /// `[true, key, value, …]` or `[false, message]`; see the file.
+    #[wasm_bindgen(js_name = readParams)]
+    fn read_params(obj: &JsValue) -> Array;
+}
+
+/// Longest piece of user text quoted in a message.
+const QUOTE_LIMIT: usize = 80;
+
+fn clip(s: &str) -> String {
+    match s.char_indices().nth(QUOTE_LIMIT) {
+        Some((at, _)) => format!("{}…", &s[..at]),
+        None => s.to_owned(),
+    }
+}
+
+/// What a non-number JS value was, for error messages. Runs no user code.
 fn describe(v: &JsValue) -> String {
     if v.is_undefined() {
         "undefined".into()
     } else if v.is_null() {
         "null".into()
     } else if let Some(s) = v.as_string() {
-        format!("the string \"{s}\"")
+        format!("the string \"{}\"", clip(&s))
     } else if let Some(b) = v.as_bool() {
         format!("the boolean {b}")
     } else if v.is_bigint() {
@@ -47,10 +77,12 @@ fn describe(v: &JsValue) -> String {
         "a Symbol".into()
     } else if v.is_function() {
         "a function".into()
-    } else if Array::is_array(v) {
-        "an array".into()
     } else {
-        "an object".into()
+        match try_is_array(v) {
+            Ok(true) => "an array".into(),
+            Ok(false) => "an object".into(),
+            Err(_) => "a revoked Proxy".into(),
+        }
     }
 }
 
@@ -73,26 +105,37 @@ fn step_err(e: StepError) -> JsValue {
 }
 
 /// Reads a params object into validated-by-type changes. `undefined` and
-/// `null` are an empty object when `optional`.
+/// `null` are an empty object when `optional`. Keys are read as `Object.keys`
+/// would, by `readParams` in JS, so that a throwing getter or Proxy trap
+/// becomes an `Error` naming the key.
 fn read_changes(value: &JsValue, optional: bool) -> Result<Vec<(Param, f64)>, JsValue> {
     if optional && (value.is_undefined() || value.is_null()) {
         return Ok(Vec::new());
     }
-    if !value.is_object() || Array::is_array(value) {
+    if !value.is_object() || try_is_array(value) != Ok(false) {
         return Err(param_err(ParamError::NotAnObject { got: describe(value) }));
     }
-    let object: &Object = value.unchecked_ref();
-    let keys = Object::keys(object);
-    let mut changes = Vec::with_capacity(keys.length() as usize);
-    for key in keys.iter() {
-        let name = key.as_string().unwrap_or_default();
+    // A fresh array built by readParams: indexing it runs no user code.
+    let read = read_params(value);
+    if !read.get(0).is_truthy() {
+        return Err(js_err(&read.get(1).as_string().unwrap_or_default()));
+    }
+    let pairs = (read.length() - 1) / 2;
+    let mut changes: Vec<(Param, f64)> = Vec::with_capacity(pairs as usize);
+    for i in 0..pairs {
+        let name = read.get(1 + 2 * i).as_string().unwrap_or_default();
         let param = Param::from_name(&name).map_err(param_err)?;
-        // Reflect::get can throw (a getter, a Proxy): pass that exception on.
-        let v = Reflect::get(object, &key)?;
+        let v = read.get(2 + 2 * i);
         let number = v.as_f64().ok_or_else(|| param_err(ParamError::NotANumber { param, got: describe(&v) }))?;
         changes.push((param, number));
     }
     Ok(changes)
+}
+
+/// A numeric argument: a JS number (NaN and ±∞ included; ranges are checked
+/// by the physics), or an `Error` naming the argument and its range.
+fn number_arg(name: &str, range: &str, v: &JsValue) -> Result<f64, JsValue> {
+    v.as_f64().ok_or_else(|| js_err(&format!("{name} must be a number {range}, got {}", describe(v))))
 }
 
 fn params_from(value: &JsValue) -> Result<Params, JsValue> {
@@ -109,9 +152,7 @@ fn to_object<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
 }
 
 fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
-    dt.as_f64().ok_or_else(|| {
-        js_err(&format!("dt must be a number {STEP_RANGE} (simulated seconds to advance), got {}", describe(dt)))
-    })
+    number_arg("dt", &format!("{STEP_RANGE} (simulated seconds to advance)"), dt)
 }
 
 /// Records one `advanceSampled` call can write (a frame needs a handful).
@@ -149,7 +190,10 @@ impl Simulation {
     /// the record buffer (256) fills, it stops at the last record: call again.
     /// One call per frame replaces a step and six getters per sample.
     #[wasm_bindgen(js_name = advanceSampled)]
-    pub fn advance_sampled(&mut self, until: f64, interval: f64, first_index: f64) -> Result<u32, JsValue> {
+    pub fn advance_sampled(&mut self, until: JsValue, interval: JsValue, first_index: JsValue) -> Result<u32, JsValue> {
+        let until = number_arg("until", "from the current time to 10 s later", &until)?;
+        let interval = number_arg("interval", "> 0 s", &interval)?;
+        let first_index = number_arg("firstIndex", "≥ 0", &first_index)?;
         let n = self.inner.advance_sampled(until, interval, first_index, &mut self.records).map_err(step_err)?;
         Ok(n as u32)
     }
@@ -229,17 +273,18 @@ impl Simulation {
 
     /// Steady amplitude X (m) for a drum turning at `omega` rad/s with the
     /// current parameters: the frequency-response curve, one point per call.
-    /// NaN for a negative or non-finite `omega`.
+    /// `Infinity` only at undamped resonance. Throws unless `omega` is a finite
+    /// number ≥ 0.
     #[wasm_bindgen(js_name = steadyAmplitudeAt)]
-    pub fn steady_amplitude_at(&self, omega: f64) -> f64 {
-        self.response_at(omega).0
+    pub fn steady_amplitude_at(&self, omega: JsValue) -> Result<f64, JsValue> {
+        Ok(self.response_at(&omega)?.0)
     }
 
-    /// Phase lag φ (rad, 0..π) of the steady response at `omega` rad/s; NaN
-    /// for a negative or non-finite `omega`.
+    /// Phase lag φ (rad, 0..π) of the steady response at `omega` rad/s.
+    /// Throws unless `omega` is a finite number ≥ 0.
     #[wasm_bindgen(js_name = phaseAt)]
-    pub fn phase_at(&self, omega: f64) -> f64 {
-        self.response_at(omega).1
+    pub fn phase_at(&self, omega: JsValue) -> Result<f64, JsValue> {
+        Ok(self.response_at(&omega)?.1)
     }
 
     /// Force of the feet on the floor, N (negative: the machine would hop).
@@ -267,13 +312,17 @@ impl Simulation {
     }
 }
 
+/// `omega`'s range in messages.
+const OMEGA_RANGE: &str = "≥ 0 and finite (rad/s)";
+
 impl Simulation {
-    /// `(X, φ)` at `omega`, or NaNs outside `0 ≤ omega < ∞`.
-    fn response_at(&self, omega: f64) -> (f64, f64) {
+    /// `(X, φ)` at `omega`, or an `Error` naming it.
+    fn response_at(&self, omega: &JsValue) -> Result<(f64, f64), JsValue> {
+        let omega = number_arg("omega", OMEGA_RANGE, omega)?;
         if omega.is_finite() && omega >= 0.0 {
-            self.inner.params().steady_response(omega)
+            Ok(self.inner.params().steady_response(omega))
         } else {
-            (f64::NAN, f64::NAN)
+            Err(js_err(&format!("omega = {} is out of range: it must be {OMEGA_RANGE}", js_num(omega))))
         }
     }
 }

@@ -76,7 +76,8 @@ test("extensions for the widget: forcing, steadyAmplitudeAt, phaseAt", () => {
   const d = sim.derived();
   assert.equal(sim.steadyAmplitudeAt(30), d.steadyAmplitude);
   assert.equal(sim.phaseAt(30), d.phase);
-  assert.ok(Number.isNaN(sim.steadyAmplitudeAt(-1)) && Number.isNaN(sim.phaseAt(NaN)));
+  assert.throws(() => sim.steadyAmplitudeAt(-1), /^Error: omega = -1 is out of range: it must be ≥ 0 and finite/);
+  assert.throws(() => sim.phaseAt(NaN), /omega = NaN is out of range/);
   sim.step(0.3);
   const p = sim.params();
   // At constant speed the forcing is m_c e ω² sin ωt.

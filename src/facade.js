@@ -1,0 +1,113 @@
+// The JS API's entry module, `pkg/washing_machine_sim.js`: wasm-bindgen's
+// generated glue (renamed `washing_machine_sim_glue.js` by the build), with
+// every method and getter of `Simulation` and `Rk4Baseline` checked in JS
+// before it enters wasm.
+//
+// Why in JS: wasm-bindgen's glue passes the object's pointer straight to wasm.
+// On a freed object that pointer is 0 and the generated Rust shim throws, and
+// an exception unwinding through wasm skips restoring the shadow-stack
+// pointer (wasm-bindgen issue #1959): every such call leaks stack until
+// healthy objects trap with "memory access out of bounds". A call made from
+// inside the same object's `setParams` (a getter on the params object calling
+// back) would throw "recursive use of an object detected" the same way. So
+// these calls are refused here, with a clear `Error`, and never reach wasm:
+//
+// - the receiver must be an object this module constructed and has not freed,
+//   with its pointer untouched (a forged or copied `__wbg_ptr` is refused);
+// - while `setParams` reads its argument (which can run user code), any other
+//   call on the same object is refused.
+//
+// The check is one WeakMap lookup per call: a frame makes a handful.
+
+import init, * as glue from "./washing_machine_sim_glue.js";
+
+export { initSync } from "./washing_machine_sim_glue.js";
+export default init;
+
+/** @type {WeakMap<object, number>} live objects and the pointer each was given */
+const live = new WeakMap();
+/** @type {WeakSet<object>} objects inside a call that can run user code */
+const busy = new WeakSet();
+/** Methods that read user objects (getters, Proxies) and so may be re-entered. */
+const REENTRANT = new Set(["setParams"]);
+
+/**
+ * @template {abstract new (...args: any) => any} C
+ * @param {C} cls
+ * @param {string} name
+ * @returns {C}
+ */
+function guarded(cls, name) {
+  const proto = cls.prototype;
+  const check = (/** @type {any} */ self, /** @type {string} */ member) => {
+    const ptr = live.get(self);
+    if (ptr === undefined) {
+      let freed = false;
+      try {
+        freed = self instanceof cls && self.__wbg_ptr === 0;
+      } catch {
+        // a revoked Proxy as the receiver: not a Simulation either
+      }
+      throw new Error(freed ? `this ${name} has been freed` : `${name}.${member} called on something that is not a ${name}`);
+    }
+    if (self.__wbg_ptr !== ptr) throw new Error(`this ${name}'s internal pointer was tampered with; create a new ${name}`);
+    if (busy.has(self)) {
+      throw new Error(`${name}.${member} was called from inside this ${name}'s own setParams (a getter or Proxy on its argument); call it afterwards`);
+    }
+  };
+  for (const member of Object.getOwnPropertyNames(proto)) {
+    if (member === "constructor" || member.startsWith("__")) continue;
+    const d = /** @type {PropertyDescriptor} */ (Object.getOwnPropertyDescriptor(proto, member));
+    if (typeof d.value === "function") {
+      const fn = d.value;
+      if (member === "free") {
+        d.value = {
+          free() {
+            check(this, member);
+            live.delete(this);
+            fn.call(this);
+          },
+        }.free;
+      } else if (REENTRANT.has(member)) {
+        d.value = {
+          [member](/** @type {any[]} */ ...args) {
+            check(this, member);
+            busy.add(this);
+            try {
+              return fn.apply(this, args);
+            } finally {
+              busy.delete(this);
+            }
+          },
+        }[member];
+      } else {
+        d.value = {
+          [member](/** @type {any[]} */ ...args) {
+            check(this, member);
+            return fn.apply(this, args);
+          },
+        }[member];
+      }
+    }
+    if (d.get) {
+      const get = d.get;
+      d.get = function () {
+        check(this, member);
+        return get.call(this);
+      };
+    }
+    Object.defineProperty(proto, member, d);
+  }
+  // Construction goes through a Proxy so that each new object is recorded;
+  // `instanceof`, `prototype` and statics are the class's own.
+  return new Proxy(cls, {
+    construct(target, args, newTarget) {
+      const self = Reflect.construct(target, args, newTarget);
+      live.set(self, self.__wbg_ptr);
+      return self;
+    },
+  });
+}
+
+export const Simulation = guarded(glue.Simulation, "Simulation");
+export const Rk4Baseline = guarded(glue.Rk4Baseline, "Rk4Baseline");
