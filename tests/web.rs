@@ -4,6 +4,7 @@
 
 use js_sys::{Object, Reflect};
 use washing_machine_sim::wasm::Simulation;
+use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
@@ -251,5 +252,59 @@ fn memory_does_not_grow_over_a_million_steps() {
         sim.step(dt.clone()).unwrap();
     }
     assert_eq!(bytes(), before, "wasm memory grew while stepping");
+    assert!(sim.displacement().is_finite());
+}
+
+#[wasm_bindgen(inline_js = r#"
+export function hostile() {
+  const { proxy: revoked, revoke } = Proxy.revocable({}, {});
+  revoke();
+  return [
+    [new Proxy({ damping: 1 }, { ownKeys() { throw new Error("no keys"); } }), "params: listing its keys threw Error: no keys"],
+    [new Proxy({ damping: 1 }, { getOwnPropertyDescriptor() { throw new Error("no"); } }), "params[\"damping\"]: reading its property descriptor threw Error: no"],
+    [new Proxy({ damping: 1 }, { ownKeys: () => ["damping", "damping"] }), "params: listing its keys threw TypeError"],
+    [revoked, "params must be an object of parameter values, got a revoked Proxy"],
+    [{ damping: revoked }, "damping must be a number ≥ 0 and ≤ 1e8 N·s/m, got a revoked Proxy"],
+    [{ get stiffness() { throw 42; } }, "params[\"stiffness\"]: reading its value threw 42"],
+  ];
+}
+export function revoked() {
+  const { proxy, revoke } = Proxy.revocable({}, {});
+  revoke();
+  return proxy;
+}
+"#)]
+extern "C" {
+    fn hostile() -> js_sys::Array;
+    fn revoked() -> JsValue;
+}
+
+/// In each engine: objects that run code while being read (throwing Proxy
+/// traps and getters, revoked Proxies) are refused with an Error naming the
+/// key, the simulation is bit-identical, and it still steps.
+#[wasm_bindgen_test]
+fn hostile_params_objects_are_refused_in_this_engine() {
+    let mut sim = Simulation::new(obj(&[("spinUpTime", num(3.0))])).unwrap();
+    sim.step(num(0.4)).unwrap();
+    let before = snapshot(&sim);
+    for case in hostile().iter() {
+        let case: js_sys::Array = case.unchecked_into();
+        let (value, expect) = (case.get(0), case.get(1).as_string().unwrap());
+        let err = message(sim.set_params(value.clone()).unwrap_err());
+        assert!(err.starts_with(&expect), "setParams: {err:?} does not start with {expect:?}");
+        assert_eq!(snapshot(&sim), before);
+        let err = message(Simulation::new(value).err().expect("constructor should throw"));
+        assert!(err.starts_with(&expect), "constructor: {err:?}");
+    }
+    for (what, call) in [
+        ("dt", sim.step(revoked()).map(|_| ()).unwrap_err()),
+        ("until", sim.advance_sampled(revoked(), num(0.01), num(0.0)).map(|_| ()).unwrap_err()),
+        ("omega", sim.steady_amplitude_at("0x10".into()).map(|_| ()).unwrap_err()),
+    ] {
+        let err = message(call);
+        assert!(err.starts_with(&format!("{what} must be a number")), "{err}");
+    }
+    assert_eq!(snapshot(&sim), before);
+    sim.step(num(0.1)).unwrap();
     assert!(sim.displacement().is_finite());
 }
