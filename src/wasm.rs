@@ -55,10 +55,13 @@ extern "C" {
 const QUOTE_LIMIT: usize = 80;
 
 fn clip(s: &str) -> String {
-    match s.char_indices().nth(QUOTE_LIMIT) {
-        Some((at, _)) => format!("{}…", &s[..at]),
-        None => s.to_owned(),
+    // By chars, not by slicing: a slice's char-boundary panic would pull
+    // core's Unicode tables (several KB) into the download.
+    let mut out: String = s.chars().take(QUOTE_LIMIT).collect();
+    if s.chars().nth(QUOTE_LIMIT).is_some() {
+        out.push('…');
     }
+    out
 }
 
 /// What a non-number JS value was, for error messages. Runs no user code.
