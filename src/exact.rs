@@ -20,6 +20,13 @@
 //!   `S̃ = e^{−στ} S(τ)`, evaluated on short panels with 5-point Gauss–Legendre
 //!   quadrature (degree 9). It is closed-form apart from that quadrature,
 //!   whose error is estimated by halving the panels (see the tests).
+//! * Spin-up far above resonance: the same Duhamel integral for the centre of
+//!   mass `z = Δy + u sin θ` (`u = m_c e / m_T`), which obeys
+//!   `m z̈ + c ż + k z = u (c θ̇ cos θ + k sin θ)` (substitute `Δy = z − u sin θ`
+//!   into the equation above: the `m u d²(sin θ)/dt²` terms cancel). Its
+//!   forcing carries no `ω²`, so the rounding of the drum phase, which the
+//!   `Δy` integral multiplies by up to `r`, costs it only `u δ`; and
+//!   `Δy = z − u sin θ` at the end.
 
 use crate::model::Params;
 
@@ -117,15 +124,46 @@ fn gl5() -> [(f64, f64); 5] {
 /// Duhamel reference for the spin-up in `p` (`θ̇ = ω min(t/T_s, 1)`): `(Δy, Δẏ)`
 /// at each of the increasing `times`, marching panels no longer than `panel`.
 pub fn spin_up(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
-    let (m, c, k) = (p.total_mass(), p.damping, p.stiffness);
-    let free = Free::new(m, c, k);
     let unbalance = p.clothes_mass * p.eccentricity;
     let (w, ts) = (p.drum_speed, p.spin_up_time);
-    let nodes = gl5();
     let force = |t: f64| {
         let (th, dth, ddth) = spin_up_law(w, ts, t);
         unbalance * (dth * dth * th.sin() - ddth * th.cos())
     };
+    duhamel(p, times, panel, (p.initial_displacement, p.initial_velocity), force)
+}
+
+/// [`spin_up`] by way of the centre of mass (see the module docs): the
+/// reference far above resonance.
+pub fn spin_up_centre_of_mass(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
+    let (c, k) = (p.damping, p.stiffness);
+    let u = p.clothes_mass * p.eccentricity / p.total_mass();
+    let (w, ts) = (p.drum_speed, p.spin_up_time);
+    let force = |t: f64| {
+        let (th, dth, _) = spin_up_law(w, ts, t);
+        u * (c * dth * th.cos() + k * th.sin())
+    };
+    let (_, dth0, _) = spin_up_law(w, ts, 0.0);
+    let start = (p.initial_displacement, p.initial_velocity + u * dth0);
+    let z = duhamel(p, times, panel, start, force);
+    times
+        .iter()
+        .zip(z)
+        .map(|(&t, (z, dz))| {
+            let (th, dth, _) = spin_up_law(w, ts, t);
+            (z - u * th.sin(), dz - u * dth * th.cos())
+        })
+        .collect()
+}
+
+/// `(x, ẋ)` of `m ẍ + c ẋ + k x = force(t)` from `start` at `t = 0`, at each
+/// of the increasing `times`, by Duhamel's integral on panels no longer than
+/// `panel` that never straddle the end of the spin-up, where `force` jumps.
+fn duhamel(p: &Params, times: &[f64], panel: f64, start: (f64, f64), force: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    let (m, c, k) = (p.total_mass(), p.damping, p.stiffness);
+    let free = Free::new(m, c, k);
+    let ts = p.spin_up_time;
+    let nodes = gl5();
     // One panel [a, b] that does not straddle T_s: free motion of the state
     // plus the forced response ∫ S̃(b − τ) f(τ) dτ / m and its derivative.
     let panel_step = |(x, v): (f64, f64), a: f64, b: f64| -> (f64, f64) {
@@ -148,7 +186,7 @@ pub fn spin_up(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
         }
     };
     let mut out = Vec::with_capacity(times.len());
-    let (mut t, mut s) = (0.0, (p.initial_displacement, p.initial_velocity));
+    let (mut t, mut s) = (0.0, start);
     for &target in times {
         while t + panel <= target {
             s = advance(s, t, t + panel);

@@ -1,24 +1,62 @@
 //! Time stepping that is exact up to round-off, for any step length.
 //!
-//! The equation is linear, `m Δÿ + c Δẏ + k Δy = f(t)`, so its exact solution
-//! over a substep of length `h` is the variation-of-constants formula
+//! The equation is linear, `m_T Δÿ + c Δẏ + k Δy = f(t)`, so its exact
+//! solution over a substep of length `h` is the variation-of-constants formula
 //!
 //! ```text
-//! x(t + h) = Φ(h) x(t) + ∫₀ʰ Φ(h − τ) b f(t + τ) dτ,     x = (Δy, Δẏ)
+//! x(t + h) = Φ(h) x(t) + ∫₀ʰ Φ(h − τ) b f(t + τ) dτ
 //! ```
 //!
-//! with `Φ(h) = exp(M h)` the homogeneous propagator. The integrator works in
-//! scaled coordinates `z = (Δy, Δẏ / ω_n)`, in which
-//! `M = [[0, ω_n], [−ω_n, −2σ]]`, `2σ = c/m`, and every entry is a rate of the
-//! same kind, so a matrix norm measures how much happens in a substep.
+//! with `Φ(h) = exp(M h)` the homogeneous propagator.
 //!
-//! * **Constant drum speed** (`θ = θ₀ + ω t`). The forcing `F0 sin θ` is itself
-//!   the solution of a linear ODE, so appending `a sin θ` and `a cos θ`
-//!   (`a = F0/k`, the static deflection under `F0`) to the state makes the whole
-//!   system linear and time-invariant:
+//! # Two frames
+//!
+//! The state `q` is integrated in one of two coordinate frames ([`Frame`]),
+//! both in m and m/s, with `u = m_c e / m_T`:
+//!
+//! * [`Frame::Housing`]: `q = (Δy, Δẏ)`, forced by `f/m_T = u (θ̇² sin θ − θ̈ cos θ)`.
+//! * [`Frame::CentreOfMass`]: `q = (z, ż)` with `z = Δy + u sin θ`, the
+//!   displacement of the centre of mass of housing, drum and clothes. Putting
+//!   `Δy = z − u sin θ` into `m_T Δÿ + c Δẏ + k Δy = −m_c e d²(sin θ)/dt²`
+//!   cancels the inertia of the clothes and leaves only the feet's forces:
 //!
 //!   ```text
-//!   d/dt [z0, z1, z2, z3] = [[0, ω_n, 0, 0], [−ω_n, −2σ, ω_n, 0], [0, 0, 0, ω], [0, 0, −ω, 0]] z
+//!   m_T z̈ + c ż + k z = u (c θ̇ cos θ + k sin θ)
+//!   ```
+//!
+//!   with no `ω²` and no `θ̈` in the forcing.
+//!
+//! Far above resonance (`r ≫ 1`) the housing circles the clothes, `Δy ≈ −u sin θ`,
+//! and in the housing frame that motion is the near-cancellation of a forcing
+//! `u ω²` against the inertia: every rounding of the drum phase `δ` becomes an
+//! impulse whose free oscillation is `r δ u`, so errors grow with `r` (or with
+//! `ωT` when the run is shorter than a natural period). The centre of mass
+//! barely moves there, and its forcing is `u ω_n²`-small, so the same rounding
+//! costs `δ u / r`. Below resonance the roles swap (`Δy ≈ u r² sin θ` is small
+//! while `z ≈ u sin θ` is not), so the frame follows the drum: the centre of
+//! mass whenever the drum runs faster than `ω_n` during the motor segment
+//! ([`Frame::for_motion`]), the housing otherwise.
+//!
+//! # Scaled coordinates and substeps
+//!
+//! Inside a substep the state is scaled to `(q₀, q₁ / s)` with
+//! `s = max(ω_n, ω)`, so that with `2σ = c/m_T`
+//!
+//! ```text
+//! M = [[0, s], [−ω_n²/s, −2σ]]
+//! ```
+//!
+//! has entries no larger than the physical rates `ω_n`, `ω` and `2σ`, and its
+//! norm measures how much happens in a substep.
+//!
+//! * **Constant drum speed** (`θ = θ₀ + ω t`). The forcing is a combination of
+//!   `S = u sin θ` and `C = u cos θ`, themselves the solution of a linear ODE,
+//!   so appending them to the state makes the system linear and time-invariant:
+//!
+//!   ```text
+//!   d/dt [q₀, q₁/s, S, C] = [[0, s, 0, 0], [−ω_n²/s, −2σ, a_S, a_C], [0, 0, 0, ω], [0, 0, −ω, 0]] · [q₀, q₁/s, S, C]
+//!   a_S = ω²/s, a_C = 0              (housing frame)
+//!   a_S = ω_n²/s, a_C = 2σ ω/s       (centre-of-mass frame)
 //!   ```
 //!
 //!   and one 4×4 matrix exponential (glam's `DMat4`) advances it exactly. It
@@ -26,33 +64,47 @@
 //!   particular-solution formula would divide by zero. The appended states are
 //!   re-seeded from the exact drum angle every substep, so their phase never
 //!   drifts.
-//! * **During a speed ramp** the forcing `m_c e (θ̇² sin θ − θ̈ cos θ)` is a chirp,
-//!   not an LTI signal. The integral above is taken with 8-point Gauss–Legendre
-//!   quadrature (exact for polynomials of degree 15) against the exact `Φ`, so
-//!   the only error is the quadrature's, about `(ρh)¹⁶/16!`-small.
+//! * **During a speed ramp** the forcing is a chirp, not an LTI signal. The
+//!   integral above is taken with 8-point Gauss–Legendre quadrature (exact for
+//!   polynomials of degree 15) against the exact `Φ`, so the only error is the
+//!   quadrature's, about `(ρh)¹⁶/16!`-small.
 //!
 //! Substeps are sized so that `ρ h ≤ 1`, with `ρ` the 1-norm of the scaled
-//! system matrix plus the forcing's own bandwidth (`θ̇` and `√|θ̈|` during a
-//! ramp); steps never straddle the end of a ramp, where `θ̈` jumps. The matrix
+//! system matrix plus, during a ramp, the forcing's own bandwidth (`θ̇` and
+//! `√|θ̈|`); steps never straddle the end of a ramp, where `θ̈` jumps. The matrix
 //! exponentials use a degree-16 Taylor polynomial after scaling the argument's
 //! norm below ½ (truncation below 1e-19, far under round-off), with squaring.
 //! They are cached per substep length, so steady frame rates pay for them once.
 //!
+//! # Work
+//!
+//! A call costs about one unit per constant-speed substep and [`RAMP_COST`]
+//! units per ramp substep (eight forcing evaluations); [`Integrator::work`]
+//! counts them before a step is taken and [`Integrator::max_span`] inverts
+//! that, so a caller can bound the work of every call.
+//!
 //! Nothing here allocates.
 
-use crate::spin::{forcing, Spin};
+use crate::spin::Spin;
 use glam::{DMat2, DMat4, DVec2, DVec4};
 use std::ops::{Add, Mul};
 
-/// Index of `Δy` (m) in [`State`].
+/// Index of the displacement (`Δy` or `z`, m) in [`State`].
 pub const DISPLACEMENT: usize = 0;
-/// Index of `Δẏ` (m/s) in [`State`].
+/// Index of the velocity (`Δẏ` or `ż`, m/s) in [`State`].
 pub const VELOCITY: usize = 1;
-/// The time-varying state: `[Δy, Δẏ]`.
+/// The time-varying state: `[Δy, Δẏ]` in the housing frame, `[z, ż]` in the
+/// centre-of-mass frame (see [`Frame`]).
 pub type State = [f64; 2];
 
 /// Largest `ρ h` a substep may take (see the module docs).
 const SUBSTEP_RATE_LIMIT: f64 = 1.0;
+
+/// Work units of one ramp substep, against one for a constant-speed substep:
+/// eight forcing evaluations (each a `sin_cos`) and sixteen 2-vector updates
+/// against one `sin_cos` and a 4×4 product. Measured natively at 4–7×
+/// (`cargo bench --bench worst_case`).
+pub const RAMP_COST: f64 = 6.0;
 
 /// Coefficients of `m Δÿ + c Δẏ + k Δy = m_c e (θ̇² sin θ − θ̈ cos θ)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,6 +117,51 @@ pub struct Coefficients {
     pub stiffness: f64,
     /// `m_c e`, kg·m.
     pub unbalance: f64,
+}
+
+/// The coordinates a [`State`] is expressed in (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// `q = (Δy, Δẏ)`: the housing about its static equilibrium.
+    Housing,
+    /// `q = (z, ż)`, `z = Δy + u sin θ`, `u = m_c e / m_T`: the centre of mass.
+    CentreOfMass,
+}
+
+impl Frame {
+    /// The frame for a motor segment whose fastest speed is `top_speed`
+    /// (rad/s) on a machine of natural frequency `omega_n`: the centre of
+    /// mass above resonance, the housing at or below it.
+    pub fn for_motion(top_speed: f64, omega_n: f64) -> Frame {
+        if top_speed > omega_n {
+            Frame::CentreOfMass
+        } else {
+            Frame::Housing
+        }
+    }
+
+    /// `(Δy, Δẏ)` from a state in this frame, with `u = m_c e / m_T` (m) and
+    /// the drum's `(θ, θ̇, θ̈)` at the state's time.
+    pub fn to_housing(self, q: State, u: f64, (theta, omega, _): (f64, f64, f64)) -> State {
+        match self {
+            Frame::Housing => q,
+            Frame::CentreOfMass => {
+                let (s, c) = theta.sin_cos();
+                [q[DISPLACEMENT] - u * s, q[VELOCITY] - u * omega * c]
+            }
+        }
+    }
+
+    /// The state in this frame from `(Δy, Δẏ)`; the inverse of [`Frame::to_housing`].
+    pub fn from_housing(self, x: State, u: f64, (theta, omega, _): (f64, f64, f64)) -> State {
+        match self {
+            Frame::Housing => x,
+            Frame::CentreOfMass => {
+                let (s, c) = theta.sin_cos();
+                [x[DISPLACEMENT] + u * s, x[VELOCITY] + u * omega * c]
+            }
+        }
+    }
 }
 
 /// Gauss–Legendre nodes on [0, 1] and their weights, 8 points.
@@ -122,14 +219,16 @@ fn norm1_4(m: DMat4) -> f64 {
 struct ConstantCache {
     h: f64,
     omega: f64,
+    frame: Frame,
     phi: DMat4,
 }
 
 #[derive(Clone, Copy, Debug)]
 struct RampCache {
     h: f64,
+    scale: f64,
     phi: DMat2,
-    /// `w_i h Φ(h (1 − x_i)) e₁ / (m ω_n)`: what a unit force at node `i`
+    /// `w_i h Φ(h (1 − x_i)) e₂`: what a unit scaled forcing at node `i`
     /// contributes to the scaled state at the end of the substep.
     kernel: [DVec2; GAUSS_NODES],
 }
@@ -141,8 +240,12 @@ pub struct Integrator {
     coeffs: Coefficients,
     omega_n: f64,
     two_sigma: f64,
+    /// `u = m_c e / m_T`, m.
+    offset: f64,
     constant: Option<ConstantCache>,
     ramp: Option<RampCache>,
+    /// Work units done so far (see [`RAMP_COST`]), to check [`Integrator::work`].
+    done: f64,
 }
 
 impl Integrator {
@@ -151,8 +254,10 @@ impl Integrator {
             coeffs,
             omega_n: (coeffs.stiffness / coeffs.mass).sqrt(),
             two_sigma: coeffs.damping / coeffs.mass,
+            offset: coeffs.unbalance / coeffs.mass,
             constant: None,
             ramp: None,
+            done: 0.0,
         }
     }
 
@@ -160,108 +265,180 @@ impl Integrator {
         &self.coeffs
     }
 
-    /// The scaled homogeneous matrix `M`.
-    fn homogeneous(&self) -> DMat2 {
-        DMat2::from_cols(DVec2::new(0.0, -self.omega_n), DVec2::new(self.omega_n, -self.two_sigma))
+    /// Work units done since creation: one per constant-speed substep,
+    /// [`RAMP_COST`] per ramp substep.
+    pub fn work_done(&self) -> f64 {
+        self.done
     }
 
-    /// The scaled 4×4 system matrix at constant speed `omega`.
-    fn augmented(&self, omega: f64) -> DMat4 {
+    /// `ω_n = √(k/m_T)`, rad/s.
+    pub fn natural_frequency(&self) -> f64 {
+        self.omega_n
+    }
+
+    /// `u = m_c e / m_T`, m: the centre of mass's offset per unit `sin θ`.
+    pub fn offset(&self) -> f64 {
+        self.offset
+    }
+
+    /// The scaled homogeneous matrix `M` for velocity scale `s`.
+    fn homogeneous(&self, s: f64) -> DMat2 {
         let wn = self.omega_n;
-        DMat4::from_cols(
-            DVec4::new(0.0, -wn, 0.0, 0.0),
-            DVec4::new(wn, -self.two_sigma, 0.0, 0.0),
-            DVec4::new(0.0, wn, 0.0, -omega),
-            DVec4::new(0.0, 0.0, omega, 0.0),
-        )
+        DMat2::from_cols(DVec2::new(0.0, -wn * (wn / s)), DVec2::new(s, -self.two_sigma))
     }
 
-    /// Advances `state` from time `t` by `dt > 0` under the motor programme
-    /// `spin` (whose `t0 ≤ t`).
-    pub fn advance(&mut self, state: &mut State, spin: &Spin, t: f64, dt: f64) {
+    /// The scaled 4×4 system matrix at constant speed `omega`, and its
+    /// velocity scale `s`.
+    fn augmented(&self, omega: f64, frame: Frame) -> (DMat4, f64) {
+        let wn = self.omega_n;
+        let s = wn.max(omega);
+        let (a_s, a_c) = match frame {
+            Frame::Housing => (omega * (omega / s), 0.0),
+            Frame::CentreOfMass => (wn * (wn / s), self.two_sigma * (omega / s)),
+        };
+        let m = DMat4::from_cols(
+            DVec4::new(0.0, -wn * (wn / s), 0.0, 0.0),
+            DVec4::new(s, -self.two_sigma, 0.0, 0.0),
+            DVec4::new(0.0, a_s, 0.0, -omega),
+            DVec4::new(0.0, a_c, omega, 0.0),
+        );
+        (m, s)
+    }
+
+    /// Substep rate `ρ` at constant speed `omega`, 1/s.
+    fn constant_rate(&self, omega: f64, frame: Frame) -> f64 {
+        norm1_4(self.augmented(omega, frame).0)
+    }
+
+    /// Velocity scale and substep rate `ρ` during the ramp of `spin`.
+    fn ramp_rate(&self, spin: &Spin) -> (f64, f64) {
+        let s = self.omega_n.max(spin.max_speed());
+        let bandwidth = spin.max_speed() + spin.accel().abs().sqrt();
+        (s, norm1_2(self.homogeneous(s)) + bandwidth)
+    }
+
+    /// Rates of the two kinds of substep from time `t` on: `(ramp time
+    /// left, ramp rate, constant-speed rate)`.
+    fn rates(&self, frame: Frame, spin: &Spin, t: f64) -> (f64, f64, f64) {
+        let ramp_left = if spin.ramping_at(t) { spin.ramp_end() - t } else { 0.0 };
+        let ramp_rate = if ramp_left > 0.0 { self.ramp_rate(spin).1 } else { 0.0 };
+        (ramp_left, ramp_rate, self.constant_rate(spin.omega1, frame))
+    }
+
+    /// Work units (see [`RAMP_COST`]) that [`Integrator::advance`] from `t`
+    /// by `dt` takes, to within one substep per segment.
+    pub fn work(&self, frame: Frame, spin: &Spin, t: f64, dt: f64) -> f64 {
+        let (ramp_left, ramp_rate, constant_rate) = self.rates(frame, spin, t);
+        let ramp = dt.min(ramp_left);
+        RAMP_COST * ramp_rate * ramp + constant_rate * (dt - ramp).max(0.0)
+    }
+
+    /// The longest span from `t` whose [`Integrator::work`] is at most
+    /// `budget`, s; with the fastest rate involved, 1/s.
+    pub fn max_span(&self, frame: Frame, spin: &Spin, t: f64, budget: f64) -> (f64, f64) {
+        let (ramp_left, ramp_rate, constant_rate) = self.rates(frame, spin, t);
+        let ramp_work = RAMP_COST * ramp_rate * ramp_left;
+        let rate = ramp_rate.max(constant_rate);
+        if ramp_work >= budget {
+            (budget / (RAMP_COST * ramp_rate), rate)
+        } else {
+            (ramp_left + (budget - ramp_work) / constant_rate, rate)
+        }
+    }
+
+    /// Advances `q` (in `frame`) from time `t` by `dt > 0` under the motor
+    /// programme `spin` (whose `t0 ≤ t`).
+    pub fn advance(&mut self, q: &mut State, frame: Frame, spin: &Spin, t: f64, dt: f64) {
         let end = t + dt;
         let ramp_end = spin.ramp_end();
         if spin.ramping_at(t) && ramp_end < end {
-            self.advance_ramp(state, spin, t, ramp_end);
-            self.advance_constant(state, spin, ramp_end, end);
+            self.advance_ramp(q, frame, spin, t, ramp_end);
+            self.advance_constant(q, frame, spin, ramp_end, end);
         } else if spin.ramping_at(t) {
-            self.advance_ramp(state, spin, t, end);
+            self.advance_ramp(q, frame, spin, t, end);
         } else {
-            self.advance_constant(state, spin, t, end);
+            self.advance_constant(q, frame, spin, t, end);
         }
     }
 
     fn substeps(rate: f64, span: f64) -> (usize, f64) {
-        // `rate` is bounded by model::MAX_RATE and `span` by the largest step,
-        // so the count stays far inside usize.
+        // Callers bound rate × span (see `work`), so the count stays far
+        // inside usize.
         let n = (rate * span / SUBSTEP_RATE_LIMIT).ceil().max(1.0) as usize;
         (n, span / n as f64)
     }
 
-    fn advance_constant(&mut self, state: &mut State, spin: &Spin, from: f64, to: f64) {
+    fn advance_constant(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64) {
         let omega = spin.omega1;
-        let a = self.augmented(omega);
-        let (n, h) = Self::substeps(norm1_4(a), to - from);
+        let (a, s) = self.augmented(omega, frame);
+        let norm = norm1_4(a);
+        let (n, h) = Self::substeps(norm, to - from);
+        self.done += n as f64;
         let phi = match self.constant {
-            Some(c) if c.h == h && c.omega == omega => c.phi,
+            Some(c) if c.h == h && c.omega == omega && c.frame == frame => c.phi,
             _ => {
-                let phi = expm(a * h, norm1_4(a) * h, DMat4::IDENTITY);
-                self.constant = Some(ConstantCache { h, omega, phi });
+                let phi = expm(a * h, norm * h, DMat4::IDENTITY);
+                self.constant = Some(ConstantCache { h, omega, frame, phi });
                 phi
             }
         };
-        // a = F0 / k: the forcing states in units of the static deflection.
-        let amp = self.coeffs.unbalance * omega * omega / self.coeffs.stiffness;
-        let wn = self.omega_n;
-        let mut z = DVec2::new(state[DISPLACEMENT], state[VELOCITY] / wn);
+        let u = self.offset;
+        let mut z = DVec2::new(q[DISPLACEMENT], q[VELOCITY] / s);
         // The drum angle at each substep is θ(from) + ω·i·h. Taking sin and cos
         // of θ(from) once and of the small ω·i·h per substep (angle addition)
         // keeps each substep's phase to ~1e-16 rad instead of one ulp of a
-        // large θ (1e-11 rad at θ ~ 1e5), which at high r would random-walk
-        // into the motion over the many substeps of a step.
+        // large θ (1e-11 rad at θ ~ 1e5).
         let (s0, c0) = spin.at(from).0.sin_cos();
         for i in 0..n {
             let (si, ci) = (omega * (i as f64 * h)).sin_cos();
-            let (s, c) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
-            let next = phi * DVec4::new(z.x, z.y, amp * s, amp * c);
+            let (sn, cs) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
+            let next = phi * DVec4::new(z.x, z.y, u * sn, u * cs);
             z = DVec2::new(next.x, next.y);
         }
-        state[DISPLACEMENT] = z.x;
-        state[VELOCITY] = z.y * wn;
+        q[DISPLACEMENT] = z.x;
+        q[VELOCITY] = z.y * s;
     }
 
-    fn advance_ramp(&mut self, state: &mut State, spin: &Spin, from: f64, to: f64) {
-        let m = self.homogeneous();
-        let bandwidth = spin.max_speed() + spin.accel().abs().sqrt();
-        let (n, h) = Self::substeps(norm1_2(m) + bandwidth, to - from);
+    fn advance_ramp(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64) {
+        let (s, rate) = self.ramp_rate(spin);
+        let (n, h) = Self::substeps(rate, to - from);
+        self.done += RAMP_COST * n as f64;
+        let m = self.homogeneous(s);
         let cache = match self.ramp {
-            Some(c) if c.h == h => c,
+            Some(c) if c.h == h && c.scale == s => c,
             _ => {
                 let phi = expm(m * h, norm1_2(m) * h, DMat2::IDENTITY);
-                let input = 1.0 / (self.coeffs.mass * self.omega_n);
                 let mut kernel = [DVec2::ZERO; GAUSS_NODES];
                 for (k, &(x, w)) in kernel.iter_mut().zip(GL8.iter()) {
                     let tau = h * (1.0 - x);
-                    *k = expm(m * tau, norm1_2(m) * tau, DMat2::IDENTITY).y_axis * (w * h * input);
+                    *k = expm(m * tau, norm1_2(m) * tau, DMat2::IDENTITY).y_axis * (w * h);
                 }
-                let c = RampCache { h, phi, kernel };
+                let c = RampCache { h, scale: s, phi, kernel };
                 self.ramp = Some(c);
                 c
             }
         };
-        let wn = self.omega_n;
-        let unbalance = self.coeffs.unbalance;
-        let mut z = DVec2::new(state[DISPLACEMENT], state[VELOCITY] / wn);
+        // The forcing of the scaled velocity, per frame (see the module docs).
+        let u = self.offset / s;
+        let (wn2, two_sigma) = (self.omega_n * self.omega_n, self.two_sigma);
+        let forcing = |(theta, omega, accel): (f64, f64, f64)| -> f64 {
+            let (sn, cs) = theta.sin_cos();
+            match frame {
+                Frame::Housing => u * (omega * omega * sn - accel * cs),
+                Frame::CentreOfMass => u * (wn2 * sn + two_sigma * omega * cs),
+            }
+        };
+        let mut z = DVec2::new(q[DISPLACEMENT], q[VELOCITY] / s);
         for i in 0..n {
             let t0 = from + i as f64 * h;
             let mut next = cache.phi * z;
             for (k, &(x, _)) in cache.kernel.iter().zip(GL8.iter()) {
-                next += *k * forcing(unbalance, spin.at(t0 + x * h));
+                next += *k * forcing(spin.at(t0 + x * h));
             }
             z = next;
         }
-        state[DISPLACEMENT] = z.x;
-        state[VELOCITY] = z.y * wn;
+        q[DISPLACEMENT] = z.x;
+        q[VELOCITY] = z.y * s;
     }
 }
 

@@ -249,6 +249,11 @@ pub enum ParamError {
     TooFast { rate: f64, natural_frequency: f64, damping_rate: f64, drum_speed: f64 },
     /// The params argument itself is not an object.
     NotAnObject { got: String },
+    /// Each value is valid, but applied to the machine as it moves now the
+    /// change would carry the motion beyond what the simulation can represent
+    /// ([`crate::simulation::MAX_MAGNITUDE`]): the keys changed, and the
+    /// amplitude (m) and peak speed (m/s) the motion would have had.
+    WouldOverflow { changed: String, amplitude: f64, speed: f64 },
 }
 
 impl ParamError {
@@ -281,6 +286,15 @@ impl ParamError {
                 num(*rate)
             ),
             ParamError::NotAnObject { got } => format!("params must be an object of parameter values, got {got}"),
+            ParamError::WouldOverflow { changed, amplitude, speed } => format!(
+                "changing {changed} was refused: with the machine moving as it does now, the motion would grow \
+                 beyond what the simulation can represent (its amplitude √(Δy² + (Δẏ/ω_n)²) would be {} m and \
+                 its peak speed {} m/s, and both must stay ≤ {}); nothing changed. Change less at once, add \
+                 damping, or reset() first",
+                num(*amplitude),
+                num(*speed),
+                crate::simulation::MAX_MAGNITUDE_TEXT
+            ),
         }
     }
 }

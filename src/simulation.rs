@@ -1,27 +1,84 @@
 //! The simulation as the widget drives it: parameters, state, clock and motor,
 //! with `step`, `reset` and validated all-or-nothing parameter changes.
 //!
-//! State layout: `[Δy, Δẏ]` (m, m/s) about the current static equilibrium, see
-//! [`crate::integrator::State`]; time `t` (s) and the motor segment
-//! ([`crate::spin::Spin`]) complete it. Everything the JS API offers is here in
-//! plain Rust; `wasm.rs` only translates.
+//! State layout: `[q₀, q₁]` (m, m/s) in the integrator's [`Frame`]: `[Δy, Δẏ]`
+//! about the current static equilibrium, or the centre of mass `[z, ż]`,
+//! `z = Δy + (m_c e / m_T) sin θ`, whenever the drum runs above resonance (see
+//! [`crate::integrator`]); the getters always report the housing's `Δy`, `Δẏ`.
+//! Time `t` (s) and the motor segment ([`crate::spin::Spin`]) complete it.
+//! Everything the JS API offers is here in plain Rust; `wasm.rs` only
+//! translates.
+//!
+//! # Limits every accepted call keeps
+//!
+//! * **Bounded work.** One call may do at most [`WORK_LIMIT`] units of
+//!   integrator work ([`crate::integrator::RAMP_COST`] per spin-up substep,
+//!   one per constant-speed substep; a substep covers about one radian of the
+//!   fastest motion, `ω_n + c/m_T + ω`). So `dt` (and `until − t`) must be at
+//!   most [`Simulation::max_step`]: 10 s for ordinary machines, down to about
+//!   2.7 s at constant speed and 0.45 s during a spin-up at the fastest rate
+//!   the parameters allow (about 1.1e5 substeps per second). Measured: about
+//!   10 ms natively for the costliest accepted calls
+//!   (`cargo bench --bench worst_case`).
+//! * **Finite state.** The amplitude of the motion and its peak speed stay
+//!   within [`MAX_MAGNITUDE`], so
+//!   every getter is finite (the one exception is the steady amplitude at
+//!   undamped resonance, which is `+∞` by definition). A step or parameter
+//!   change that would carry the motion beyond it (parameter changes can pump
+//!   energy in: alternating the stiffness at quarter periods does) is refused
+//!   and leaves everything as it was.
+//!
+//! # Parameter changes
+//!
+//! `y`, `ẏ` and `θ` stay continuous, so `Δy` moves by the change of the
+//! static equilibrium, `(y0 − y0') + (s' − s)` with the sag `s = m_T g / k`,
+//! whose change is formed from the changes of `m_T`, `g` and `k` (never as a
+//! difference of two equilibria that contain the free length). An instant
+//! speed change (`spinUpTime = 0`) is the limit of a short ramp: the forcing
+//! `−m_c e d²(sin θ)/dt²` of any ramp from `ω` to `ω'` integrates to the
+//! velocity impulse `−(m_c e / m_T)(ω' − ω) cos θ`, so `Δẏ` jumps by that (the
+//! centre of mass's `ż` stays continuous).
 
-use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
+use crate::integrator::{Coefficients, Frame, Integrator, State, DISPLACEMENT, VELOCITY};
 use crate::model::{js_number, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
 use std::fmt;
 
-/// Largest `dt` one [`Simulation::step`] accepts, s. Frames are far shorter;
-/// the bound only keeps the work of one call finite.
+/// Largest `dt` one [`Simulation::step`] accepts, s, for any parameters; see
+/// [`Simulation::max_step`] for the bound of the present ones.
 pub const MAX_STEP: f64 = 10.0;
 
+/// Work units one call may take (see the module docs): about 8 ms natively at
+/// constant speed and 5–8 ms during a spin-up on the development machine.
+pub const WORK_LIMIT: f64 = 3e5;
+const WORK_LIMIT_TEXT: &str = "3e5";
+
+/// Largest amplitude `A = √(Δy² + (Δẏ/ω_n)²)` (m) and peak speed `ω_n A`
+/// (m/s) an accepted call may leave. `A` is the energy norm: without forcing
+/// `½ m_T Δẏ² + ½ k Δy²` can only decrease (`c ≥ 0`), so from then on
+/// `|Δy| ≤ A` and `|Δẏ| ≤ ω_n A` up to the bounded forced motion. Far beyond
+/// any physical motion, and far enough below `f64::MAX` that no product in a
+/// step (`k Δy ≤ 1e159`) or in the getters can overflow; only parameter
+/// changes can pump `A` up that far.
+pub const MAX_MAGNITUDE: f64 = 1e150;
+pub(crate) const MAX_MAGNITUDE_TEXT: &str = "1e150";
+
 /// An argument that [`Simulation::step`] or [`Simulation::advance_sampled`]
-/// refused: its name, the value given and the valid range.
+/// refused, and why; [`StepError::message`] says it in words.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StepError {
-    pub name: &'static str,
-    pub value: f64,
-    pub range: &'static str,
+pub enum StepError {
+    /// Outside its fixed range: the argument's name, the value given, the
+    /// range in words.
+    OutOfRange { name: &'static str, value: f64, range: &'static str },
+    /// More than one call may integrate with these parameters
+    /// ([`WORK_LIMIT`]): the largest value of the argument accepted now, the
+    /// span from the current time that it allows (s), and the fastest rate of
+    /// the motion (1/s).
+    TooLong { name: &'static str, value: f64, limit: f64, span: f64, rate: f64 },
+    /// The step would carry the motion beyond [`MAX_MAGNITUDE`]: the
+    /// amplitude `√(Δy² + (Δẏ/ω_n)²)` (m) and peak speed (`ω_n` times that,
+    /// m/s) it would have reached.
+    WouldOverflow { name: &'static str, value: f64, amplitude: f64, speed: f64 },
 }
 
 impl StepError {
@@ -30,13 +87,40 @@ impl StepError {
         if dt > 0.0 && dt <= MAX_STEP {
             Ok(dt)
         } else {
-            Err(StepError { name: "dt", value: dt, range: STEP_RANGE })
+            Err(StepError::OutOfRange { name: "dt", value: dt, range: STEP_RANGE })
         }
     }
 
     /// The message, with the value written by `num` (see [`ParamError::message`]).
     pub fn message(&self, num: &dyn Fn(f64) -> String) -> String {
-        format!("{} = {} is out of range: it must be a number {}", self.name, num(self.value), self.range)
+        match *self {
+            StepError::OutOfRange { name, value, range } => {
+                format!("{name} = {} is out of range: it must be a number {range}", num(value))
+            }
+            StepError::TooLong { name, value, limit, span, rate } => {
+                let bound = if name == "dt" {
+                    format!("> 0 and ≤ {} s", num(limit))
+                } else {
+                    format!("≤ {} (at most {} s past the current time)", num(limit), num(span))
+                };
+                format!(
+                    "{name} = {} is out of range: with these parameters it must be {bound}. The motion's \
+                     fastest rate (natural frequency + damping/total mass + drum speed) is {} rad/s, and one \
+                     call integrates at most {WORK_LIMIT_TEXT} substeps of about a radian each (a sixth of that \
+                     during a spin-up), so that no call runs long; take several shorter steps",
+                    num(value),
+                    num(rate)
+                )
+            }
+            StepError::WouldOverflow { name, value, amplitude, speed } => format!(
+                "{name} = {} was refused: the motion would grow beyond what the simulation can represent \
+                 (its amplitude √(Δy² + (Δẏ/ω_n)²) would reach {} m and its peak speed {} m/s, and both \
+                 must stay ≤ {MAX_MAGNITUDE_TEXT}); nothing changed. Add damping, or reset()",
+                num(value),
+                num(amplitude),
+                num(speed)
+            ),
+        }
     }
 }
 
@@ -63,7 +147,9 @@ pub struct Simulation {
     integrator: Integrator,
     spin: Spin,
     time: f64,
+    /// The state in `frame` coordinates.
     state: State,
+    frame: Frame,
 }
 
 /// The equation's coefficients for a parameter set.
@@ -76,6 +162,31 @@ pub fn coefficients(p: &Params) -> Coefficients {
     }
 }
 
+/// `y_eq(before) − y_eq(after)`, m: how far `Δy` moves when the parameters
+/// change under a housing that stays put. With the sag `s = m_T g / k`,
+/// `y_eq = y0 − s`, and the change of sag is telescoped into the changes of
+/// its inputs, `Δs = Δm g/k + m' Δg/k + m' g' (k − k')/(k k')`, each of which
+/// is formed exactly (or to one rounding) from the parameters: no term is of
+/// the size of `y0` or of `y_eq`.
+pub fn equilibrium_shift(before: &Params, after: &Params) -> f64 {
+    let (a, b) = (before, after);
+    let dm = (b.washer_mass - a.washer_mass) + (b.drum_mass - a.drum_mass) + (b.clothes_mass - a.clothes_mass);
+    let (m, k) = (b.total_mass(), a.stiffness);
+    let dsag = dm * a.gravity / k
+        + m * (b.gravity - a.gravity) / k
+        + m * b.gravity * ((a.stiffness - b.stiffness) / a.stiffness / b.stiffness);
+    (a.free_length - b.free_length) + dsag
+}
+
+/// The amplitude `A` and peak speed `ω_n A` of the housing's state `x` (see
+/// [`MAX_MAGNITUDE`]), or `None` if they are within it.
+fn beyond_limits(x: State, omega_n: f64) -> Option<(f64, f64)> {
+    let amplitude = x[DISPLACEMENT].hypot(x[VELOCITY] / omega_n);
+    let speed = amplitude * omega_n;
+    // Written so that NaN counts as beyond.
+    (!(amplitude <= MAX_MAGNITUDE && speed <= MAX_MAGNITUDE)).then_some((amplitude, speed))
+}
+
 impl Simulation {
     /// Starts at `t = 0` from the initial conditions in `params`.
     ///
@@ -85,35 +196,77 @@ impl Simulation {
     /// [`Params::set`], the only way to change a field through the API.)
     pub fn new(params: Params) -> Result<Simulation, ParamError> {
         params.check_rates()?;
-        Ok(Simulation {
+        let integrator = Integrator::new(coefficients(&params));
+        let mut sim = Simulation {
             params,
-            integrator: Integrator::new(coefficients(&params)),
-            spin: Spin::start(params.drum_speed, params.spin_up_time),
+            integrator,
+            spin: Spin::start(0.0, 0.0),
             time: 0.0,
-            state: [params.initial_displacement, params.initial_velocity],
-        })
+            state: [0.0; 2],
+            frame: Frame::Housing,
+        };
+        sim.reset();
+        Ok(sim)
+    }
+
+    /// `(Δy, Δẏ)` now.
+    fn housing(&self) -> State {
+        self.frame.to_housing(self.state, self.integrator.offset(), self.spin.at(self.time))
+    }
+
+    /// Sets `(Δy, Δẏ)` now, choosing the frame for the current motor segment.
+    fn set_housing(&mut self, x: State) {
+        self.frame = Frame::for_motion(self.spin.max_speed(), self.integrator.natural_frequency());
+        self.state = self.frame.from_housing(x, self.integrator.offset(), self.spin.at(self.time));
+    }
+
+    /// The longest `dt` that [`Simulation::step`] accepts now, s: [`MAX_STEP`]
+    /// or less, so that the call stays within [`WORK_LIMIT`].
+    pub fn max_step(&self) -> f64 {
+        self.max_span().0
+    }
+
+    /// [`Simulation::max_step`] and the fastest rate behind it.
+    fn max_span(&self) -> (f64, f64) {
+        let (span, rate) = self.integrator.max_span(self.frame, &self.spin, self.time, WORK_LIMIT);
+        (span.min(MAX_STEP), rate)
     }
 
     /// Advances exactly `dt` seconds of simulated time.
     ///
     /// # Errors
-    /// [`StepError`] unless `0 < dt ≤ MAX_STEP`; nothing changes then.
+    /// [`StepError::OutOfRange`] unless `0 < dt ≤ MAX_STEP`,
+    /// [`StepError::TooLong`] if `dt > max_step()`, and
+    /// [`StepError::WouldOverflow`] if the motion would leave
+    /// [`MAX_MAGNITUDE`]; nothing changes then.
     pub fn step(&mut self, dt: f64) -> Result<(), StepError> {
         let dt = StepError::check_dt(dt)?;
-        self.advance_to(self.time + dt);
-        Ok(())
+        let (span, rate) = self.max_span();
+        if dt > span {
+            return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate });
+        }
+        let (time, state) = (self.time, self.state);
+        self.advance_to(self.time + dt).map_err(|(amplitude, speed)| {
+            (self.time, self.state) = (time, state);
+            StepError::WouldOverflow { name: "dt", value: dt, amplitude, speed }
+        })
     }
 
     /// Advances the state over exactly the interval the clock moves, which
     /// differs from a requested dt by the rounding of `time + dt` (the
     /// subtraction is exact). Otherwise that rounding accumulates into a phase
     /// slip between the motion and the drum angle, which shows at high r and
-    /// in long runs.
-    fn advance_to(&mut self, end: f64) {
+    /// in long runs. Refuses (with the quantity beyond the limit) a state
+    /// beyond [`MAX_MAGNITUDE`], leaving the caller to restore the old one.
+    fn advance_to(&mut self, end: f64) -> Result<(), (f64, f64)> {
         if end > self.time {
-            self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+            self.integrator.advance(&mut self.state, self.frame, &self.spin, self.time, end - self.time);
             self.time = end;
+            if let Some(beyond) = beyond_limits(self.housing(), self.integrator.natural_frequency()) {
+                return Err(beyond);
+            }
         }
+        Ok(())
     }
 
     /// Advances to time `until`, stopping exactly at every sample time
@@ -122,10 +275,12 @@ impl Simulation {
     /// records; if `out` fills up first, the run stops at the last record's
     /// time, so a caller can continue with the next index. This is how a chart
     /// gets samples evenly spaced in simulated time with one call per frame.
+    /// Its work is that of one step to `until` plus a constant per record.
     ///
     /// # Errors
-    /// [`StepError`] unless `0 ≤ until − t ≤ MAX_STEP`, `interval > 0` and
-    /// `first_index ≥ 0` are finite; nothing changes then.
+    /// [`StepError`] unless `0 ≤ until − t ≤ max_step()`, `interval > 0` and
+    /// `first_index ≥ 0` are finite, or if the motion would leave
+    /// [`MAX_MAGNITUDE`]; nothing changes then (records may have been written).
     pub fn advance_sampled(
         &mut self,
         until: f64,
@@ -135,21 +290,42 @@ impl Simulation {
     ) -> Result<usize, StepError> {
         let span = until - self.time;
         if !(0.0..=MAX_STEP).contains(&span) {
-            return Err(StepError { name: "until", value: until, range: "from the current time to 10 s later" });
+            return Err(StepError::OutOfRange {
+                name: "until",
+                value: until,
+                range: "from the current time to 10 s later",
+            });
+        }
+        let (max_span, rate) = self.max_span();
+        if span > max_span {
+            return Err(StepError::TooLong {
+                name: "until",
+                value: until,
+                limit: self.time + max_span,
+                span: max_span,
+                rate,
+            });
         }
         if !(interval > 0.0 && interval.is_finite()) {
-            return Err(StepError { name: "interval", value: interval, range: "> 0 s" });
+            return Err(StepError::OutOfRange { name: "interval", value: interval, range: "> 0 s" });
         }
         if !(first_index >= 0.0 && first_index.is_finite()) {
-            return Err(StepError { name: "firstIndex", value: first_index, range: "≥ 0" });
+            return Err(StepError::OutOfRange { name: "firstIndex", value: first_index, range: "≥ 0" });
         }
+        let (time, state) = (self.time, self.state);
+        let refuse = |sim: &mut Simulation, (amplitude, speed)| {
+            (sim.time, sim.state) = (time, state);
+            StepError::WouldOverflow { name: "until", value: until, amplitude, speed }
+        };
         let mut count = 0;
         for record in out.chunks_exact_mut(SAMPLE_FIELDS) {
             let at = (first_index + count as f64) * interval;
             if at > until {
                 break;
             }
-            self.advance_to(at);
+            if let Err(e) = self.advance_to(at) {
+                return Err(refuse(self, e));
+            }
             let speed = self.drum_speed_now();
             record.copy_from_slice(&[
                 self.time,
@@ -166,7 +342,7 @@ impl Simulation {
         if count == out.len() / SAMPLE_FIELDS && next <= until {
             return Ok(count);
         }
-        self.advance_to(until);
+        self.advance_to(until).map_err(|e| refuse(self, e))?;
         Ok(count)
     }
 
@@ -175,44 +351,71 @@ impl Simulation {
         let p = self.params;
         self.spin = Spin::start(p.drum_speed, p.spin_up_time);
         self.time = 0.0;
-        self.state = [p.initial_displacement, p.initial_velocity];
+        self.set_housing([p.initial_displacement, p.initial_velocity]);
     }
 
     /// Applies several changes at once, all or nothing. The absolute position
     /// `y`, the velocity and the drum angle stay continuous; `Δy` is
     /// re-expressed about the new equilibrium. A new `drumSpeed` or
     /// `spinUpTime` starts a new motor segment: the drum goes from its present
-    /// speed to the target over `spinUpTime` seconds (at once if 0).
+    /// speed to the target over `spinUpTime` seconds, or at once if 0, with
+    /// the velocity impulse any ramp gives (see the module docs).
     ///
     /// # Errors
-    /// The first [`ParamError`] met; the simulation is then unchanged.
+    /// The first [`ParamError`] met, or [`ParamError::WouldOverflow`] if the
+    /// change would carry `Δy` or `Δẏ` beyond [`MAX_MAGNITUDE`]; the
+    /// simulation is then unchanged.
     pub fn set_params(&mut self, changes: &[(Param, f64)]) -> Result<(), ParamError> {
         let mut next = self.params;
         for &(param, value) in changes {
             next.set(param, value)?;
         }
         next.check_rates()?;
-        self.apply(next);
+        let mut candidate = self.clone();
+        candidate.apply(next);
+        if let Some((amplitude, speed)) = beyond_limits(candidate.housing(), candidate.integrator.natural_frequency()) {
+            let mut keys: Vec<&str> = Vec::new();
+            for &(param, _) in changes {
+                if !keys.contains(&param.name()) {
+                    keys.push(param.name());
+                }
+            }
+            return Err(ParamError::WouldOverflow { changed: keys.join(", "), amplitude, speed });
+        }
+        *self = candidate;
         Ok(())
     }
 
     /// Installs already validated parameters.
     fn apply(&mut self, next: Params) {
         let before = self.params;
-        // y stays put: Δy moves by the shift of the equilibrium (computed as a
-        // difference, so no precision is lost to the size of y itself).
-        let (old_eq, new_eq) = (before.equilibrium(), next.equilibrium());
-        if old_eq != new_eq {
-            self.state[DISPLACEMENT] += old_eq - new_eq;
+        let moves = next.free_length != before.free_length
+            || next.gravity != before.gravity
+            || next.stiffness != before.stiffness
+            || next.total_mass() != before.total_mass();
+        let new_speed = next.drum_speed != before.drum_speed || next.spin_up_time != before.spin_up_time;
+        if !moves && !new_speed && coefficients(&next) == *self.integrator.coefficients() {
+            // Nothing the motion depends on: keep the state bit for bit.
+            self.params = next;
+            return;
+        }
+        let [mut dy, mut dv] = self.housing();
+        if moves {
+            dy += equilibrium_shift(&before, &next);
         }
         if coefficients(&next) != *self.integrator.coefficients() {
             self.integrator = Integrator::new(coefficients(&next));
         }
-        if next.drum_speed != before.drum_speed || next.spin_up_time != before.spin_up_time {
+        if new_speed {
             let (theta, omega, _) = self.spin.at(self.time);
             self.spin = Spin::new(self.time, theta, omega, next.drum_speed, next.spin_up_time);
+            if self.spin.ramp == 0.0 && self.spin.omega1 != omega {
+                // The limit of a short ramp: ∫ f dt / m_T = −u [θ̇ cos θ].
+                dv -= self.integrator.offset() * (self.spin.omega1 - omega) * theta.cos();
+            }
         }
         self.params = next;
+        self.set_housing([dy, dv]);
     }
 
     pub fn params(&self) -> &Params {
@@ -231,18 +434,18 @@ impl Simulation {
 
     /// `Δy = y − y_eq`, m.
     pub fn displacement(&self) -> f64 {
-        self.state[DISPLACEMENT]
+        self.housing()[DISPLACEMENT]
     }
 
     /// `Δẏ`, m/s.
     pub fn velocity(&self) -> f64 {
-        self.state[VELOCITY]
+        self.housing()[VELOCITY]
     }
 
     /// `y`, m: height of the housing, the spring's free length `y0` being the
     /// unloaded height.
     pub fn position(&self) -> f64 {
-        self.params.equilibrium() + self.state[DISPLACEMENT]
+        self.params.equilibrium() + self.displacement()
     }
 
     /// `θ`, rad, cumulative.
@@ -264,7 +467,8 @@ impl Simulation {
     /// negative means the real machine would lift off.
     pub fn floor_force(&self) -> f64 {
         let p = &self.params;
-        p.total_mass() * p.gravity - p.stiffness * self.state[DISPLACEMENT] - p.damping * self.state[VELOCITY]
+        let [dy, dv] = self.housing();
+        p.total_mass() * p.gravity - p.stiffness * dy - p.damping * dv
     }
 }
 
@@ -374,12 +578,20 @@ mod tests {
     fn set_params_keeps_position_velocity_and_angle_continuous() {
         let mut sim = Simulation::new(Params::default()).unwrap();
         sim.step(0.37).unwrap();
-        let (y, v, theta) = (sim.position(), sim.velocity(), sim.drum_angle());
-        sim.set_params(&[(Param::Stiffness, 2e5), (Param::WasherMass, 60.0), (Param::DrumSpeed, 20.0)]).unwrap();
+        let (y, v, theta, omega) = (sim.position(), sim.velocity(), sim.drum_angle(), sim.drum_speed_now());
+        sim.set_params(&[(Param::Stiffness, 2e5), (Param::WasherMass, 60.0)]).unwrap();
         assert!((sim.position() - y).abs() < 1e-15);
-        assert_eq!(sim.velocity(), v);
+        assert!((sim.velocity() - v).abs() < 1e-15);
         assert_eq!(sim.drum_angle(), theta);
         assert!((sim.displacement() - (y - sim.params().equilibrium())).abs() < 1e-15);
+        // An instant speed change keeps y and θ, and gives the impulse of a
+        // vanishing ramp, −(m_c e / m_T) Δω cos θ.
+        sim.set_params(&[(Param::DrumSpeed, 20.0)]).unwrap();
+        let u = sim.params().clothes_mass * sim.params().eccentricity / sim.params().total_mass();
+        let want = v - u * (20.0 - omega) * theta.cos();
+        assert!((sim.position() - y).abs() < 1e-15);
+        assert!((sim.velocity() - want).abs() < 1e-14, "{} vs {want}", sim.velocity());
+        assert_eq!(sim.drum_angle(), theta);
         assert_eq!(sim.drum_speed_now(), 20.0);
     }
 
@@ -418,5 +630,228 @@ mod tests {
     fn floor_force_at_rest_is_the_weight() {
         let sim = Simulation::new(Params::default()).unwrap();
         assert!((sim.floor_force() - 65.5 * 9.81).abs() < 1e-12);
+    }
+
+    /// The machine of the issue's slow step: k = 1e9 N/m on 0.124 kg
+    /// (ω_n ≈ 9e4 rad/s) with the drum spinning up towards 1e4 rad/s.
+    fn stiff_light_spin_up() -> Params {
+        let mut p = Params::default();
+        for (k, v) in [
+            (Param::Stiffness, 1e9),
+            (Param::WasherMass, 0.1),
+            (Param::DrumMass, 0.02),
+            (Param::ClothesMass, 0.004),
+            (Param::Damping, 0.0),
+            (Param::DrumSpeed, 1e4),
+            (Param::SpinUpTime, 100.0),
+        ] {
+            p.set(k, v).unwrap();
+        }
+        p
+    }
+
+    #[test]
+    fn no_call_exceeds_the_work_limit() {
+        // step(10) here used to run 1e6 ramp substeps (190–260 ms). Now the
+        // longest accepted step does at most WORK_LIMIT units, and a longer
+        // one is refused with the bound and the reason.
+        let mut sim = Simulation::new(stiff_light_spin_up()).unwrap();
+        let max = sim.max_step();
+        assert!(max < 1.0, "max step {max}");
+        let work = sim.integrator.work(sim.frame, &sim.spin, sim.time, max);
+        assert!(work <= WORK_LIMIT * (1.0 + 1e-12), "work {work:e}");
+        let before = sim.clone();
+        let err = sim.step(10.0).unwrap_err();
+        let msg = err.to_string();
+        assert!(
+            msg.starts_with(&format!("dt = 10 is out of range: with these parameters it must be > 0 and ≤ {max} s")),
+            "{msg}"
+        );
+        assert!(msg.contains("fastest rate") && msg.contains("shorter steps"), "{msg}");
+        assert_eq!((sim.time, sim.state), (before.time, before.state));
+        let mut out = [0.0; SAMPLE_FIELDS * 4];
+        let err = sim.advance_sampled(5.0, 1.0, 0.0, &mut out).unwrap_err();
+        assert!(err.to_string().starts_with("until = 5 is out of range: with these parameters it must be ≤"), "{err}");
+        sim.step(max).unwrap();
+        // After the ramp (constant speed) a longer step fits, still bounded.
+        sim.set_params(&[(Param::SpinUpTime, 0.0)]).unwrap();
+        let max = sim.max_step();
+        assert!(max > 1.0 && sim.integrator.work(sim.frame, &sim.spin, sim.time, max) <= WORK_LIMIT * (1.0 + 1e-12));
+        sim.step(max).unwrap();
+        // An ordinary machine keeps the full 10 s.
+        assert_eq!(Simulation::new(Params::default()).unwrap().max_step(), MAX_STEP);
+    }
+
+    #[test]
+    fn work_estimate_counts_the_substeps() {
+        // The bound is only as good as the estimate: the work an advance
+        // actually does is the estimate rounded up per segment.
+        // Housing frame (ω < ω_n), then centre of mass (ω > ω_n); each with a
+        // spin-up whose end falls inside the second step.
+        let mut stiff = stiff_light_spin_up();
+        stiff.set(Param::SpinUpTime, 0.25).unwrap();
+        let mut ordinary = Params::default();
+        ordinary.set(Param::SpinUpTime, 2.0).unwrap();
+        for (params, dts) in [(stiff, [1e-3, 0.3, 0.2]), (ordinary, [0.016, 3.0, 10.0])] {
+            let mut sim = Simulation::new(params).unwrap();
+            for dt in dts {
+                let estimate = sim.integrator.work(sim.frame, &sim.spin, sim.time, dt);
+                let before = sim.integrator.work_done();
+                sim.step(dt).unwrap();
+                let done = sim.integrator.work_done() - before;
+                assert!(
+                    done >= estimate && done <= estimate + crate::integrator::RAMP_COST + 1.0,
+                    "{estimate} vs {done}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn pumping_the_stiffness_is_refused_before_anything_overflows() {
+        // Undamped, stiffness switched between 1e9 and 1e-3 N/m at quarter
+        // periods: each switch re-expresses Δy about a sag that moves by
+        // 6.4e5 m and pumps energy in. This used to reach floorForce = −∞ and
+        // a NaN state within 400 calls. Now the change that would leave
+        // MAX_MAGNITUDE is refused, the state stays as it was, and every
+        // getter stays finite throughout.
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        let mut sim = Simulation::new(p).unwrap();
+        let (mut refused, mut stiff) = (0, true);
+        let finite = |sim: &Simulation| {
+            [sim.displacement(), sim.velocity(), sim.position(), sim.floor_force(), sim.forcing(), sim.drum_angle()]
+                .iter()
+                .all(|v| v.is_finite())
+        };
+        for _ in 0..400 {
+            let k = if stiff { 1e9 } else { 1e-3 };
+            let before = sim.clone();
+            match sim.set_params(&[(Param::Stiffness, k)]) {
+                Ok(()) => stiff = !stiff,
+                Err(e) => {
+                    refused += 1;
+                    let msg = e.to_string();
+                    assert!(msg.starts_with("changing stiffness was refused"), "{msg}");
+                    assert!(msg.contains("≤ 1e150"), "{msg}");
+                    assert_eq!((sim.state, sim.params), (before.state, before.params));
+                    break;
+                }
+            }
+            let quarter = std::f64::consts::FRAC_PI_2 / sim.params.natural_frequency();
+            let mut left = quarter;
+            while left > 0.0 {
+                let dt = left.min(sim.max_step());
+                sim.step(dt).unwrap();
+                left -= dt;
+            }
+            assert!(finite(&sim), "t = {}: {:?}", sim.time, sim.state);
+        }
+        assert_eq!(refused, 1, "the pumping never reached the limit");
+        assert!(finite(&sim));
+    }
+
+    #[test]
+    fn a_step_beyond_the_magnitude_limit_is_refused() {
+        // Steps cannot pump energy in (the energy norm only decays, and the
+        // forced motion is bounded), so a step can leave MAX_MAGNITUDE only
+        // from a state at its edge; put one there to check the guard.
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        let mut sim = Simulation::new(p).unwrap();
+        sim.state = [0.0, MAX_MAGNITUDE * 1.000001];
+        let before = sim.clone();
+        let err = sim.step(1.0).unwrap_err();
+        assert!(matches!(err, StepError::WouldOverflow { name: "dt", .. }), "{err:?}");
+        let msg = err.to_string();
+        assert!(msg.starts_with("dt = 1 was refused: the motion would grow beyond"), "{msg}");
+        assert!(msg.contains("must stay ≤ 1e150"), "{msg}");
+        assert_eq!((sim.time, sim.state), (before.time, before.state));
+        let mut out = [0.0; SAMPLE_FIELDS * 8];
+        let err = sim.advance_sampled(1.0, 0.1, 0.0, &mut out).unwrap_err();
+        assert!(err.to_string().starts_with("until = 1 was refused"), "{err}");
+        assert_eq!((sim.time, sim.state), (before.time, before.state));
+        assert_eq!(MAX_MAGNITUDE_TEXT.parse::<f64>(), Ok(MAX_MAGNITUDE));
+    }
+
+    #[test]
+    fn a_small_mass_change_moves_delta_y_by_the_change_of_sag() {
+        // With y0 = 1000 m the old difference of equilibria lost 3e-7 of a
+        // 1 g change; the sag change Δm g / k is formed to a few roundings.
+        let mut p = Params::default();
+        p.set(Param::FreeLength, 1000.0).unwrap();
+        let mut sim = Simulation::new(p).unwrap();
+        sim.step(0.3).unwrap();
+        let before = sim.displacement();
+        sim.set_params(&[(Param::WasherMass, 50.001)]).unwrap();
+        let want = (50.001 - 50.0) * p.gravity / p.stiffness;
+        let got = sim.displacement() - before;
+        assert!((got - want).abs() <= 1e-12 * want, "shift {got:e}, want {want:e}");
+        // Gravity and stiffness, each a part in a million.
+        let cases = [(Param::Gravity, 9.81 * (1.0 + 1e-6)), (Param::Stiffness, 1e5 * (1.0 + 1e-6))];
+        for (param, value) in cases {
+            let before_p = *sim.params();
+            let before = sim.displacement();
+            sim.set_params(&[(param, value)]).unwrap();
+            let after_p = *sim.params();
+            let sag = |q: &Params| q.total_mass() * q.gravity / q.stiffness;
+            // The closed form of the change, in terms of the relative change
+            // of g/k: sag · ((g'/g)(k/k') − 1).
+            let ratio = (after_p.gravity / before_p.gravity) * (before_p.stiffness / after_p.stiffness);
+            let want = sag(&before_p) * (ratio - 1.0);
+            let got = sim.displacement() - before;
+            assert!((got - want).abs() <= 1e-9 * want.abs(), "{param:?}: shift {got:e}, want {want:e}");
+        }
+    }
+
+    /// Δy over 12 s after switching from 0.5 ω_n to 3 ω_n at t = 1.3 s with
+    /// the given ramp, and the new steady amplitude.
+    fn speed_change(base: Params, ramp: f64) -> (Vec<f64>, f64) {
+        let mut p = base;
+        p.set(Param::DrumSpeed, 0.5 * p.natural_frequency()).unwrap();
+        let mut sim = Simulation::new(p).unwrap();
+        sim.step(1.3).unwrap();
+        let target = 3.0 * p.natural_frequency();
+        sim.set_params(&[(Param::DrumSpeed, target), (Param::SpinUpTime, ramp)]).unwrap();
+        let dy = (0..720)
+            .map(|_| {
+                sim.step(1.0 / 60.0).unwrap();
+                sim.displacement()
+            })
+            .collect();
+        (dy, sim.derived().steady_amplitude)
+    }
+
+    #[test]
+    fn an_instant_speed_change_is_the_limit_of_a_short_ramp() {
+        // A ramp of T seconds from ω to ω' lags the drum by (ω' − ω) T / 2
+        // radians behind the instant change, which shifts the steady motion
+        // by that fraction of X: the two agree to first order in T. On a
+        // machine with ω_n = 4 rad/s and T = 1e-6 s that is 5e-6 X; without
+        // the impulse the instant change left a transient of about 1.4 X.
+        let mut slow = Params::default();
+        slow.set(Param::WasherMass, 47.0).unwrap();
+        slow.set(Param::Stiffness, 1000.0).unwrap();
+        slow.set(Param::Damping, 0.05 * 2.0 * (1000.0f64 * 62.5).sqrt()).unwrap();
+        for base in [slow, Params::default()] {
+            let (instant, x) = speed_change(base, 0.0);
+            let lag = 0.5 * 2.5 * base.natural_frequency() * 1e-6;
+            for ramp in [1e-6, 1e-7] {
+                let (ramped, _) = speed_change(base, ramp);
+                let worst = instant.iter().zip(&ramped).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+                // Twice the phase lag's share, plus round-off.
+                let bound = 2.0 * lag * (ramp / 1e-6) * x + 1e-12 * x;
+                assert!(
+                    worst <= bound,
+                    "ω_n = {}, T = {ramp:e}: {:e} X > {:e} X",
+                    base.natural_frequency(),
+                    worst / x,
+                    bound / x
+                );
+                if base == slow && ramp == 1e-6 {
+                    assert!(worst <= 1e-5 * x, "{:e} X", worst / x);
+                }
+            }
+        }
     }
 }

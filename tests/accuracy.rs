@@ -222,3 +222,110 @@ fn a_day_of_motion_keeps_its_phase() {
     let ulp = p.drum_speed * sim.time() * f64::EPSILON;
     assert!(err <= 4.0 * ulp, "after a day: relative error {err:e} > 4 ulp of ωt ({:e})", 4.0 * ulp);
 }
+
+/// A machine of natural frequency `omega / r` with the drum at `omega`
+/// (rad/s) and damping ratio `zeta`: `m_T = 2.1e4 kg` when `r` is large
+/// enough to need a stiffness below the 1e-3 N/m floor otherwise.
+fn machine_at(omega: f64, r: f64, zeta: f64) -> Params {
+    let mut p = Params::default();
+    let wn = omega / r;
+    if p.total_mass() * wn * wn < 1e-2 {
+        p.set(Param::WasherMass, 1e4).unwrap();
+        p.set(Param::DrumMass, 1e4).unwrap();
+        p.set(Param::ClothesMass, 1e3).unwrap();
+    }
+    let m = p.total_mass();
+    p.set(Param::Stiffness, m * wn * wn).unwrap();
+    p.set(Param::Damping, zeta * 2.0 * (p.stiffness * m).sqrt()).unwrap();
+    p.set(Param::DrumSpeed, omega).unwrap();
+    p.check_rates().unwrap();
+    p
+}
+
+fn on_steady_motion(mut p: Params) -> Params {
+    let (x0, v0) = p.steady_start().unwrap();
+    p.set(Param::InitialDisplacement, x0).unwrap();
+    p.set(Param::InitialVelocity, v0).unwrap();
+    p
+}
+
+#[test]
+fn constant_speed_keeps_the_bar_at_every_frequency_ratio() {
+    // The issue measured 2.1e-8 at r = 3e3, 5.4e-8 at r = 1e4 and 2.7e-6 at
+    // r ≥ 1e5 (steady start, 60 Hz, ζ = 0.1): rounding of the drum phase
+    // amplified by min(r, ωT) in the housing frame. The top of the range is
+    // ω = 1e4 rad/s on the softest, heaviest machine, r = 4.6e7.
+    let mut report = Vec::new();
+    let r_max = 1e4 / (1e-3f64 / 2.1e4).sqrt();
+    for r in [1e2, 1e3, 3e3, 1e4, 1e5, 1e6, r_max * (1.0 - 1e-12)] {
+        for zeta in [0.1, 0.01, 2.0] {
+            let p = machine_at(1e4, r, zeta);
+            for (start, p) in [("steady", on_steady_motion(p)), ("at rest", p)] {
+                for (sched, steps) in schedules() {
+                    if sched == "144 Hz" {
+                        continue;
+                    }
+                    let (times, got, got_v) = run_with_velocity(p, &steps);
+                    let (want, want_v): (Vec<f64>, Vec<f64>) =
+                        times.iter().map(|&t| exact::constant_speed(&p, t)).unzip();
+                    let err = relative_error(&got, &want);
+                    let err_v = relative_error(&got_v, &want_v);
+                    report.push(format!(
+                        "r = {r:8.2e} ζ = {zeta:4} {start:7} {sched:18} {err:.2e} (velocity {err_v:.2e})"
+                    ));
+                    assert!(err <= 1e-9 && err_v <= 1e-9, "{}", report.join("\n"));
+                }
+            }
+        }
+    }
+    println!("constant speed, high r, max |error| / max |Δy|:\n{}", report.join("\n"));
+}
+
+/// Duhamel panels for a drum up to `omega`: a tenth of a radian of its
+/// motion, so that the 5-point rule is exact to round-off.
+fn panel_for(p: &Params) -> f64 {
+    PANEL.min(0.1 / (p.drum_speed + p.natural_frequency() + p.damping / p.total_mass()))
+}
+
+#[test]
+fn centre_of_mass_reference_agrees_with_the_housing_reference() {
+    // The two Duhamel integrals solve the same motion through different
+    // equations; where both are accurate (r ≤ 3) they must agree.
+    for (r, zeta) in [(3.0, 0.05), (0.7, 0.3), (1.0, 0.0)] {
+        let mut p = with_initial_conditions(machine(r, zeta));
+        p.set(Param::SpinUpTime, 6.0).unwrap();
+        let times: Vec<f64> = (1..=120).map(|i| f64::from(i) * 0.1).collect();
+        let a: Vec<f64> = exact::spin_up(&p, &times, PANEL).iter().map(|s| s.0).collect();
+        let b: Vec<f64> = exact::spin_up_centre_of_mass(&p, &times, PANEL).iter().map(|s| s.0).collect();
+        let err = relative_error(&a, &b);
+        assert!(err < 1e-11, "r = {r}: references differ by {err:e}");
+    }
+}
+
+#[test]
+fn spin_up_keeps_the_bar_far_above_resonance() {
+    // The issue measured up to 4.3e-7 for spin-ups with r ≥ 125 and
+    // ω ≥ 1390 rad/s. Reference: the centre-of-mass Duhamel integral, its
+    // convergence checked by halving the panels at the hardest case.
+    let mut report = Vec::new();
+    let cases = [(1390.0, 125.0, 0.1), (1e4, 125.0, 0.1), (1e4, 1e3, 0.1), (1e4, 1e4, 0.01), (1e4, 1e5, 0.5)];
+    for (omega, r, zeta) in cases {
+        let mut p = machine_at(omega, r, zeta);
+        p.set(Param::SpinUpTime, 6.0).unwrap();
+        let steps: Vec<f64> = vec![1.0 / 60.0; 720];
+        let (times, got, got_v) = run_with_velocity(p, &steps);
+        let panel = panel_for(&p);
+        let reference = exact::spin_up_centre_of_mass(&p, &times, panel);
+        let (want, want_v): (Vec<f64>, Vec<f64>) = reference.into_iter().unzip();
+        if omega == 1e4 && r == 1e5 {
+            let finer: Vec<f64> = exact::spin_up_centre_of_mass(&p, &times, panel / 2.0).iter().map(|s| s.0).collect();
+            let moved = relative_error(&want, &finer);
+            assert!(moved < 1e-10, "reference moved by {moved:e} when panels were halved");
+        }
+        let err = relative_error(&got, &want);
+        let err_v = relative_error(&got_v, &want_v);
+        report.push(format!("ω = {omega:6} r = {r:8.2e} ζ = {zeta:4} {err:.2e} (velocity {err_v:.2e})"));
+        assert!(err <= 1e-7 && err_v <= 1e-7, "{}", report.join("\n"));
+    }
+    println!("spin-up, high r, max |error| / max |Δy|:\n{}", report.join("\n"));
+}
