@@ -65,6 +65,9 @@ test("each preset loads", async ({ page }) => {
   await page.goto("/index.html");
   await ready(page);
   const w = widget(page);
+  // Paused, so t stays at the preset's start however slowly a loaded machine runs the test.
+  await w.locator('[data-act="play"]:visible').click();
+  await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
   for (const [name, preset] of Object.entries(PRESETS)) {
     await w.locator('[data-act="preset"]').selectOption(name);
     await expect(w.locator("[data-note]")).toHaveText(preset.note);
