@@ -66,10 +66,24 @@ impl Free {
 
     /// `(u, u̇)` at `t` from `(u0, v0)` at 0.
     pub fn at(&self, t: f64, u0: f64, v0: f64) -> (f64, f64) {
+        let sigma = self.sigma;
+        if self.wd2 < 0.0 && (-self.wd2).sqrt() > 0.5 * sigma {
+            // Strongly overdamped: as the sum of the two decays e^{λt}, with
+            // the slow root λ₁ = −(σ − μ) formed as −ω_n²/(σ + μ). In the
+            // cosh/sinh form both it and u̇ = −σu + … would cancel terms of
+            // size σ down to ω_n²/σ, losing ζ² of the digits.
+            let mu = (-self.wd2).sqrt();
+            let wn2 = self.wd2 + sigma * sigma;
+            let (slow, fast) = (-wn2 / (sigma + mu), -(sigma + mu));
+            let a = (v0 - fast * u0) / (2.0 * mu);
+            let b = (slow * u0 - v0) / (2.0 * mu);
+            let (es, ef) = ((slow * t).exp(), (fast * t).exp());
+            return (a * es + b * ef, slow * a * es + fast * b * ef);
+        }
         let (c, s, dc, ds) = self.basis(t);
-        let b = v0 + self.sigma * u0;
+        let b = v0 + sigma * u0;
         let u = u0 * c + b * s;
-        let du = -self.sigma * u + u0 * dc + b * ds;
+        let du = -sigma * u + u0 * dc + b * ds;
         (u, du)
     }
 }
@@ -77,29 +91,39 @@ impl Free {
 /// `(Δy, Δẏ)` at time `t` for a drum turning at constant `drum_speed` from
 /// `θ(0) = 0`, from the initial conditions in `p`.
 pub fn constant_speed(p: &Params, t: f64) -> (f64, f64) {
+    constant_speed_from(p, 0.0, (p.initial_displacement, p.initial_velocity), t)
+}
+
+/// `(Δy, Δẏ)` a time `tau` after the state `start = (Δy, Δẏ)` with the drum at
+/// angle `theta0`, turning at constant `drum_speed` (`θ = θ0 + ω τ`).
+pub fn constant_speed_from(p: &Params, theta0: f64, start: (f64, f64), tau: f64) -> (f64, f64) {
     let (m, c, k, w) = (p.total_mass(), p.damping, p.stiffness, p.drum_speed);
     let f0 = p.clothes_mass * p.eccentricity * w * w;
-    let particular = |t: f64| -> (f64, f64) {
-        let re = k - m * w * w;
-        let im = c * w;
-        if re == 0.0 && im == 0.0 {
-            if f0 == 0.0 {
-                return (0.0, 0.0);
-            }
-            let a = f0 / (2.0 * m * w);
-            let (s, co) = (w * t).sin_cos();
-            return (-a * t * co, -a * co + a * w * t * s);
+    let re = k - m * w * w;
+    let im = c * w;
+    // Undamped resonance to within the rounding of k − m ω² (8 ulps of k):
+    // there the beat period of the rounded residue is far beyond any run,
+    // and the secular solution is the one to compare with (the beating form
+    // would cancel two terms 1e13 times larger than the motion).
+    let secular = im == 0.0 && re.abs() <= 8.0 * f64::EPSILON * k;
+    let particular = |tau: f64| -> (f64, f64) {
+        let (s, co) = (theta0 + w * tau).sin_cos();
+        if f0 == 0.0 {
+            return (0.0, 0.0);
         }
-        // F0 e^{iωt} / (re + i im) = F0 e^{iωt} (re − i im) / |·|²
+        if secular {
+            let a = f0 / (2.0 * m * w);
+            return (-a * tau * co, -a * co + a * w * tau * s);
+        }
+        // F0 e^{iθ} / (re + i im) = F0 e^{iθ} (re − i im) / |·|²
         let d = re * re + im * im;
-        let (s, co) = (w * t).sin_cos();
         let (g_re, g_im) = (f0 * re / d, -f0 * im / d);
         // Im((g_re + i g_im)(cos + i sin)) and its time derivative.
         (g_re * s + g_im * co, w * (g_re * co - g_im * s))
     };
     let (p0, dp0) = particular(0.0);
-    let (pt, dpt) = particular(t);
-    let (u, du) = Free::new(m, c, k).at(t, p.initial_displacement - p0, p.initial_velocity - dp0);
+    let (pt, dpt) = particular(tau);
+    let (u, du) = Free::new(m, c, k).at(tau, start.0 - p0, start.1 - dp0);
     (pt + u, dpt + du)
 }
 
@@ -228,6 +252,28 @@ mod tests {
             }
             let (x0, v0) = constant_speed(&p, 0.0);
             assert!((x0 - 0.003).abs() < 1e-15 && (v0 + 0.05).abs() < 1e-14, "{x0} {v0}");
+        }
+    }
+
+    #[test]
+    fn strongly_overdamped_free_motion_satisfies_its_equation() {
+        // At ζ = 1e3 and 1e6 the slow mode's velocity is ω_n²/(2σ) times the
+        // displacement; the cosh/sinh form lost 8ε ζ² of it (1e-9 and 1e3
+        // relative). Residual of m ü + c u̇ + k u, relative to k |u|, with ü
+        // by central differences of u̇ on the slow time scale (the fast mode
+        // has long decayed at the times checked).
+        let (m, k): (f64, f64) = (62.5, 1e5);
+        for zeta in [1e3, 1e6] {
+            let c = zeta * 2.0 * (k * m).sqrt();
+            let free = Free::new(m, c, k);
+            let slow = k / c;
+            for t in [0.3 / slow, 3.0 / slow] {
+                let h = 1e-3 / slow;
+                let (u, v) = free.at(t, 0.01, -0.5);
+                let acc = (free.at(t + h, 0.01, -0.5).1 - free.at(t - h, 0.01, -0.5).1) / (2.0 * h);
+                let residual = m * acc + c * v + k * u;
+                assert!(residual.abs() <= 1e-11 * (k * u).abs(), "ζ = {zeta:e}, t = {t:e}: {:e}", residual / (k * u));
+            }
         }
     }
 }
