@@ -21,14 +21,16 @@
 import init, { Simulation } from "./pkg/washing_machine_sim.js";
 import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
-import { SampleBuffer, StripChart } from "./src/chart.js";
+import { StripChart } from "./src/chart.js";
+import { Sampling } from "./src/sampling.js";
+import { writeReadouts } from "./src/readouts.js";
 import { ResponsePlot } from "./src/response.js";
 import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
 import * as attrs from "./src/attributes.js";
 import { FIELDS, RPM, RPM_LABEL, fromSlider, toSlider } from "./src/fields.js";
-import { widgetHtml, TIME_SCALES } from "./src/markup.js";
+import { widgetHtml, showProblems, TIME_SCALES } from "./src/markup.js";
 import { CSS } from "./src/styles.js";
-import { fmt, amplitude, mm, whole } from "./src/numbers.js";
+import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 
 /** For the standalone page: which query keys may set which attributes. */
@@ -46,7 +48,6 @@ const loadWasm = () =>
   (wasmReady ??= init({ module_or_path: WASM_URL }).then((exports) => {
     memory = exports.memory;
   }));
-const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 
 /** @type {Record<string, number> | null} */
 let defaults = null;
@@ -72,7 +73,6 @@ function presetParams(name) {
   return params;
 }
 
-const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
 const message = (err) => (err instanceof Error ? err.message : String(err));
 
 let uid = 0;
@@ -94,15 +94,14 @@ export class WashingMachineSim extends HTMLElement {
     this.timeScale = 1;
     this.magnification = 10;
     this.overlays = { forcing: true, envelope: true };
-    this.samples = new SampleBuffer();
+    this.sampling = new Sampling();
+    this.samples = this.sampling.samples;
     this.chart = new StripChart();
     this.response = new ResponsePlot();
-    this.sampleIndex = 0;
-    this.sampleStep = 0.005;
-    this.lastTrail = -Infinity;
     this.lastReadout = 0;
     this.dTheta = 0;
     this.derived = null;
+    this.trail = null;
     this.preset = DEFAULT_PRESET;
     this.frameCosts = new Float64Array(240);
     this.frameCount = 0;
@@ -354,19 +353,8 @@ export class WashingMachineSim extends HTMLElement {
     else this.problems.delete(name);
   }
 
-  /** The attribute problems and a stop, if any, as text in the widget (never as markup). */
   showProblems() {
-    const box = this.$("[data-problems]");
-    const lines = [...this.problems.values()];
-    box.replaceChildren();
-    if (this.halted) box.append(Object.assign(document.createElement("p"), { textContent: this.halted }));
-    if (lines.length) {
-      box.append(Object.assign(document.createElement("p"), { textContent: "Check this widget's attributes:" }));
-      const list = document.createElement("ul");
-      for (const l of lines) list.append(Object.assign(document.createElement("li"), { textContent: l }));
-      box.append(list);
-    }
-    box.hidden = !box.childElementCount;
+    showProblems(this.$("[data-problems]"), this.halted, [...this.problems.values()]);
   }
 
   /**
@@ -446,6 +434,8 @@ export class WashingMachineSim extends HTMLElement {
   paramsChanged() {
     const d = (this.derived = this.sim.derived());
     const p = (this.params = this.sim.params());
+    // What the measured-amplitude trace needs while the speed changes.
+    this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x) => this.response.addTrail(r, x) };
     const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
     this.response.setCurve((w) => this.sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
     this.syncInputs(p, d);
@@ -456,7 +446,7 @@ export class WashingMachineSim extends HTMLElement {
   restart() {
     this.sim.reset();
     this.response.clearTrail();
-    this.lastTrail = -Infinity;
+    this.sampling.clearTrail();
     this.dTheta = 0;
     this.hopAnnounced = false;
     this.setTimeScale(this.timeScale, false); // clears the chart and re-anchors sampling at t = 0
@@ -465,17 +455,8 @@ export class WashingMachineSim extends HTMLElement {
 
   /** Changes the time scale without touching the run: the chart restarts its sampling at the present t. */
   setTimeScale(s, redraw = true) {
-    if (!(s >= attrs.TIME_SCALE.min && s <= attrs.TIME_SCALE.max)) throw new Error(`time scale ${s} is outside 1e-3 to 1`);
+    this.sampling.setTimeScale(s, this.sim.time);
     this.timeScale = s;
-    // About 24 samples per cycle of the fastest drum the sliders reach
-    // (180 rad/s), at most 1200 per window; slow motion needs far fewer.
-    const n = Math.round(Math.min(1200, Math.max(300, (24 * CHART_WALL_SECONDS * s * 180) / (2 * Math.PI))));
-    const window = CHART_WALL_SECONDS * s;
-    // Keep the sample grid anchored at t = 0 so samples stay evenly spaced.
-    this.sampleStep = window / n;
-    this.chartWindow = window;
-    this.sampleIndex = Math.ceil(this.sim.time / this.sampleStep);
-    this.samples.clear();
     this.chart.reset();
     this.advance(0); // records a sample now if now is on the grid
     this.syncView();
@@ -569,53 +550,14 @@ export class WashingMachineSim extends HTMLElement {
     this.frameCosts[this.frameCount++ % this.frameCosts.length] = performance.now() - t0;
   }
 
-  /**
-   * Advances `span` simulated seconds. The simulation stops exactly at each
-   * chart sample time itself and hands the records over in wasm memory: one
-   * call per frame, however many samples fall in it.
-   */
+  /** Advances `span` simulated seconds, sampling the chart on the way. */
   advance(span) {
-    const sim = this.sim;
-    const until = sim.time + span;
-    const theta0 = sim.drumAngle;
-    for (let calls = 0; calls < 64; calls++) {
-      const n = sim.advanceSampled(until, this.sampleStep, this.sampleIndex);
-      if (n) this.consume(n);
-      this.sampleIndex += n;
-      if (sim.time >= until) break;
-    }
-    this.dTheta = sim.drumAngle - theta0;
+    this.dTheta = this.sampling.advance(this.sim, memory, span, this.trail);
   }
 
-  /** Copies `n` fresh records into the chart's buffer (the view is made anew: memory may have grown). */
-  consume(n) {
-    const rec = new Float64Array(memory.buffer, this.sim.sampleRecords(), n * RECORD);
-    for (let o = 0; o < rec.length; o += RECORD) {
-      const t = rec[o];
-      const speed = rec[o + 4];
-      this.samples.push(t, rec[o + 1], rec[o + 2], rec[o + 3], speed, rec[o + 5]);
-      // During a speed change, trace the measured amplitude over the response curve.
-      if (this.params && Math.abs(speed - this.params.drumSpeed) > 1e-9 && t - this.lastTrail >= this.chartWindow / 100) {
-        this.lastTrail = t;
-        // The amplitude measured over the last few periods belongs to the
-        // speed at the middle of that window, not at its end.
-        const span = this.measureSpan(speed);
-        const mid = this.samples.speedAt(t - span / 2);
-        this.response.addTrail(mid / this.derived.naturalFrequency, this.measuredAmplitude(speed, t));
-      }
-    }
-  }
-
-  /** The window the measured amplitude looks back over: three forcing periods, s. */
-  measureSpan(speed) {
-    return Math.min(Math.max(speed > 0 ? (3 * 2 * Math.PI) / speed : 0.3, 0.3 * this.timeScale), this.chartWindow);
-  }
-
-  /** Half the peak-to-peak Δy over the three forcing periods (or 0.3 s) before `now`. */
-  measuredAmplitude(speed, now = this.sim.time) {
-    const span = this.measureSpan(speed);
-    if (now < span * 0.99) return NaN;
-    return this.samples.amplitudeSince(now - span);
+  /** The amplitude measured from the motion at drum speed `speed`, m (NaN until there is enough). */
+  measured(speed) {
+    return this.sampling.measuredAmplitude(speed, this.sim.time);
   }
 
   // ---- drawing ----------------------------------------------------------------
@@ -641,7 +583,7 @@ export class WashingMachineSim extends HTMLElement {
     if (this.shown.chart) {
       this.chart.draw(this.chartSurface, c, this.samples, {
         now: sim.time,
-        window: this.chartWindow,
+        window: this.sampling.window,
         weight: d.totalMass * p.gravity,
         forcing: this.overlays.forcing,
         envelope: this.overlays.envelope,
@@ -652,7 +594,7 @@ export class WashingMachineSim extends HTMLElement {
         rNow: speed / d.naturalFrequency,
         xNow: sim.steadyAmplitudeAt(speed),
         rTarget: d.frequencyRatio,
-        measured: this.measuredAmplitude(speed),
+        measured: this.measured(speed),
       });
     }
     if (Number.isNaN(this.firstFrameAt)) {
@@ -666,28 +608,7 @@ export class WashingMachineSim extends HTMLElement {
     const now = performance.now();
     if (!force && now - this.lastReadout < 250) return;
     this.lastReadout = now;
-    const sim = this.sim;
-    const d = this.derived;
-    const speed = sim.drumSpeedNow;
-    const r = fmt(speed / d.naturalFrequency);
-    const x = amplitude(sim.steadyAmplitudeAt(speed));
-    const measured = mm(this.measuredAmplitude(speed));
-    const out = (k, v) => (this.$(`[data-out="${k}"]`).textContent = v);
-    out("wn", `${fmt(d.naturalFrequency)} rad/s · ${whole(d.naturalFrequency * RPM)} rpm`);
-    out("zeta", fmt(d.dampingRatio));
-    out("speed", `${fmt(speed)} rad/s · ${whole(speed * RPM)} rpm`);
-    out("r", r);
-    out("x", x);
-    out("xm", measured);
-    out("phase", `${whole((sim.phaseAt(speed) * 180) / Math.PI)}°`);
-    const ff = sim.floorForce;
-    const hop = ff < 0;
-    const floor = this.$('[data-out="floor"]');
-    floor.textContent = `${whole(ff)} N${hop ? " — hops!" : ""}`;
-    floor.classList.toggle("hop", hop);
-    const summary = this.$('[data-out="summary"]');
-    summary.textContent = `r = ${r} · X = ${x} · measured ${measured} · F_floor ${whole(ff)} N${hop ? " (hops!)" : ""}`;
-    summary.classList.toggle("hop", hop);
+    const hop = writeReadouts(this.$, this.sim, this.derived, this.measured(this.sim.drumSpeedNow));
     if (hop && !this.hopAnnounced) {
       this.hopAnnounced = true;
       this.announce("The floor force went below zero: the machine would hop, so the model's no-lift-off assumption fails.");

@@ -59,3 +59,21 @@ export function widgetHtml(id) {
         <p class="sr" aria-live="polite" data-live></p>
       </div>`;
 }
+
+/**
+ * Fills the widget's problem box: why it stopped, if it did, and what is
+ * wrong with its attributes; as text, never as markup (values come from
+ * pages and links).
+ * @param {HTMLElement} box @param {string} halted @param {string[]} lines
+ */
+export function showProblems(box, halted, lines) {
+  const el = (tag, text = "") => Object.assign(document.createElement(tag), { textContent: text });
+  box.replaceChildren();
+  if (halted) box.append(el("p", halted));
+  if (lines.length) {
+    const list = el("ul");
+    for (const l of lines) list.append(el("li", l));
+    box.append(el("p", "Check this widget's attributes:"), list);
+  }
+  box.hidden = !box.childElementCount;
+}
