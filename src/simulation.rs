@@ -347,11 +347,20 @@ impl Simulation {
     }
 
     /// Back to `t = 0` and the initial conditions; parameters kept.
+    ///
+    /// `spinUpTime = 0` means the drum already turns at `drumSpeed` at
+    /// `t = 0`; any positive `spinUpTime` is a spin-up from rest, and one too
+    /// short to resolve ([`crate::spin::MIN_RAMP`]) gets the impulse
+    /// `−(m_c e / m_T) ω` of the vanishing ramp.
     pub fn reset(&mut self) {
         let p = self.params;
         self.spin = Spin::start(p.drum_speed, p.spin_up_time);
         self.time = 0.0;
-        self.set_housing([p.initial_displacement, p.initial_velocity]);
+        let mut v0 = p.initial_velocity;
+        if p.spin_up_time > 0.0 && self.spin.ramp == 0.0 {
+            v0 -= self.integrator.offset() * p.drum_speed;
+        }
+        self.set_housing([p.initial_displacement, v0]);
     }
 
     /// Applies several changes at once, all or nothing. The absolute position
@@ -836,7 +845,7 @@ mod tests {
         for base in [slow, Params::default()] {
             let (instant, x) = speed_change(base, 0.0);
             let lag = 0.5 * 2.5 * base.natural_frequency() * 1e-6;
-            for ramp in [1e-6, 1e-7] {
+            for ramp in [1e-6, 1e-7, 1e-12] {
                 let (ramped, _) = speed_change(base, ramp);
                 let worst = instant.iter().zip(&ramped).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
                 // Twice the phase lag's share, plus round-off.
@@ -853,5 +862,31 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_spin_up_too_short_to_resolve_is_the_limit_of_short_ones() {
+        // spinUpTime = 1e-300 s collapses to an instant start, which must
+        // still be a start from rest: the impulse −u ω, then agreement with a
+        // 1e-9 s spin-up to its phase lag ω T / 2 (5e-8 here). Without the
+        // impulse they differ by about the steady amplitude.
+        let mut p = Params::default();
+        let run = |p: Params| -> Vec<f64> {
+            let mut sim = Simulation::new(p).unwrap();
+            (0..720)
+                .map(|_| {
+                    sim.step(1.0 / 60.0).unwrap();
+                    sim.displacement()
+                })
+                .collect()
+        };
+        p.set(Param::SpinUpTime, 1e-300).unwrap();
+        let collapsed = run(p);
+        p.set(Param::SpinUpTime, 1e-9).unwrap();
+        let ramped = run(p);
+        let x = p.derived().steady_amplitude;
+        let worst = collapsed.iter().zip(&ramped).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let bound = 2.0 * (0.5 * p.drum_speed * 1e-9) * x + 1e-12 * x;
+        assert!(worst <= bound, "{:e} X > {:e} X", worst / x, bound / x);
     }
 }

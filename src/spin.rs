@@ -13,13 +13,21 @@
 //! `(t0, θ0, ω0, ω1, T) = (0, 0, 0, ω, T_s)`; a later change of speed starts a
 //! new segment from the current angle and speed, so `θ` and `θ̇` stay
 //! continuous (`θ̈` jumps at segment ends). `T = 0` means the speed is `ω1`
-//! from `t0` on, and so does any ramp shorter than [`MIN_RAMP`] (relative to
-//! `t0`): such a ramp is a step change to within what `f64` time can resolve,
-//! and an even shorter one would make `θ̈` overflow. Angles are cumulative
-//! radians, not wrapped.
+//! from `t0` on, and so does any ramp the `f64` clock cannot resolve: shorter
+//! than [`RAMP_ULPS`] ulps of `t0` (so that `t0 + T` would round to about
+//! `t0`), or than [`MIN_RAMP`] (so that `θ̈ = Δω/T` could overflow). Any
+//! longer ramp is integrated as the ramp it is, so results vary smoothly with
+//! `T` down to that limit; whoever starts a segment with an instant change
+//! applies the impulse a vanishing ramp would give (see
+//! [`crate::simulation`]). Angles are cumulative radians, not wrapped.
 
-/// Ramps shorter than `MIN_RAMP · (1 + |t0|)` seconds are instant changes.
-pub const MIN_RAMP: f64 = 1e-9;
+/// Ramps shorter than this, s, are instant changes: with `|ω1 − ω0| ≤ 1e4`
+/// rad/s it keeps `θ̈` below 1e294 rad/s², and its products finite.
+pub const MIN_RAMP: f64 = 1e-290;
+
+/// Ramps shorter than this many ulps of their start time (`ε |t0|`) are
+/// instant changes: the clock could not place their end.
+pub const RAMP_ULPS: f64 = 8.0;
 
 /// One segment of the motor's programme (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,7 +47,7 @@ pub struct Spin {
 impl Spin {
     /// A segment from `(t0, θ0, ω0)` to speed `ω1` over `ramp` seconds.
     pub fn new(t0: f64, theta0: f64, omega0: f64, omega1: f64, ramp: f64) -> Spin {
-        if ramp > MIN_RAMP * (1.0 + t0.abs()) && omega0 != omega1 {
+        if ramp > MIN_RAMP && ramp > RAMP_ULPS * f64::EPSILON * t0.abs() && omega0 != omega1 {
             Spin { t0, theta0, omega0, omega1, ramp }
         } else {
             Spin { t0, theta0, omega0: omega1, omega1, ramp: 0.0 }
@@ -116,11 +124,18 @@ mod tests {
 
     #[test]
     fn vanishing_ramps_are_instant_changes() {
-        for ramp in [5e-324, 1e-310, 1e-12] {
+        // Below 1e-290 s, or below 8 ulps of t0 = 1 s (1.8e-15 s).
+        for ramp in [5e-324, 1e-300, 1e-15] {
             let spin = Spin::new(1.0, 0.0, 0.0, 100.0, ramp);
             assert_eq!((spin.ramp, spin.omega0, spin.accel()), (0.0, 100.0, 0.0), "ramp {ramp}");
         }
-        assert!(Spin::new(1.0, 0.0, 0.0, 100.0, 1e-6).accel().is_finite());
+        // Anything the clock resolves is a ramp, with a finite θ̈ and an end
+        // after its start.
+        for (t0, ramp) in [(1.0, 1e-12), (0.0, 1e-289), (1e6, 1e-8)] {
+            let spin = Spin::new(t0, 0.0, 0.0, 1e4, ramp);
+            assert_eq!(spin.ramp, ramp);
+            assert!(spin.accel().is_finite() && spin.ramp_end() > t0, "t0 {t0}, ramp {ramp}");
+        }
     }
 
     #[test]
