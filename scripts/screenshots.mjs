@@ -1,11 +1,14 @@
 // Screenshots of the standalone and textbook pages at desktop and phone widths,
-// light and dark: `node scripts/screenshots.mjs [dir-to-serve] [out-dir]`.
+// light and dark, and what a bad link or attribute looks like:
+// `node scripts/screenshots.mjs [dir-to-serve] [out-dir] [name-filter]`.
 import { chromium } from "@playwright/test";
 import { mkdir } from "node:fs/promises";
 import { serve } from "./serve.mjs";
 import { launchOptions } from "./browser.mjs";
 
-const [dir = "www", out = "screenshots"] = process.argv.slice(2);
+const [dir = "www", out = "screenshots", only = ""] = process.argv.slice(2);
+// A link with keys the widget does not have and values it refuses.
+const BAD_LINK = "/index.html?onmouseover=alert(1)&style=color:red&a%20b=1&preset=constructor&damping=lots&timeScale=1e-322&magnification=0x10";
 await mkdir(out, { recursive: true });
 const server = await serve(dir, 0);
 const base = `http://127.0.0.1:${server.address().port}`;
@@ -16,8 +19,11 @@ const shots = [
   ["standalone-dark", "/index.html?preset=hop", { width: 1280, height: 1100 }, "dark"],
   ["textbook-desktop", "/textbook.html", { width: 1280, height: 2600 }, "light"],
   ["textbook-phone", "/textbook.html", { width: 390, height: 3600 }, "light"],
+  ["bad-link-desktop", BAD_LINK, { width: 1280, height: 1100 }, "light"],
+  ["bad-link-phone", BAD_LINK, { width: 390, height: 1800 }, "light"],
+  ["bad-link-dark", BAD_LINK, { width: 1280, height: 1100 }, "dark"],
 ];
-for (const [name, path, viewport, colorScheme] of shots) {
+for (const [name, path, viewport, colorScheme] of shots.filter(([n]) => n.includes(only))) {
   const page = await browser.newPage({ viewport, colorScheme, deviceScaleFactor: name.includes("phone") ? 2 : 1 });
   const errors = [];
   page.on("console", (m) => (m.type() === "error" || m.type() === "warning") && errors.push(m.text()));
