@@ -169,7 +169,7 @@ export class WashingMachineSim extends HTMLElement {
   halt(err) {
     const wasPlaying = this.playing || this.resumeAfterHalt;
     this.setPlaying(false);
-    this.halted = `This widget stopped: ${message(err)}. Change an attribute, press Play or press Reset to try again.`;
+    this.halted = `This widget stopped: ${message(err).replace(/\.$/, "")}. Press Play or Reset to try again.`;
     this.resumeAfterHalt = wasPlaying;
     this.showProblems();
   }
