@@ -44,8 +44,8 @@ impl Free {
         Free { sigma, wd2: stiffness / mass - sigma * sigma }
     }
 
-    /// `e^{−σt} (C, S, C', S')` at `t`, formed so that a strongly overdamped
-    /// case does not overflow (`e^{−σt} cosh μt` as a sum of two decays).
+    /// `e^{−σt} (C, S, C', S')` at `t`, formed so that an overdamped case
+    /// neither overflows nor cancels (see the branches).
     fn basis(&self, t: f64) -> (f64, f64, f64, f64) {
         let sigma = self.sigma;
         if self.wd2 > 0.0 {
@@ -55,8 +55,17 @@ impl Free {
             (e * c, e * s / wd, -e * wd * s, e * c)
         } else if self.wd2 < 0.0 {
             let mu = (-self.wd2).sqrt();
-            let (slow, fast) = ((-(sigma - mu) * t).exp(), (-(sigma + mu) * t).exp());
-            let (ch, sh) = (0.5 * (slow + fast), 0.5 * (slow - fast));
+            let (ch, sh) = if mu * t < 20.0 {
+                // sinh directly: as half the difference of the two decays it
+                // would lose ε/(μt) of itself at short times.
+                let e = (-sigma * t).exp();
+                (e * (mu * t).cosh(), e * (mu * t).sinh())
+            } else {
+                // The fast decay is below 4e-18 of the slow one here, and the
+                // product form would overflow cosh.
+                let (slow, fast) = ((-(sigma - mu) * t).exp(), (-(sigma + mu) * t).exp());
+                (0.5 * (slow + fast), 0.5 * (slow - fast))
+            };
             (ch, sh / mu, mu * sh, ch)
         } else {
             let e = (-sigma * t).exp();
@@ -77,6 +86,12 @@ impl Free {
             let (slow, fast) = (-wn2 / (sigma + mu), -(sigma + mu));
             let a = (v0 - fast * u0) / (2.0 * mu);
             let b = (slow * u0 - v0) / (2.0 * mu);
+            if fast * t > -1.0 {
+                // Before the fast decay: e^{λt} = 1 + expm1(λt), with a + b = u0
+                // and λ₁a + λ₂b = v0, so no two decays near 1 are subtracted.
+                let (ms, mf) = ((slow * t).exp_m1(), (fast * t).exp_m1());
+                return (u0 + a * ms + b * mf, v0 + slow * a * ms + fast * b * mf);
+            }
             let (es, ef) = ((slow * t).exp(), (fast * t).exp());
             return (a * es + b * ef, slow * a * es + fast * b * ef);
         }

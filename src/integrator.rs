@@ -34,8 +34,10 @@
 //! barely moves there, and its forcing is `u ω_n²`-small, so the same rounding
 //! costs `δ u / r`. Below resonance the roles swap (`Δy ≈ u r² sin θ` is small
 //! while `z ≈ u sin θ` is not), so the frame follows the drum: the centre of
-//! mass whenever the drum runs faster than `ω_n` during the motor segment
-//! ([`Frame::for_motion`]), the housing otherwise.
+//! mass whenever its steady motion is the smaller one, which is above
+//! resonance unless the damping dominates ([`Frame::for_motion`]), the housing
+//! otherwise; during a ramp the ramp's top speed decides, and the state
+//! changes frame where the ramp ends.
 //!
 //! # Scaled coordinates and substeps
 //!
@@ -129,11 +131,13 @@ pub enum Frame {
 }
 
 impl Frame {
-    /// The frame for a motor segment whose fastest speed is `top_speed`
-    /// (rad/s) on a machine of natural frequency `omega_n`: the centre of
-    /// mass above resonance, the housing at or below it.
-    pub fn for_motion(top_speed: f64, omega_n: f64) -> Frame {
-        if top_speed > omega_n {
+    /// The frame for a drum at `speed` (rad/s) on a machine of natural
+    /// frequency `omega_n` and `2σ = c/m_T` (`two_sigma`, 1/s): the one whose
+    /// steady motion is the smaller. The housing's is `u r²/|D|`, the centre
+    /// of mass's `u √(1 + (2ζr)²)/|D|`, so the centre of mass when
+    /// `ω² > √(ω_n⁴ + (2σω)²)`: above resonance unless damping dominates.
+    pub fn for_motion(speed: f64, omega_n: f64, two_sigma: f64) -> Frame {
+        if speed * speed > (omega_n * omega_n).hypot(two_sigma * speed) {
             Frame::CentreOfMass
         } else {
             Frame::Housing
@@ -305,8 +309,18 @@ impl Integrator {
         (m, s)
     }
 
+    /// The frame a state at time `t` under `spin` is kept in: chosen for the
+    /// ramp's top speed during a ramp, for the final speed after it (see
+    /// [`Frame::for_motion`]). [`Integrator::advance`] changes frame at the
+    /// end of a ramp.
+    pub fn frame_at(&self, spin: &Spin, t: f64) -> Frame {
+        let speed = if spin.ramping_at(t) { spin.max_speed() } else { spin.omega1 };
+        Frame::for_motion(speed, self.omega_n, self.two_sigma)
+    }
+
     /// Substep rate `ρ` at constant speed `omega`, 1/s.
-    fn constant_rate(&self, omega: f64, frame: Frame) -> f64 {
+    fn constant_rate(&self, omega: f64) -> f64 {
+        let frame = Frame::for_motion(omega, self.omega_n, self.two_sigma);
         norm1_4(self.augmented(omega, frame).0)
     }
 
@@ -319,24 +333,24 @@ impl Integrator {
 
     /// Rates of the two kinds of substep from time `t` on: `(ramp time
     /// left, ramp rate, constant-speed rate)`.
-    fn rates(&self, frame: Frame, spin: &Spin, t: f64) -> (f64, f64, f64) {
+    fn rates(&self, spin: &Spin, t: f64) -> (f64, f64, f64) {
         let ramp_left = if spin.ramping_at(t) { spin.ramp_end() - t } else { 0.0 };
         let ramp_rate = if ramp_left > 0.0 { self.ramp_rate(spin).1 } else { 0.0 };
-        (ramp_left, ramp_rate, self.constant_rate(spin.omega1, frame))
+        (ramp_left, ramp_rate, self.constant_rate(spin.omega1))
     }
 
     /// Work units (see [`RAMP_COST`]) that [`Integrator::advance`] from `t`
     /// by `dt` takes, to within one substep per segment.
-    pub fn work(&self, frame: Frame, spin: &Spin, t: f64, dt: f64) -> f64 {
-        let (ramp_left, ramp_rate, constant_rate) = self.rates(frame, spin, t);
+    pub fn work(&self, spin: &Spin, t: f64, dt: f64) -> f64 {
+        let (ramp_left, ramp_rate, constant_rate) = self.rates(spin, t);
         let ramp = dt.min(ramp_left);
         RAMP_COST * ramp_rate * ramp + constant_rate * (dt - ramp).max(0.0)
     }
 
     /// The longest span from `t` whose [`Integrator::work`] is at most
     /// `budget`, s; with the fastest rate involved, 1/s.
-    pub fn max_span(&self, frame: Frame, spin: &Spin, t: f64, budget: f64) -> (f64, f64) {
-        let (ramp_left, ramp_rate, constant_rate) = self.rates(frame, spin, t);
+    pub fn max_span(&self, spin: &Spin, t: f64, budget: f64) -> (f64, f64) {
+        let (ramp_left, ramp_rate, constant_rate) = self.rates(spin, t);
         let ramp_work = RAMP_COST * ramp_rate * ramp_left;
         let rate = ramp_rate.max(constant_rate);
         if ramp_work >= budget {
@@ -346,18 +360,25 @@ impl Integrator {
         }
     }
 
-    /// Advances `q` (in `frame`) from time `t` by `dt > 0` under the motor
-    /// programme `spin` (whose `t0 ≤ t`).
-    pub fn advance(&mut self, q: &mut State, frame: Frame, spin: &Spin, t: f64, dt: f64) {
+    /// Advances `q` from time `t` by `dt > 0` under the motor programme
+    /// `spin` (whose `t0 ≤ t`); `q` is in [`Integrator::frame_at`] the time
+    /// it is at, before and after.
+    pub fn advance(&mut self, q: &mut State, spin: &Spin, t: f64, dt: f64) {
         let end = t + dt;
-        let ramp_end = spin.ramp_end();
-        if spin.ramping_at(t) && ramp_end < end {
-            self.advance_ramp(q, frame, spin, t, ramp_end);
-            self.advance_constant(q, frame, spin, ramp_end, end);
-        } else if spin.ramping_at(t) {
-            self.advance_ramp(q, frame, spin, t, end);
+        if spin.ramping_at(t) {
+            let ramp_frame = self.frame_at(spin, t);
+            let to = end.min(spin.ramp_end());
+            self.advance_ramp(q, ramp_frame, spin, t, to);
+            let frame = self.frame_at(spin, to);
+            if frame != ramp_frame {
+                let at = spin.at(to);
+                *q = frame.from_housing(ramp_frame.to_housing(*q, self.offset, at), self.offset, at);
+            }
+            if to < end {
+                self.advance_constant(q, frame, spin, to, end);
+            }
         } else {
-            self.advance_constant(q, frame, spin, t, end);
+            self.advance_constant(q, self.frame_at(spin, t), spin, t, end);
         }
     }
 

@@ -1,10 +1,11 @@
 //! The simulation as the widget drives it: parameters, state, clock and motor,
 //! with `step`, `reset` and validated all-or-nothing parameter changes.
 //!
-//! State layout: `[q₀, q₁]` (m, m/s) in the integrator's [`Frame`]: `[Δy, Δẏ]`
-//! about the current static equilibrium, or the centre of mass `[z, ż]`,
-//! `z = Δy + (m_c e / m_T) sin θ`, whenever the drum runs above resonance (see
-//! [`crate::integrator`]); the getters always report the housing's `Δy`, `Δẏ`.
+//! State layout: `[q₀, q₁]` (m, m/s) in the integrator's
+//! [`crate::integrator::Frame`]: `[Δy, Δẏ]` about the current static
+//! equilibrium, or the centre of mass `[z, ż]`, `z = Δy + (m_c e / m_T) sin θ`,
+//! whenever the drum runs above resonance (see [`crate::integrator`]); the
+//! getters always report the housing's `Δy`, `Δẏ`.
 //! Time `t` (s) and the motor segment ([`crate::spin::Spin`]) complete it.
 //! Everything the JS API offers is here in plain Rust; `wasm.rs` only
 //! translates.
@@ -39,7 +40,7 @@
 //! velocity impulse `−(m_c e / m_T)(ω' − ω) cos θ`, so `Δẏ` jumps by that (the
 //! centre of mass's `ż` stays continuous).
 
-use crate::integrator::{Coefficients, Frame, Integrator, State, DISPLACEMENT, VELOCITY};
+use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
 use crate::model::{js_number, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
 use std::fmt;
@@ -147,9 +148,9 @@ pub struct Simulation {
     integrator: Integrator,
     spin: Spin,
     time: f64,
-    /// The state in `frame` coordinates.
+    /// The state in the integrator's frame for the present time
+    /// ([`Integrator::frame_at`]).
     state: State,
-    frame: Frame,
 }
 
 /// The equation's coefficients for a parameter set.
@@ -197,27 +198,21 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Simulation, ParamError> {
         params.check_rates()?;
         let integrator = Integrator::new(coefficients(&params));
-        let mut sim = Simulation {
-            params,
-            integrator,
-            spin: Spin::start(0.0, 0.0),
-            time: 0.0,
-            state: [0.0; 2],
-            frame: Frame::Housing,
-        };
+        let mut sim = Simulation { params, integrator, spin: Spin::start(0.0, 0.0), time: 0.0, state: [0.0; 2] };
         sim.reset();
         Ok(sim)
     }
 
     /// `(Δy, Δẏ)` now.
     fn housing(&self) -> State {
-        self.frame.to_housing(self.state, self.integrator.offset(), self.spin.at(self.time))
+        let frame = self.integrator.frame_at(&self.spin, self.time);
+        frame.to_housing(self.state, self.integrator.offset(), self.spin.at(self.time))
     }
 
-    /// Sets `(Δy, Δẏ)` now, choosing the frame for the current motor segment.
+    /// Sets `(Δy, Δẏ)` now.
     fn set_housing(&mut self, x: State) {
-        self.frame = Frame::for_motion(self.spin.max_speed(), self.integrator.natural_frequency());
-        self.state = self.frame.from_housing(x, self.integrator.offset(), self.spin.at(self.time));
+        let frame = self.integrator.frame_at(&self.spin, self.time);
+        self.state = frame.from_housing(x, self.integrator.offset(), self.spin.at(self.time));
     }
 
     /// The longest `dt` that [`Simulation::step`] accepts now, s: [`MAX_STEP`]
@@ -228,7 +223,7 @@ impl Simulation {
 
     /// [`Simulation::max_step`] and the fastest rate behind it.
     fn max_span(&self) -> (f64, f64) {
-        let (span, rate) = self.integrator.max_span(self.frame, &self.spin, self.time, WORK_LIMIT);
+        let (span, rate) = self.integrator.max_span(&self.spin, self.time, WORK_LIMIT);
         (span.min(MAX_STEP), rate)
     }
 
@@ -260,7 +255,7 @@ impl Simulation {
     /// beyond [`MAX_MAGNITUDE`], leaving the caller to restore the old one.
     fn advance_to(&mut self, end: f64) -> Result<(), (f64, f64)> {
         if end > self.time {
-            self.integrator.advance(&mut self.state, self.frame, &self.spin, self.time, end - self.time);
+            self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
             self.time = end;
             if let Some(beyond) = beyond_limits(self.housing(), self.integrator.natural_frequency()) {
                 return Err(beyond);
@@ -667,7 +662,7 @@ mod tests {
         let mut sim = Simulation::new(stiff_light_spin_up()).unwrap();
         let max = sim.max_step();
         assert!(max < 1.0, "max step {max}");
-        let work = sim.integrator.work(sim.frame, &sim.spin, sim.time, max);
+        let work = sim.integrator.work(&sim.spin, sim.time, max);
         assert!(work <= WORK_LIMIT * (1.0 + 1e-12), "work {work:e}");
         let before = sim.clone();
         let err = sim.step(10.0).unwrap_err();
@@ -685,7 +680,7 @@ mod tests {
         // After the ramp (constant speed) a longer step fits, still bounded.
         sim.set_params(&[(Param::SpinUpTime, 0.0)]).unwrap();
         let max = sim.max_step();
-        assert!(max > 1.0 && sim.integrator.work(sim.frame, &sim.spin, sim.time, max) <= WORK_LIMIT * (1.0 + 1e-12));
+        assert!(max > 1.0 && sim.integrator.work(&sim.spin, sim.time, max) <= WORK_LIMIT * (1.0 + 1e-12));
         sim.step(max).unwrap();
         // An ordinary machine keeps the full 10 s.
         assert_eq!(Simulation::new(Params::default()).unwrap().max_step(), MAX_STEP);
@@ -704,7 +699,7 @@ mod tests {
         for (params, dts) in [(stiff, [1e-3, 0.3, 0.2]), (ordinary, [0.016, 3.0, 10.0])] {
             let mut sim = Simulation::new(params).unwrap();
             for dt in dts {
-                let estimate = sim.integrator.work(sim.frame, &sim.spin, sim.time, dt);
+                let estimate = sim.integrator.work(&sim.spin, sim.time, dt);
                 let before = sim.integrator.work_done();
                 sim.step(dt).unwrap();
                 let done = sim.integrator.work_done() - before;
