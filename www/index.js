@@ -4,17 +4,15 @@
 // through the element's own checks (it reports a bad one inside itself); any
 // other key is shown on the page and never applied, so a link cannot set an
 // event handler or a style.
-import { attributesFromQuery } from "./washing-machine-sim.js";
+import { attributesFromQuery, ignoredKeysMessage } from "./washing-machine-sim.js";
 
 const el = /** @type {HTMLElement} */ (document.getElementById("sim"));
 const { apply, ignored } = attributesFromQuery(location.search);
 for (const [name, value] of apply) el.setAttribute(name, value);
 
 if (ignored.length) {
-  const shown = ignored.slice(0, 5).map((k) => `“${k.length > 40 ? k.slice(0, 39) + "…" : k}”`);
-  if (ignored.length > 5) shown.push(`and ${ignored.length - 5} more`);
   const note = /** @type {HTMLElement} */ (document.getElementById("url-problems"));
-  note.textContent = `This link contains ${ignored.length === 1 ? "a setting" : "settings"} the widget does not have, ignored: ${shown.join(", ")}.`;
+  note.textContent = ignoredKeysMessage(ignored);
   note.hidden = false;
 }
 

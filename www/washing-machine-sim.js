@@ -33,8 +33,8 @@ import { CSS } from "./src/styles.js";
 import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 
-/** For the standalone page: which query keys may set which attributes. */
-export const attributesFromQuery = attrs.attributesFromQuery;
+/** For the standalone page: which query keys may set which attributes, and how to say which it ignored. */
+export const { attributesFromQuery, ignoredKeysMessage } = attrs;
 
 const { ATTR_TO_KEY, PARAM_KEYS, ALL_PANELS } = attrs;
 const SLIDER_NAMES = FIELDS.map((f) => f.key);
@@ -174,11 +174,13 @@ export class WashingMachineSim extends HTMLElement {
     this.showProblems();
   }
 
-  /** Clears a stop; returns whether the widget was playing when it stopped. */
+  /**
+   * Clears a stop; returns whether the widget was playing when it stopped
+   * (kept until it plays again, so a second failure remembers it too).
+   */
   unhalt() {
     const resume = !!this.halted && this.resumeAfterHalt;
     this.halted = "";
-    this.resumeAfterHalt = false;
     return resume;
   }
 
@@ -500,6 +502,7 @@ export class WashingMachineSim extends HTMLElement {
   setPlaying(on) {
     this.playing = on;
     if (on) this.unhalt();
+    this.resumeAfterHalt = false;
     for (const b of this.root.querySelectorAll('[data-act="play"]')) {
       b.textContent = on ? "Pause" : "Play";
       b.setAttribute("aria-pressed", String(on));

@@ -67,13 +67,28 @@ test.describe("1. URL state can never run script", () => {
       clean(seen);
       const notice = page.locator("#url-problems");
       await expect(notice).toBeVisible();
-      for (const k of keys) await expect(notice).toContainText(`“${k}”`);
+      for (const k of keys) await expect(notice).toContainText(`"${k}"`);
       const applied = await w.evaluate((el) => el.getAttributeNames());
       expect(applied.filter((n) => n.startsWith("on") || n === "style" || n.includes(" "))).toEqual([]);
       await expect.poll(() => simTime(w)).toBeGreaterThan(0); // the widget loaded and runs
       clean(seen);
     });
   }
+
+  test("a long or spoofing list of unknown keys stays one short, plain sentence", async ({ page }) => {
+    const seen = watch(page);
+    const keys = ["k1", "k2", "k3", "\u202Eevil", "x".repeat(300), "k6", "k7"];
+    await page.goto(`/index.html?${keys.map((k) => `${encodeURIComponent(k)}=1`).join("&")}`);
+    await ready(page, seen);
+    const text = await page.locator("#url-problems").textContent();
+    expect(text).toContain('"evil"');
+    expect(text).not.toContain("\u202E");
+    expect(text).toContain(`"${"x".repeat(39)}…"`);
+    expect(text).toMatch(/and 2 more\.$/);
+    const box = await page.locator("#url-problems").boundingBox();
+    expect(box.width).toBeLessThanOrEqual(1280);
+    clean(seen);
+  });
 
   test("a shared link still sets the preset, parameters and view", async ({ page }) => {
     const seen = watch(page);

@@ -77,6 +77,13 @@ export function attributesFromQuery(search) {
   return { apply: [...apply], ignored };
 }
 
+/** The page's sentence about query keys it ignored (at most five quoted). @param {string[]} ignored */
+export function ignoredKeysMessage(ignored) {
+  const shown = ignored.slice(0, 5).map(quote);
+  if (ignored.length > 5) shown.push(`and ${ignored.length - 5} more`);
+  return `This link contains ${ignored.length === 1 ? "a setting" : "settings"} the widget does not have, ignored: ${shown.join(", ")}.`;
+}
+
 // ---- reading values: each returns { value } or { problem } ------------------
 
 /** @param {string | null} raw */

@@ -27,10 +27,14 @@ export function parseNumber(text) {
   return { ok: true, value, why: "" };
 }
 
-/** What someone typed, quoted for a message: control characters dropped, at most 40 characters. */
+/**
+ * What someone typed, quoted for a message: control and bidirectional
+ * formatting characters dropped (so a link cannot reorder the message around
+ * it), at most 40 characters.
+ */
 export function quote(text) {
   // eslint-disable-next-line no-control-regex
-  const s = String(text).replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, "");
+  const s = String(text).replace(/[\u0000-\u001f\u007f-\u009f\u200e\u200f\u2028-\u202e\u2066-\u2069]/g, "");
   return `"${s.length > 40 ? s.slice(0, 39) + "…" : s}"`;
 }
 
