@@ -21,4 +21,4 @@ pub mod spin;
 pub mod wasm;
 
 pub use model::{Derived, Param, ParamError, Params};
-pub use simulation::{Simulation, StepError, MAX_STEP};
+pub use simulation::{Simulation, StepError, MAX_MAGNITUDE, MAX_STEP, WORK_LIMIT};

@@ -180,7 +180,8 @@ fn spin_up_agrees_with_a_fine_rk4() {
 fn steady_motion_far_above_resonance_stays_accurate() {
     // Starting on the steady motion leaves no transient to inflate max |Δy|,
     // so any slip between the clock and the drum angle would show here.
-    // (At r = 200, 76 000 rpm, the error is about 5e-9: see the README.)
+    // Higher ratios, to the top of the range: see
+    // `constant_speed_keeps_the_bar_at_every_frequency_ratio`.
     for r in [3.0, 20.0] {
         let mut p = machine(r, 0.05);
         let (x0, v0) = p.steady_start().unwrap();

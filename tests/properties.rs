@@ -14,7 +14,8 @@
 //!   run does its 1e5 cases in well under a minute on two cores; the capped
 //!   steps still range over every step length down to 1e-6 s.
 //!
-//! Default: 60 000 constant-speed cases, 10 000 spin-ups and 30 000 call
+//! Default: 60 000 constant-speed cases (a third of them started on the
+//! steady motion), 10 000 spin-ups and 30 000 call
 //! sequences, from a fixed seed, so failures reproduce. For a longer run set
 //! `PROPERTY_CASES_SCALE` (a multiplier) and `PROPERTY_SEED` (any integer):
 //! `PROPERTY_CASES_SCALE=10 PROPERTY_SEED=7 cargo test --test properties`.
@@ -203,9 +204,16 @@ fn capped(sim: &Simulation, dt: f64) -> f64 {
 #[test]
 fn constant_speed_agrees_with_the_closed_form() {
     static TALLY: Tally = Tally::new();
-    let strategy = (params(), proptest::collection::vec(log_uniform(1e-6, 10.0), 1..5));
-    let result = runner(60_000, 1).run(&strategy, |(mut p, steps)| {
+    // One case in three starts on the steady motion (where it is in range),
+    // which leaves no transient to hide an error behind.
+    let strategy = (params(), proptest::collection::vec(log_uniform(1e-6, 10.0), 1..5), 0..3u8);
+    let result = runner(60_000, 1).run(&strategy, |(mut p, steps, start)| {
         p.set(Param::SpinUpTime, 0.0).unwrap();
+        if let (0, Some((x0, v0))) = (start, p.steady_start()) {
+            if p.set(Param::InitialDisplacement, x0).is_err() || p.set(Param::InitialVelocity, v0).is_err() {
+                return Ok(());
+            }
+        }
         let Some(mut sim) = simulation(&p)? else { return Ok(()) };
         check_finite(&sim)?;
         let start = (p.initial_displacement, p.initial_velocity);
