@@ -42,7 +42,8 @@
 //! # Scaled coordinates and substeps
 //!
 //! Inside a substep the state is scaled to `(q₀, q₁ / s)` with
-//! `s = max(ω_n, ω)`, so that with `2σ = c/m_T`
+//! `s = max(ω_n, ω)` at constant speed (`s = ω_n` during a ramp, where the
+//! forcing stays outside the matrix), so that with `2σ = c/m_T`
 //!
 //! ```text
 //! M = [[0, s], [−ω_n²/s, −2σ]]
@@ -137,7 +138,10 @@ impl Frame {
     /// of mass's `u √(1 + (2ζr)²)/|D|`, so the centre of mass when
     /// `ω² > √(ω_n⁴ + (2σω)²)`: above resonance unless damping dominates.
     pub fn for_motion(speed: f64, omega_n: f64, two_sigma: f64) -> Frame {
-        if speed * speed > (omega_n * omega_n).hypot(two_sigma * speed) {
+        // Squared, without `hypot`: this runs several times per step, and
+        // every term stays below 1e21 for the accepted parameters.
+        let (w2, wn2, damping) = (speed * speed, omega_n * omega_n, two_sigma * speed);
+        if w2 * w2 > wn2 * wn2 + damping * damping {
             Frame::CentreOfMass
         } else {
             Frame::Housing
@@ -324,9 +328,11 @@ impl Integrator {
         norm1_4(self.augmented(omega, frame).0)
     }
 
-    /// Velocity scale and substep rate `ρ` during the ramp of `spin`.
+    /// Velocity scale and substep rate `ρ` during the ramp of `spin`. The
+    /// forcing is not part of the matrix here, so `s = ω_n` keeps the norm at
+    /// `ω_n + 2σ`, the homogeneous motion's own rate.
     fn ramp_rate(&self, spin: &Spin) -> (f64, f64) {
-        let s = self.omega_n.max(spin.max_speed());
+        let s = self.omega_n;
         let bandwidth = spin.max_speed() + spin.accel().abs().sqrt();
         (s, norm1_2(self.homogeneous(s)) + bandwidth)
     }

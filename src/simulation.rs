@@ -182,10 +182,15 @@ pub fn equilibrium_shift(before: &Params, after: &Params) -> f64 {
 /// The amplitude `A` and peak speed `ω_n A` of the housing's state `x` (see
 /// [`MAX_MAGNITUDE`]), or `None` if they are within it.
 fn beyond_limits(x: State, omega_n: f64) -> Option<(f64, f64)> {
-    let amplitude = x[DISPLACEMENT].hypot(x[VELOCITY] / omega_n);
-    let speed = amplitude * omega_n;
-    // Written so that NaN counts as beyond.
-    (!(amplitude <= MAX_MAGNITUDE && speed <= MAX_MAGNITUDE)).then_some((amplitude, speed))
+    // Squared (this runs every step): overflow to ∞ and NaN both count as beyond.
+    let (dy, scaled) = (x[DISPLACEMENT], x[VELOCITY] / omega_n);
+    let squared = dy * dy + scaled * scaled;
+    let limit = MAX_MAGNITUDE * MAX_MAGNITUDE;
+    if squared <= limit && squared * (omega_n * omega_n) <= limit {
+        return None;
+    }
+    let amplitude = dy.hypot(scaled);
+    Some((amplitude, amplitude * omega_n))
 }
 
 impl Simulation {
@@ -257,7 +262,10 @@ impl Simulation {
         if end > self.time {
             self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
             self.time = end;
-            if let Some(beyond) = beyond_limits(self.housing(), self.integrator.natural_frequency()) {
+            // The integration state differs from (Δy, Δẏ) by at most u ≤ 10 m
+            // and u θ̇ ≤ 1e5 m/s (centre-of-mass frame), nothing against the
+            // limit, so it is checked as it stands: one conversion less per step.
+            if let Some(beyond) = beyond_limits(self.state, self.integrator.natural_frequency()) {
                 return Err(beyond);
             }
         }
