@@ -36,12 +36,16 @@ pub struct Free {
     sigma: f64,
     /// `ω_d²`; negative when overdamped.
     wd2: f64,
+    /// `ω_n² = k/m`, kept as given: recovered from `ω_d² + σ²` it would carry
+    /// the rounding of `σ²`, which is `ζ²` times larger.
+    wn2: f64,
 }
 
 impl Free {
     pub fn new(mass: f64, damping: f64, stiffness: f64) -> Free {
         let sigma = damping / (2.0 * mass);
-        Free { sigma, wd2: stiffness / mass - sigma * sigma }
+        let wn2 = stiffness / mass;
+        Free { sigma, wd2: wn2 - sigma * sigma, wn2 }
     }
 
     /// `e^{−σt} (C, S, C', S')` at `t`, formed so that an overdamped case
@@ -82,8 +86,7 @@ impl Free {
             // cosh/sinh form both it and u̇ = −σu + … would cancel terms of
             // size σ down to ω_n²/σ, losing ζ² of the digits.
             let mu = (-self.wd2).sqrt();
-            let wn2 = self.wd2 + sigma * sigma;
-            let (slow, fast) = (-wn2 / (sigma + mu), -(sigma + mu));
+            let (slow, fast) = (-self.wn2 / (sigma + mu), -(sigma + mu));
             let a = (v0 - fast * u0) / (2.0 * mu);
             let b = (slow * u0 - v0) / (2.0 * mu);
             if fast * t > -1.0 {
@@ -277,7 +280,8 @@ mod tests {
         // relative). Residual of m ü + c u̇ + k u, relative to k |u|, with ü
         // by central differences of u̇ on the slow time scale (the fast mode
         // has long decayed at the times checked).
-        let (m, k): (f64, f64) = (62.5, 1e5);
+        // Values with no short binary expansion, so that σ² rounds.
+        let (m, k): (f64, f64) = (63.7, 1.23e5 / 3.0);
         for zeta in [1e3, 1e6] {
             let c = zeta * 2.0 * (k * m).sqrt();
             let free = Free::new(m, c, k);

@@ -162,14 +162,18 @@ impl Agreement {
         self.worst_error = self.worst_error.max((got.0 - want.0).hypot((got.1 - want.1) / self.s));
         self.largest = self.largest.max(want.0.hypot(want.1 / self.s));
     }
+    /// The error relative to the size, counting sizes below [`FLOOR`] as
+    /// `FLOOR`: a motion that has decayed to 1e-280 m and below (it does, in
+    /// a fraction of a second, at c/m_T ~ 1e5) is lost in the underflow of the
+    /// products that propagate it, so only its absolute error is bounded.
     fn relative(&self) -> f64 {
-        if self.largest == 0.0 {
-            self.worst_error
-        } else {
-            self.worst_error / self.largest
-        }
+        self.worst_error / self.largest.max(FLOOR)
     }
 }
+
+/// Smallest size the relative error is taken against, m (see
+/// [`Agreement::relative`]).
+const FLOOR: f64 = 1e-280;
 
 /// Per test: cases that ran (were not refused as too fast) and the worst
 /// relative error seen, printed at the end (`-- --nocapture`).
