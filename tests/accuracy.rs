@@ -309,7 +309,15 @@ fn spin_up_keeps_the_bar_far_above_resonance() {
     // ω ≥ 1390 rad/s. Reference: the centre-of-mass Duhamel integral, its
     // convergence checked by halving the panels at the hardest case.
     let mut report = Vec::new();
-    let cases = [(1390.0, 125.0, 0.1), (1e4, 125.0, 0.1), (1e4, 1e3, 0.1), (1e4, 1e4, 0.01), (1e4, 1e5, 0.5)];
+    let r_max = 1e4 / (1e-3f64 / 2.1e4).sqrt() * (1.0 - 1e-12);
+    let cases = [
+        (1390.0, 125.0, 0.1),
+        (1e4, 125.0, 0.1),
+        (1e4, 1e3, 0.1),
+        (1e4, 1e4, 0.01),
+        (1e4, 1e5, 0.5),
+        (1e4, r_max, 0.1),
+    ];
     for (omega, r, zeta) in cases {
         let mut p = machine_at(omega, r, zeta);
         p.set(Param::SpinUpTime, 6.0).unwrap();
