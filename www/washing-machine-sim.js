@@ -28,8 +28,9 @@ import { ResponsePlot } from "./src/response.js";
 import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
 import * as attrs from "./src/attributes.js";
 import { FIELDS, RPM, RPM_LABEL, fromSlider, toSlider } from "./src/fields.js";
-import { widgetHtml, showProblems, TIME_SCALES } from "./src/markup.js";
-import { CSS } from "./src/styles.js";
+import { widgetDom, showProblems, TIME_SCALES } from "./src/markup.js";
+import { styleSheets } from "./src/styles.js";
+import { h } from "./src/dom.js";
 import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 
@@ -74,6 +75,15 @@ function presetParams(name) {
 }
 
 const message = (err) => (err instanceof Error ? err.message : String(err));
+
+/** What a widget says when the wasm cannot be loaded: a blocking policy names the directive to add. */
+function loadFailure(err) {
+  const m = message(err);
+  if (/Content Security Policy|wasm-eval|unsafe-eval/i.test(m)) {
+    return "This simulation could not start: this page's Content Security Policy does not allow WebAssembly. Add 'wasm-unsafe-eval' to its script-src directive, e.g. script-src 'self' 'wasm-unsafe-eval'.";
+  }
+  return `This simulation could not start: WebAssembly failed to load (${m}). It needs a current browser with WebAssembly enabled.`;
+}
 
 let uid = 0;
 
@@ -187,7 +197,8 @@ export class WashingMachineSim extends HTMLElement {
   // ---- DOM ------------------------------------------------------------------
   build() {
     this.built = true;
-    this.root.innerHTML = widgetHtml(this.id_);
+    this.root.adoptedStyleSheets = styleSheets();
+    this.root.replaceChildren(widgetDom(this.id_));
     const $ = (sel) => /** @type {HTMLElement} */ (this.root.querySelector(sel));
     this.$ = $;
     this.surfaces = [];
@@ -655,15 +666,14 @@ export class WashingMachineSim extends HTMLElement {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
+  /**
+   * The wasm did not load: say why, and show the element's own light-DOM
+   * children (a page's fallback image and caption) through a slot.
+   */
   fail(err) {
     run(this, false);
-    const box = Object.assign(document.createElement("p"), {
-      className: "error",
-      textContent: `This simulation could not start: WebAssembly failed to load (${message(err)}). It needs a current browser with WebAssembly enabled.`,
-    });
-    box.setAttribute("role", "alert");
-    const style = Object.assign(document.createElement("style"), { textContent: CSS });
-    this.root.replaceChildren(style, box);
+    if (!this.built) this.root.adoptedStyleSheets = styleSheets();
+    this.root.replaceChildren(h("div", { class: "wms failed" }, h("p", { class: "error", role: "alert" }, loadFailure(err)), h("slot")));
   }
 }
 

@@ -305,7 +305,7 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   await page.goto("/index.html?preset=resonance&damping=0");
   await ready(page, seen);
   const w = widget(page);
-  await expect.poll(() => simTime(w)).toBeGreaterThan(1);
+  await expect.poll(() => simTime(w), { timeout: 15_000 }).toBeGreaterThan(1); // ×0.25: 4 s of wall time, more on a loaded machine
   await page.waitForTimeout(300);
   const text = await w.evaluate((el) => [...el.shadowRoot.querySelectorAll("[data-out], .msg, .error, [data-live]")].map((e) => e.textContent).join(" | "));
   expect(text).not.toMatch(/\d{7,}/);

@@ -4,6 +4,7 @@
 // accept anything the API does, written as a decimal or scientific number.
 
 import { PARAM_LABELS } from "./attributes.js";
+import { h } from "./dom.js";
 
 export const SLIDER_STEPS = 1000;
 export const RPM = 60 / (2 * Math.PI);
@@ -39,20 +40,32 @@ export function toSlider(f, v) {
   return Math.round((Math.log(v / f.log.lo) / Math.log(f.log.hi / f.log.lo)) * SLIDER_STEPS);
 }
 
-/** The markup of one slider with its number box(es) and message line. @param {Field} f @param {string} id */
-export function fieldHtml(f, id) {
+/** One slider with its number box(es) and message line. @param {Field} f @param {string} id */
+export function fieldDom(f, id) {
   const speed = f.key === "drumSpeed";
   const box = (bid, cls, extra) =>
-    `<input id="${bid}" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" ${cls ? `class="${cls}"` : ""} ${extra}>`;
-  return `
-      <div class="field" data-key="${f.key}">
-        <label for="${id}-${f.key}-n">${f.label}</label>
-        <span class="num">${box(`${id}-${f.key}-n`, speed ? "short" : "", `aria-describedby="${id}-${f.key}-m"`)}<span>${f.unit}</span>${speed
-          ? `${box(`${id}-rpm`, "short", `aria-label="${RPM_LABEL}" aria-describedby="${id}-${f.key}-m"`)}<span>rpm</span>`
-          : ""}</span>
-        <input type="range" min="${f.log ? 0 : f.min}" max="${f.log ? SLIDER_STEPS : f.max}" step="${f.log ? 1 : f.step}"
-          aria-label="${f.label} slider${f.log ? " (logarithmic)" : ""}" id="${id}-${f.key}-r">
-        ${f.key === "damping" ? `<span class="extra" id="${id}-zeta"></span>` : ""}
-        <span class="msg" id="${id}-${f.key}-m" role="status"></span>
-      </div>`;
+    h("input", { id: bid, type: "text", inputmode: "decimal", autocomplete: "off", spellcheck: "false", class: cls || null, ...extra });
+  const described = { "aria-describedby": `${id}-${f.key}-m` };
+  return h(
+    "div",
+    { class: "field", "data-key": f.key },
+    h("label", { for: `${id}-${f.key}-n` }, f.label),
+    h(
+      "span",
+      { class: "num" },
+      box(`${id}-${f.key}-n`, speed ? "short" : "", described),
+      h("span", {}, f.unit),
+      speed && [box(`${id}-rpm`, "short", { "aria-label": RPM_LABEL, ...described }), h("span", {}, "rpm")],
+    ),
+    h("input", {
+      type: "range",
+      min: f.log ? 0 : f.min,
+      max: f.log ? SLIDER_STEPS : f.max,
+      step: f.log ? 1 : f.step,
+      "aria-label": `${f.label} slider${f.log ? " (logarithmic)" : ""}`,
+      id: `${id}-${f.key}-r`,
+    }),
+    f.key === "damping" && h("span", { class: "extra", id: `${id}-zeta` }),
+    h("span", { class: "msg", id: `${id}-${f.key}-m`, role: "status" }),
+  );
 }

@@ -2,6 +2,11 @@
 // nor inherits from the textbook page (beyond font and colour scheme). Layout
 // follows the widget's own width (container queries), not the viewport, so a
 // narrow textbook column gets the stacked phone layout.
+//
+// It reaches the shadow root as a constructable stylesheet
+// (`adoptedStyleSheets`), never as a <style> element, so a page whose policy
+// is `style-src 'self'` styles it too. The sheets are made once and shared by
+// every widget on the page.
 export const CSS = `
 :host {
   --wms-bg: #ffffff;
@@ -27,24 +32,6 @@ export const CSS = `
   font: 14px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
   max-width: 100%;
   overflow: hidden;
-}
-@media (prefers-color-scheme: dark) {
-  :host {
-    --wms-bg: #161b22;
-    --wms-panel: #1f2630;
-    --wms-fg: #e6edf3;
-    --wms-muted: #9aa4b2;
-    --wms-grid: #363e4a;
-    --wms-accent: #58a6ff;
-    --wms-accent-2: #f0883e;
-    --wms-ok: #3fb950;
-    --wms-warn: #ff7b72;
-    --wms-machine: #2b3440;
-    --wms-machine-edge: #9aa4b2;
-    --wms-drum: #475569;
-    --wms-clothes: #f0883e;
-    --wms-focus: #58a6ff;
-  }
 }
 :host([hidden]), [hidden] { display: none !important; }
 * { box-sizing: border-box; }
@@ -116,3 +103,37 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
 `;
+
+/** The dark palette, for an OS in dark mode. */
+export const DARK = `
+@media (prefers-color-scheme: dark) {
+  :host {
+    --wms-bg: #161b22;
+    --wms-panel: #1f2630;
+    --wms-fg: #e6edf3;
+    --wms-muted: #9aa4b2;
+    --wms-grid: #363e4a;
+    --wms-accent: #58a6ff;
+    --wms-accent-2: #f0883e;
+    --wms-ok: #3fb950;
+    --wms-warn: #ff7b72;
+    --wms-machine: #2b3440;
+    --wms-machine-edge: #9aa4b2;
+    --wms-drum: #475569;
+    --wms-clothes: #f0883e;
+    --wms-focus: #58a6ff;
+  }
+}
+`;
+
+/** @type {CSSStyleSheet[] | null} */
+let sheets = null;
+/** The widget's stylesheets, constructed on first use. */
+export function styleSheets() {
+  sheets ??= [CSS, DARK].map((text) => {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(text);
+    return sheet;
+  });
+  return sheets;
+}
