@@ -163,12 +163,20 @@ impl Spec {
 }
 
 /// Formats a value as JavaScript would print it in a message (`NaN`,
-/// `Infinity`), since the messages are read by JS users.
+/// `Infinity`, and exponent notation `6.36e+152` outside `1e-6 ≤ |v| < 1e21`),
+/// since the messages are read by JS users.
 pub fn js_number(v: f64) -> String {
     if v.is_nan() {
         "NaN".into()
     } else if v.is_infinite() {
         if v > 0.0 { "Infinity" } else { "-Infinity" }.into()
+    } else if v != 0.0 && !(1e-6..1e21).contains(&v.abs()) {
+        let text = format!("{v:e}");
+        if text.contains("e-") {
+            text
+        } else {
+            text.replace('e', "e+")
+        }
     } else {
         format!("{v}")
     }
@@ -562,6 +570,23 @@ mod tests {
             };
             assert_eq!((lower, words[2], words[3]), (s.lower, "and", "≤"), "{}", s.name);
             assert_eq!((parse(words[4]), words[5]), (s.upper, s.unit), "{}", s.name);
+        }
+    }
+
+    #[test]
+    fn numbers_are_written_as_javascript_writes_them() {
+        let cases = [
+            (0.0, "0"),
+            (-5.0, "-5"),
+            (0.25, "0.25"),
+            (1e21, "1e+21"),
+            (6.360885409222937e152, "6.360885409222937e+152"),
+            (1e-7, "1e-7"),
+            (123456.0, "123456"),
+            (f64::NEG_INFINITY, "-Infinity"),
+        ];
+        for (v, text) in cases {
+            assert_eq!(js_number(v), text);
         }
     }
 
