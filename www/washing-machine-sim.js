@@ -98,7 +98,10 @@ export class WashingMachineSim extends HTMLElement {
     this.root = this.attachShadow({ mode: "open" });
     /** @type {Simulation | null} */ this.sim = null;
     /** Parameters and derived values, refreshed on every change (not per frame). */
-    this.params = null;
+    this.current = null;
+    /** What the page asked for before the wasm had loaded: parameters, and play or pause. */
+    this.pendingParams = null;
+    this.pendingPlay = /** @type {boolean | null} */ (null);
     this.playing = false;
     this.visible = true;
     this.timeScale = 1;
@@ -225,7 +228,7 @@ export class WashingMachineSim extends HTMLElement {
       const act = /** @type {HTMLElement} */ (e.target).closest?.("[data-act]")?.getAttribute("data-act");
       if (act === "play") this.setPlaying(!this.playing);
       else if (act === "step") this.singleStep();
-      else if (act === "reset") this.reset();
+      else if (act === "reset") this.userReset();
       else if (act === "spinup") this.spinUp();
       else if (act === "csv") this.downloadCsv();
     });
@@ -270,8 +273,19 @@ export class WashingMachineSim extends HTMLElement {
       this.configure();
       this.showProblems();
     });
+    if (this.pendingParams) {
+      const values = this.pendingParams;
+      this.pendingParams = null;
+      try {
+        this.sim.setParams(values);
+        this.guard(() => this.paramsChanged());
+      } catch (err) {
+        this.note("setParams", `setParams: ${message(err)}`);
+        this.showProblems();
+      }
+    }
     const reduced = matchMedia("(prefers-reduced-motion: reduce)").matches;
-    const autoplay = this.hasAttribute("autoplay") && !reduced;
+    const autoplay = this.pendingPlay ?? (this.hasAttribute("autoplay") && !reduced);
     if (this.halted) this.resumeAfterHalt = autoplay;
     else this.setPlaying(autoplay);
   }
@@ -446,7 +460,7 @@ export class WashingMachineSim extends HTMLElement {
   /** After any parameter change: derived values, response curve, controls. */
   paramsChanged() {
     const d = (this.derived = this.sim.derived());
-    const p = (this.params = this.sim.params());
+    const p = (this.current = this.sim.params());
     // What the measured-amplitude trace needs while the speed changes.
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x) => this.response.addTrail(r, x) };
     const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
@@ -526,11 +540,8 @@ export class WashingMachineSim extends HTMLElement {
     run(this, this.playing && this.visible && !!this.sim && !this.halted);
   }
 
-  reset() {
-    const resume = this.unhalt();
-    this.restart();
-    this.showProblems();
-    if (resume) this.setPlaying(true);
+  userReset() {
+    this.reset();
     this.changed("Reset to t = 0.");
   }
 
@@ -574,12 +585,69 @@ export class WashingMachineSim extends HTMLElement {
     return this.sampling.measuredAmplitude(speed, this.sim.time);
   }
 
+  // ---- the host page's API ------------------------------------------------------
+  // For pages and notebook front ends that drive the widget from script. None
+  // of these fires `wms-change`, which reports a student's own changes only.
+
+  /**
+   * Sets simulation parameters (API names: `{ damping: 200, drumSpeed: 40 }`)
+   * mid-run, as a slider does: the motion goes on from where it is, and a new
+   * drum speed ramps over `spinUpTime`. All or nothing: a refused set throws
+   * the simulation's `Error` (naming the key, the value and the range) and
+   * changes nothing. Before the wasm has loaded the values are kept and
+   * applied when the widget starts (a refusal is then shown in the widget).
+   * @param {Record<string, number>} values
+   */
+  setParams(values) {
+    if (!this.sim) {
+      this.pendingParams = { ...this.pendingParams, ...values };
+      return;
+    }
+    this.sim.setParams(values); // throws, leaving everything as it was
+    const resume = this.unhalt();
+    this.problems.delete("setParams");
+    this.guard(() => {
+      this.paramsChanged();
+      this.markModified();
+      this.showProblems();
+      if (resume) this.setPlaying(true);
+    });
+  }
+
+  /** The simulation's present parameters (a copy), or null until the wasm has loaded (`wms-ready`). */
+  params() {
+    return this.sim ? this.sim.params() : null;
+  }
+
+  /** Starts the animation (before `wms-ready`: starts it as soon as it can). */
+  play() {
+    if (!this.sim) this.pendingPlay = true;
+    else this.setPlaying(true);
+  }
+
+  /** Stops the animation where it is. */
+  pause() {
+    if (!this.sim) this.pendingPlay = false;
+    else this.setPlaying(false);
+  }
+
+  /** Back to t = 0 and the initial conditions, with the present parameters; playing or paused as before. */
+  reset() {
+    if (!this.sim) return;
+    const resume = this.unhalt();
+    this.guard(() => {
+      this.restart();
+      this.showProblems();
+      if (resume) this.setPlaying(true);
+    });
+  }
+
   // ---- drawing ----------------------------------------------------------------
   draw() {
     if (!this.sim || !this.derived) return;
     const sim = this.sim;
     const c = this.colors;
-    const p = this.params;
+    const p = this.current;
     const speed = sim.drumSpeedNow;
     const d = this.derived;
     if (this.shown.scene) {

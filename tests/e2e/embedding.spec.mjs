@@ -64,3 +64,75 @@ test.describe("3. strict CSP and Trusted Types", () => {
     expect(seen.violations.every((v) => v.startsWith("script-src") && v.includes("wasm-eval"))).toBe(true);
   });
 });
+
+test.describe("8. host API: setParams, params, play, pause, reset", () => {
+  test("setParams applies mid-run like a slider, without a restart, and refuses a bad set whole", async ({ page }) => {
+    const seen = watch(page);
+    await page.goto("/index.html?preset=below");
+    await ready(page);
+    const w = page.locator("washing-machine-sim");
+    await expect.poll(() => w.evaluate((el) => el.sim.time)).toBeGreaterThan(0.2);
+    const changes = await w.evaluate((el) => {
+      const events = [];
+      el.addEventListener("wms-change", () => events.push("wms-change"));
+      el.pause();
+      const before = { t: el.sim.time, y: el.sim.displacement, zeta: el.shadowRoot.querySelector('[data-out="zeta"]').textContent };
+      el.setParams({ damping: 300, drumSpeed: 30 });
+      const after = { t: el.sim.time, y: el.sim.displacement, zeta: el.shadowRoot.querySelector('[data-out="zeta"]').textContent };
+      const p = el.params();
+      let refusal = "";
+      try {
+        el.setParams({ damping: 50, stifness: 1 });
+      } catch (e) {
+        refusal = e.message;
+      }
+      return { before, after, p, refusal, damping: el.params().damping, box: el.shadowRoot.querySelector('.field[data-key="damping"] input[type="text"]').value, events };
+    });
+    expect(changes.after.t).toBe(changes.before.t); // no restart
+    expect(changes.after.y).toBe(changes.before.y); // the motion is continuous
+    expect(changes.after.zeta).not.toBe(changes.before.zeta); // readouts follow
+    expect(changes.p).toMatchObject({ damping: 300, drumSpeed: 30 });
+    expect(changes.refusal).toContain('did you mean "stiffness"');
+    expect(changes.damping).toBe(300); // all or nothing
+    expect(changes.box).toBe("300"); // the number box shows it, as after a slider
+    expect(changes.events).toEqual([]); // wms-change is for a student's changes only
+    expect(seen.errors).toEqual([]);
+  });
+
+  test("play, pause and reset", async ({ page }) => {
+    await page.goto("/index.html?preset=resonance");
+    await ready(page);
+    const w = page.locator("washing-machine-sim");
+    const t = () => w.evaluate((el) => el.sim.time);
+    await w.evaluate((el) => el.pause());
+    await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
+    const parked = await t();
+    await page.waitForTimeout(300);
+    expect(await t()).toBe(parked);
+    await w.evaluate((el) => el.play());
+    await expect(w.locator('[data-act="play"]:visible')).toHaveText("Pause");
+    await expect.poll(t).toBeGreaterThan(parked);
+    await w.evaluate((el) => {
+      el.pause();
+      el.reset();
+    });
+    expect(await t()).toBe(0);
+    await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
+  });
+
+  test("calls made before the wasm has loaded are applied when it starts", async ({ page }) => {
+    await page.goto("/index.html");
+    await ready(page);
+    const r = await page.evaluate(async () => {
+      const el = /** @type {any} */ (document.createElement("washing-machine-sim"));
+      el.setAttribute("preset", "above");
+      el.setParams({ damping: 222 });
+      el.play();
+      const early = el.params();
+      document.body.append(el);
+      await new Promise((ok) => el.addEventListener("wms-ready", ok, { once: true }));
+      return { early, damping: el.params().damping, playing: el.playing };
+    });
+    expect(r).toEqual({ early: null, damping: 222, playing: true });
+  });
+});
