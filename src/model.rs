@@ -259,9 +259,10 @@ pub enum ParamError {
     NotAnObject { got: String },
     /// Each value is valid, but applied to the machine as it moves now the
     /// change would carry the motion beyond what the simulation can represent
-    /// ([`crate::simulation::MAX_MAGNITUDE`]): the keys changed, and the
-    /// amplitude (m) and peak speed (m/s) the motion would have had.
-    WouldOverflow { changed: String, amplitude: f64, speed: f64 },
+    /// ([`crate::simulation::MAX_MAGNITUDE`]): the changes asked for (each
+    /// key once, with its last value), and the amplitude (m) and peak speed
+    /// (m/s) the motion would have had.
+    WouldOverflow { changes: Vec<(Param, f64)>, amplitude: f64, speed: f64 },
 }
 
 impl ParamError {
@@ -294,11 +295,12 @@ impl ParamError {
                 num(*rate)
             ),
             ParamError::NotAnObject { got } => format!("params must be an object of parameter values, got {got}"),
-            ParamError::WouldOverflow { changed, amplitude, speed } => format!(
-                "changing {changed} was refused: with the machine moving as it does now, the motion would grow \
+            ParamError::WouldOverflow { changes, amplitude, speed } => format!(
+                "changing {} was refused: with the machine moving as it does now, the motion would grow \
                  beyond what the simulation can represent (its amplitude √(Δy² + (Δẏ/ω_n)²) would be {} m and \
                  its peak speed {} m/s, and both must stay ≤ {}); nothing changed. Change less at once, add \
                  damping, or reset() first",
+                changes.iter().map(|&(p, v)| format!("{} to {}", p.name(), num(v))).collect::<Vec<_>>().join(", "),
                 num(*amplitude),
                 num(*speed),
                 crate::simulation::MAX_MAGNITUDE_TEXT

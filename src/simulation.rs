@@ -386,13 +386,14 @@ impl Simulation {
         let mut candidate = self.clone();
         candidate.apply(next);
         if let Some((amplitude, speed)) = beyond_limits(candidate.housing(), candidate.integrator.natural_frequency()) {
-            let mut keys: Vec<&str> = Vec::new();
-            for &(param, _) in changes {
-                if !keys.contains(&param.name()) {
-                    keys.push(param.name());
+            let mut asked: Vec<(Param, f64)> = Vec::new();
+            for &(param, value) in changes {
+                match asked.iter_mut().find(|c| c.0 == param) {
+                    Some(c) => c.1 = value,
+                    None => asked.push((param, value)),
                 }
             }
-            return Err(ParamError::WouldOverflow { changed: keys.join(", "), amplitude, speed });
+            return Err(ParamError::WouldOverflow { changes: asked, amplitude, speed });
         }
         *self = candidate;
         Ok(())
@@ -744,7 +745,7 @@ mod tests {
                 Err(e) => {
                     refused += 1;
                     let msg = e.to_string();
-                    assert!(msg.starts_with("changing stiffness was refused"), "{msg}");
+                    assert!(msg.starts_with(&format!("changing stiffness to {} was refused", js_number(k))), "{msg}");
                     assert!(msg.contains("≤ 1e150"), "{msg}");
                     assert_eq!((sim.state, sim.params), (before.state, before.params));
                     break;
