@@ -29,7 +29,7 @@ async function ready(frame) {
 const times = (frame) => frame.$$eval("washing-machine-sim", (all) => all.map((el) => el.sim.time));
 
 test.describe("3. strict CSP and Trusted Types", () => {
-  for (const path of ["index.html", "textbook.html"]) {
+  for (const path of ["index.html", "textbook.html", "embed.html?autoplay"]) {
     test(`${path} under the strict policy: no violation, styled, and it animates`, async ({ page }) => {
       const seen = watch(page);
       const response = await page.goto(`/csp/${path}`);
@@ -134,5 +134,70 @@ test.describe("8. host API: setParams, params, play, pause, reset", () => {
       return { early, damping: el.params().damping, playing: el.playing };
     });
     expect(r).toEqual({ early: null, damping: 222, playing: true });
+  });
+});
+
+// The host snippet the README gives for an iframe (section "Embedding").
+const RESIZE_SNIPPET = `<script>
+  addEventListener("message", (e) => {
+    if (e.data?.type !== "washing-machine-sim:resize") return;
+    for (const f of document.querySelectorAll("iframe"))
+      if (f.contentWindow === e.source) f.style.height = e.data.height + "px";
+  });
+</script>`;
+
+/** Serves `html` at `path` on the test origin (a host page of the test's own). */
+async function host(page, path, html) {
+  await page.route(`**${path}`, (route) => route.fulfill({ contentType: "text/html", body: html }));
+  await page.goto(path);
+}
+
+test.describe("1. the embed page in an iframe", () => {
+  for (const width of [320, 480, 800]) {
+    test(`at ${width} px the posted heights fit the content, with no inner scrollbar`, async ({ page }) => {
+      const seen = watch(page);
+      await page.addInitScript(() => {
+        /** @type {any} */ (window).__posted = [];
+        addEventListener("message", (e) => e.data?.type === "washing-machine-sim:resize" && /** @type {any} */ (window).__posted.push(e.data.height));
+      });
+      await host(
+        page,
+        `/host-embed-${width}.html`,
+        `<!doctype html><meta charset="utf-8"><title>host</title><body style="margin:0">
+<iframe src="/embed.html?preset=spinup&amp;autoplay" title="Washing machine" style="width:${width}px; height:200px; border:0; display:block"></iframe>
+${RESIZE_SNIPPET}`,
+      );
+      const frame = page.frameLocator("iframe");
+      const inner = page.frames()[1];
+      await ready(inner);
+      // Settled: the frame is as tall as the last posted height, and that is the content's height.
+      await expect
+        .poll(async () => {
+          const posted = await page.evaluate(() => /** @type {any} */ (window).__posted.at(-1));
+          const frameHeight = await page.locator("iframe").evaluate((f) => f.getBoundingClientRect().height);
+          const content = await inner.evaluate(() => Math.ceil(document.documentElement.getBoundingClientRect().height));
+          return posted === frameHeight && posted === content;
+        })
+        .toBe(true);
+      const view = await inner.evaluate(() => ({
+        scrollbar: innerWidth - document.documentElement.clientWidth,
+        overflow: document.documentElement.scrollHeight - innerHeight,
+        widget: document.querySelector("washing-machine-sim").getBoundingClientRect().width,
+      }));
+      expect(view).toEqual({ scrollbar: 0, overflow: 0, widget: width });
+      await expect(frame.locator("washing-machine-sim canvas").first()).toBeVisible();
+      expect(seen.errors).toEqual([]);
+    });
+  }
+
+  test("the query string sets preset, panels, parameters and view; unknown keys are shown, not applied", async ({ page }) => {
+    await page.goto("/embed.html?preset=above&panels=scene+chart&damping=150&timeScale=0.5&onclick=alert(1)");
+    await ready(page);
+    const w = page.locator("washing-machine-sim");
+    expect(await w.evaluate((el) => [el.preset, el.params().damping, el.timeScale, el.getAttribute("onclick")])).toEqual(["above", 150, 0.5, null]);
+    await expect(w.locator('[data-panel="response"]')).toBeHidden();
+    await expect(page.locator("#url-problems")).toContainText('"onclick"');
+    await expect(page.locator("h1")).toHaveCount(0); // the widget alone
+    expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgba(0, 0, 0, 0)");
   });
 });
