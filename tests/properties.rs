@@ -20,6 +20,10 @@
 //! `PROPERTY_CASES_SCALE` (a multiplier) and `PROPERTY_SEED` (any integer):
 //! `PROPERTY_CASES_SCALE=10 PROPERTY_SEED=7 cargo test --test properties`.
 
+// proptest is a native dev-dependency: `wasm-pack test` builds every test
+// target for wasm32, where this one has nothing to do.
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use proptest::strategy::BoxedStrategy;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
