@@ -213,13 +213,23 @@ fn set_params_keeps_y_velocity_and_angle_continuous() {
     let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
     sim.step(num(0.8)).unwrap();
     let (y, v, theta) = (sim.position(), sim.velocity(), sim.drum_angle());
-    sim.set_params(obj(&[("stiffness", num(3e5)), ("gravity", num(1.62)), ("drumSpeed", num(30.0))])).unwrap();
+    sim.set_params(obj(&[("stiffness", num(3e5)), ("gravity", num(1.62))])).unwrap();
     assert!((sim.position() - y).abs() <= 1e-15, "{} vs {y}", sim.position());
     assert_eq!(sim.velocity(), v);
     assert_eq!(sim.drum_angle(), theta);
     let eq = get(&sim.derived().unwrap(), "equilibrium");
     assert!((sim.displacement() - (sim.position() - eq)).abs() <= 1e-15);
     assert_eq!(get(&sim.params().unwrap(), "gravity"), 1.62);
+    // An instant speed change is the limit of a short ramp, whose forcing
+    // −m_c e θ̈ cos θ integrates to the impulse −m_c e Δω cos θ: y and θ stay
+    // put, the velocity jumps by −(m_c e / m_T) Δω cos θ.
+    let (omega, p) = (sim.drum_speed_now(), sim.params().unwrap());
+    let ratio = get(&p, "clothesMass") * get(&p, "eccentricity") / get(&sim.derived().unwrap(), "totalMass");
+    sim.set_params(obj(&[("drumSpeed", num(30.0))])).unwrap();
+    assert!((sim.position() - y).abs() <= 1e-15);
+    assert_eq!(sim.drum_angle(), theta);
+    let jump = -ratio * (30.0 - omega) * theta.cos();
+    assert!((sim.velocity() - (v + jump)).abs() <= 1e-12 * jump.abs(), "{} vs {}", sim.velocity(), v + jump);
 }
 
 #[wasm_bindgen_test]
