@@ -16,4 +16,5 @@ cp www/pkg/washing_machine_sim_bg.wasm dist/pkg/
 # index.js is the standalone page's own script (URL state); it imports the
 # embed module, so it is copied as written rather than bundled.
 cp www/index.html www/index.js www/index.css www/textbook.html www/textbook.css www/embed.html www/embed.js www/embed.css www/favicon.svg dist/
+node scripts/single-file.mjs
 say "dist/: $(cd dist && find . -type f | sort | tr '\n' ' ')"

@@ -40,15 +40,29 @@ export const { attributesFromQuery, ignoredKeysMessage } = attrs;
 const { ATTR_TO_KEY, PARAM_KEYS, ALL_PANELS } = attrs;
 const SLIDER_NAMES = FIELDS.map((f) => f.key);
 
-const WASM_URL = new URL("./pkg/washing_machine_sim_bg.wasm", import.meta.url);
 /** @type {Promise<unknown> | null} */
 let wasmReady = null;
 /** The wasm instance's memory, for typed-array views of sample records. */
 let memory = /** @type {WebAssembly.Memory | null} */ (null);
+/** The module's bytes, when a build carries them inline (the single file); else it is fetched beside this module. */
+let wasmBytes = /** @type {Uint8Array | null} */ (null);
+
+/**
+ * For the single-file build (www/single.js): use these wasm bytes instead of
+ * fetching `pkg/washing_machine_sim_bg.wasm`. Call it in the same task as
+ * importing this module; loading waits for a microtask so it can.
+ * @param {Uint8Array} bytes
+ */
+export function useWasmBytes(bytes) {
+  wasmBytes = bytes;
+}
+
 const loadWasm = () =>
-  (wasmReady ??= init({ module_or_path: WASM_URL }).then((exports) => {
-    memory = exports.memory;
-  }));
+  (wasmReady ??= Promise.resolve()
+    .then(() => init({ module_or_path: wasmBytes ?? new URL("./pkg/washing_machine_sim_bg.wasm", import.meta.url) }))
+    .then((exports) => {
+      memory = exports.memory;
+    }));
 
 /** @type {Record<string, number> | null} */
 let defaults = null;

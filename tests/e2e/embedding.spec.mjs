@@ -4,6 +4,8 @@
 // /csp/ with the strict policy as a real header, and under /csp-no-wasm/
 // without 'wasm-unsafe-eval'.
 import { test, expect } from "@playwright/test";
+import { resolve } from "node:path";
+import { pathToFileURL } from "node:url";
 
 /** Collects CSP violations, uncaught errors and console errors from every frame of the page. */
 function watch(page) {
@@ -199,5 +201,45 @@ ${RESIZE_SNIPPET}`,
     await expect(page.locator("#url-problems")).toContainText('"onclick"');
     await expect(page.locator("h1")).toHaveCount(0); // the widget alone
     expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgba(0, 0, 0, 0)");
+  });
+});
+
+test.describe("2. the single file", () => {
+  /** Every request the page makes, in order (the first is the document). */
+  const requests = (page) => {
+    const seen = [];
+    page.on("request", (r) => seen.push(r.url()));
+    return seen;
+  };
+
+  test('in <iframe sandbox="allow-scripts"> it animates with no request after the document', async ({ page, baseURL }) => {
+    const seen = watch(page);
+    const urls = requests(page);
+    await host(
+      page,
+      "/host-sandbox.html",
+      `<!doctype html><meta charset="utf-8"><title>host</title>
+<iframe sandbox="allow-scripts" src="/washing-machine-sim.html?preset=resonance&amp;autoplay" title="Washing machine" style="width:700px; height:900px; border:0"></iframe>`,
+    );
+    const inner = page.frames()[1];
+    await ready(inner);
+    const origin = await inner.evaluate(() => origin);
+    expect(origin).toBe("null"); // really sandboxed
+    const t0 = (await times(inner))[0];
+    await expect.poll(async () => (await times(inner))[0]).toBeGreaterThan(t0);
+    await page.waitForTimeout(300);
+    expect(urls).toEqual([`${baseURL}/host-sandbox.html`, `${baseURL}/washing-machine-sim.html?preset=resonance&autoplay`]);
+    expect(seen.errors).toEqual([]);
+  });
+
+  test("opened from file:// it animates with no request after the document", async ({ page }) => {
+    const file = pathToFileURL(resolve(process.env.WMS_DIST ?? "dist", "washing-machine-sim.html")).href;
+    const urls = requests(page);
+    await page.goto(`${file}?preset=spinup&autoplay`);
+    await ready(page);
+    await expect.poll(async () => (await times(page))[0]).toBeGreaterThan(0.1);
+    await page.waitForTimeout(300);
+    expect(urls).toEqual([`${file}?preset=spinup&autoplay`]);
+    await expect(page.locator("washing-machine-sim canvas").first()).toBeVisible();
   });
 });

@@ -1,0 +1,37 @@
+// Builds dist/washing-machine-sim.html, the self-contained single file: the
+// embed page (www/embed.html) with its stylesheet, its script, the element
+// and the wasm (base64, through esbuild's binary loader) all inline. Run by
+// scripts/build.sh after the multi-file build: `node scripts/single-file.mjs`.
+import { build } from "esbuild";
+import { readFile, writeFile } from "node:fs/promises";
+
+const out = "dist/washing-machine-sim.html";
+const { outputFiles } = await build({
+  entryPoints: ["www/single.js"],
+  bundle: true,
+  format: "esm",
+  minify: true,
+  target: "es2022",
+  legalComments: "none",
+  loader: { ".wasm": "binary" },
+  write: false,
+  logLevel: "warning",
+});
+const js = outputFiles[0].text;
+const css = await readFile("www/embed.css", "utf8");
+// An inline script ends at the first "</script"; esbuild escapes it in
+// strings, and this checks nothing else produced one.
+if (/<\/script/i.test(js) || /<\/style/i.test(css)) throw new Error("the bundle contains a closing tag; cannot inline it");
+
+let html = await readFile("www/embed.html", "utf8");
+const swap = (from, to) => {
+  if (!html.includes(from)) throw new Error(`www/embed.html no longer contains ${from}`);
+  html = html.replace(from, () => to);
+};
+// A data: icon keeps the browser from asking the server (or the disk) for one.
+swap('<link rel="icon" href="favicon.svg" type="image/svg+xml">', '<link rel="icon" href="data:,">');
+swap('<link rel="stylesheet" href="embed.css">', `<style>\n${css}</style>`);
+swap('<script type="module" src="embed.js"></script>', `<script type="module">${js}</script>`);
+swap("<!doctype html>\n", "<!doctype html>\n<!-- washing-machine-sim, self-contained: built by scripts/single-file.mjs from www/ (do not edit). -->\n");
+await writeFile(out, html);
+console.log(`${out}: ${Buffer.byteLength(html)} bytes`);
