@@ -243,3 +243,77 @@ test.describe("2. the single file", () => {
     await expect(page.locator("washing-machine-sim canvas").first()).toBeVisible();
   });
 });
+
+/**
+ * The fraction of pixels that differ (any channel by more than 24 of 255)
+ * between two PNG screenshots, decoded by the browser itself; 1 if their
+ * sizes differ.
+ */
+async function pixelDiff(page, a, b) {
+  return page.evaluate(
+    async ([a, b]) => {
+      const decode = async (b64) => {
+        const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+        const img = await createImageBitmap(new Blob([bytes], { type: "image/png" }));
+        const c = new OffscreenCanvas(img.width, img.height);
+        const ctx = /** @type {OffscreenCanvasRenderingContext2D} */ (c.getContext("2d"));
+        ctx.drawImage(img, 0, 0);
+        return ctx.getImageData(0, 0, img.width, img.height);
+      };
+      const [x, y] = [await decode(a), await decode(b)];
+      if (x.width !== y.width || x.height !== y.height) return { size: [`${x.width}×${x.height}`, `${y.width}×${y.height}`], fraction: 1 };
+      let differ = 0;
+      for (let i = 0; i < x.data.length; i += 4) {
+        if (Math.max(...[0, 1, 2, 3].map((k) => Math.abs(x.data[i + k] - y.data[i + k]))) > 24) differ++;
+      }
+      return { size: [`${x.width}×${x.height}`], fraction: differ / (x.width * y.height) };
+    },
+    [a.toString("base64"), b.toString("base64")],
+  );
+}
+
+test.describe("4. isolation from the host page", () => {
+  const HOSTS = {
+    plain: { html: "", css: "" },
+    hostile: {
+      html: "",
+      css: `* { box-sizing: content-box; margin: 10px; font-size: 24px; line-height: 2 }
+html { font-size: 20px; } body { font-family: Georgia, serif; letter-spacing: 0.1em; word-spacing: 0.4em; text-align: center;
+  text-transform: uppercase; font-style: italic; font-weight: 700; color: #f0f; white-space: pre; text-indent: 3em; font-variant: small-caps; }
+button, input, select { font: inherit; margin: 0; border-radius: 0; } [hidden] { display: block !important; }
+canvas { width: 100% !important; height: auto !important; } h3 { font-size: 3rem; } dl, dd { margin: 0 0 1rem; }`,
+    },
+    rtl: { html: ' dir="rtl"', css: "body { text-align: right; }" },
+  };
+  const page_ = (name) => {
+    const h = HOSTS[name];
+    return `<!doctype html><html lang="en"${h.html}><meta charset="utf-8"><title>${name} host</title>
+<style>washing-machine-sim { width: 760px; } ${h.css}</style>
+<p>Some host text, ${name}.</p>
+<washing-machine-sim preset="resonance"></washing-machine-sim>
+<script type="module" src="/washing-machine-sim.js"></script>`;
+  };
+  /** The widget at t = 0, paused, after its first frame and readouts. */
+  const shoot = async (page, name) => {
+    await host(page, `/host-${name}.html`, page_(name));
+    await ready(page);
+    await page.waitForTimeout(300);
+    return page.locator("washing-machine-sim").screenshot({ animations: "disabled", caret: "hide" });
+  };
+
+  for (const name of ["hostile", "rtl"]) {
+    test(`a ${name} host changes nothing inside the widget`, async ({ page }) => {
+      const plain = await shoot(page, "plain");
+      const other = await shoot(page, name);
+      const diff = await pixelDiff(page, plain, other);
+      // Font hinting at different page offsets may move a few pixels; a leak of
+      // font, line height, spacing or direction changes thousands.
+      expect(diff.size.length, `sizes ${diff.size.join(" vs ")}`).toBe(1);
+      expect(diff.fraction).toBeLessThan(0.002);
+      const dirs = await page.locator("washing-machine-sim").evaluate((el) =>
+        [...el.shadowRoot.querySelectorAll("[data-out], canvas, input")].map((e) => getComputedStyle(e).direction),
+      );
+      expect(new Set(dirs)).toEqual(new Set(["ltr"]));
+    });
+  }
+});

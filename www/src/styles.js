@@ -29,13 +29,29 @@ export const CSS = `
   background: var(--wms-bg);
   border: 1px solid var(--wms-grid);
   border-radius: 10px;
-  font: 14px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
   max-width: 100%;
   overflow: hidden;
 }
 :host([hidden]), [hidden] { display: none !important; }
 * { box-sizing: border-box; }
-.wms { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
+/*
+ * Nothing the page sets reaches in: a rule such as
+ * \`* { font-size: 24px; line-height: 2 }\` matches the host element itself
+ * (and beats :host), and everything inherited from it would flow inside. So
+ * the wrapper starts from initial values (\`all\` covers every inherited
+ * property but direction and unicode-bidi, set here too): numbers, ticks and
+ * charts read left to right on a dir="rtl" page as well.
+ */
+.wms {
+  all: initial;
+  direction: ltr;
+  unicode-bidi: isolate;
+  display: block;
+  color: var(--wms-fg);
+  font: 14px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+  text-align: left;
+}
+.wms:not(.failed) { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
 .panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
 .panel h3 { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
 canvas { display: block; width: 100%; touch-action: manipulation; }
