@@ -186,6 +186,14 @@ impl Simulation {
         self.inner.step(step_length(&dt)?).map_err(step_err)
     }
 
+    /// The longest `dt` (or `until − time`) that one call accepts now, s: 10,
+    /// or less where the parameters make the motion so fast that a longer
+    /// call would exceed the work one call may do (a few ms).
+    #[wasm_bindgen(getter, js_name = maxStep)]
+    pub fn max_step(&self) -> f64 {
+        self.inner.max_step()
+    }
+
     /// For charts: advances to time `until`, stopping exactly at each sample
     /// time `(firstIndex + k) · interval` to record `[t, Δy, F_floor, forcing,
     /// θ̇, X(θ̇)]`. Returns how many records it wrote; read them with
