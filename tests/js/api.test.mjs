@@ -146,3 +146,18 @@ test("reset replays the trajectory bit for bit", () => {
   assert.deepEqual(run(), first);
   sim.free();
 });
+
+test("maxStep bounds the work of one call, and a longer call is refused", () => {
+  assert.equal(new Simulation().maxStep, 10);
+  // Stiff, light and fast: ω_n ≈ 9e4 rad/s, drum near the 1e5 limit, spinning up.
+  const fast = new Simulation({ stiffness: 1e9, washerMass: 0.1, drumMass: 0.02, clothesMass: 0.004, damping: 0, drumSpeed: 9000, spinUpTime: 1e4 });
+  const dt = fast.maxStep;
+  assert.ok(dt > 0.1 && dt < 1, `maxStep ${dt}`);
+  const before = [fast.time, fast.displacement, fast.velocity];
+  assert.throws(() => fast.step(dt * 1.01), (e) => e instanceof Error && e.message.startsWith(`dt = ${dt * 1.01} is out of range: with these parameters it must be > 0 and ≤ ${dt} s`));
+  assert.deepEqual([fast.time, fast.displacement, fast.velocity], before);
+  fast.step(dt);
+  assert.equal(fast.time, dt);
+  assert.throws(() => fast.advanceSampled(fast.time + dt * 1.01, dt / 10, 0), /until = /);
+  fast.free();
+});
