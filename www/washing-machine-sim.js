@@ -33,6 +33,7 @@ import { styleSheets } from "./src/styles.js";
 import { h } from "./src/dom.js";
 import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
+import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 
 /** For the standalone page: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage } = attrs;
@@ -140,6 +141,9 @@ export class WashingMachineSim extends HTMLElement {
     /** Why the frame loop stopped this widget, or "" while it is healthy. */
     this.halted = "";
     this.resumeAfterHalt = false;
+    /** The theme attribute's value (auto, light, dark) and what it resolved to. */
+    this.themeSetting = "auto";
+    this.theme = "";
   }
 
   connectedCallback() {
@@ -150,12 +154,8 @@ export class WashingMachineSim extends HTMLElement {
     });
     this.io.observe(this);
     for (const s of this.surfaces) s.start();
-    this.scheme = matchMedia("(prefers-color-scheme: dark)");
-    this.onScheme = () => {
-      this.colors = readColors(this);
-      this.guard(() => this.draw());
-    };
-    this.scheme.addEventListener("change", this.onScheme);
+    watchTheme(this);
+    this.themeChanged();
     // A widget moved in the page keeps its simulation; only a new one starts.
     loadWasm().then(
       () => this.isConnected && (this.sim ? this.updateRunning() : this.start()),
@@ -167,7 +167,7 @@ export class WashingMachineSim extends HTMLElement {
     run(this, false);
     this.io?.disconnect();
     for (const s of this.surfaces) s.stop();
-    this.scheme?.removeEventListener("change", this.onScheme);
+    unwatchTheme(this);
   }
 
   /** A preset restarts; a parameter applies mid-run; a view attribute only redraws. */
@@ -211,10 +211,20 @@ export class WashingMachineSim extends HTMLElement {
     return resume;
   }
 
+  /** Re-resolves light or dark (attribute, host marker, OS) and repaints if it changed. */
+  themeChanged() {
+    if (!this.built) return;
+    const theme = resolveTheme(this, this.themeSetting);
+    if (theme === this.theme) return;
+    this.theme = theme;
+    this.root.adoptedStyleSheets = styleSheets(theme);
+    this.colors = readColors(this);
+    this.guard(() => this.draw());
+  }
+
   // ---- DOM ------------------------------------------------------------------
   build() {
     this.built = true;
-    this.root.adoptedStyleSheets = styleSheets();
     this.root.replaceChildren(widgetDom(this.id_));
     const $ = (sel) => /** @type {HTMLElement} */ (this.root.querySelector(sel));
     this.$ = $;
@@ -228,7 +238,7 @@ export class WashingMachineSim extends HTMLElement {
     this.sceneSurface = surface("scene");
     this.chartSurface = surface("chart");
     this.responseSurface = surface("response");
-    this.colors = readColors(this);
+    this.colors = null; // read by themeChanged once the sheets are adopted
     this.wire();
   }
 
@@ -367,6 +377,12 @@ export class WashingMachineSim extends HTMLElement {
       const r = raw === null ? { value: presetNamed(this.preset).view.timeScale } : attrs.readRange(name, raw, attrs.TIME_SCALE);
       this.note(name, r.problem);
       if (r.value !== undefined && r.value !== this.timeScale) this.setTimeScale(r.value);
+    } else if (name === "theme") {
+      const r = raw === null ? { value: ["auto"] } : attrs.readList("theme", raw, THEMES);
+      if (r.value.length > 1) r.problem = `theme: ${raw} names more than one (choose one of ${THEMES.join(", ")})`;
+      this.note(name, r.problem);
+      this.themeSetting = r.value.length === 1 ? r.value[0] : "auto";
+      this.themeChanged();
     } else if (name === "magnification") {
       const r = raw === null ? { value: presetNamed(this.preset).view.magnification } : attrs.readRange(name, raw, attrs.MAGNIFICATION);
       this.note(name, r.problem);
@@ -754,7 +770,6 @@ export class WashingMachineSim extends HTMLElement {
    */
   fail(err) {
     run(this, false);
-    if (!this.built) this.root.adoptedStyleSheets = styleSheets();
     this.root.replaceChildren(h("div", { class: "wms failed" }, h("p", { class: "error", role: "alert" }, loadFailure(err)), h("slot")));
   }
 }

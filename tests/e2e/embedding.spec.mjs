@@ -317,3 +317,58 @@ canvas { width: 100% !important; height: auto !important; } h3 { font-size: 3rem
     });
   }
 });
+
+test.describe("5. theme", () => {
+  const themed = (htmlAttrs, bodyAttrs, widgetAttrs = "", css = "") =>
+    `<!doctype html><html lang="en" ${htmlAttrs}><meta charset="utf-8"><title>theme host</title>
+<style>washing-machine-sim { width: 600px; } ${css}</style>
+<body ${bodyAttrs}><washing-machine-sim preset="resonance" panels="scene chart" ${widgetAttrs}></washing-machine-sim>
+<script type="module" src="/washing-machine-sim.js"></script>`;
+  const look = (page) =>
+    page.locator("washing-machine-sim").evaluate((el) => {
+      const chart = el.shadowRoot.querySelector(".chart canvas").toDataURL();
+      return { theme: el.theme, bg: el.colors.bg, panel: getComputedStyle(el.shadowRoot.querySelector(".panel")).backgroundColor, fg: el.colors.fg, chart };
+    });
+
+  test("auto follows the host's data-theme over the OS, and repaints when the host switches", async ({ page }) => {
+    await page.emulateMedia({ colorScheme: "dark" });
+    await host(page, "/theme-data.html", themed('data-theme="light"', ""));
+    await ready(page);
+    const light = await look(page);
+    expect(light).toMatchObject({ theme: "light", bg: "#ffffff", panel: "rgb(245, 246, 248)" });
+    await page.evaluate(() => (document.documentElement.dataset.theme = "dark"));
+    await expect.poll(async () => (await look(page)).theme).toBe("dark");
+    const dark = await look(page);
+    expect(dark.bg).toBe("#161b22");
+    expect(dark.fg).not.toBe(light.fg);
+    expect(dark.panel).toBe("rgb(31, 38, 48)");
+    expect(dark.chart).not.toBe(light.chart); // the canvas was redrawn in the new colours (the widget is paused)
+    // data-theme="auto" is no decision: the OS (dark here) decides.
+    await page.evaluate(() => (document.documentElement.dataset.theme = "auto"));
+    await expect.poll(async () => (await look(page)).theme).toBe("dark");
+    await page.emulateMedia({ colorScheme: "light" });
+    await expect.poll(async () => (await look(page)).theme).toBe("light");
+  });
+
+  test('class="dark" and Furo\'s data-theme on <body> are markers too; theme="light" overrides them', async ({ page }) => {
+    await host(page, "/theme-class.html", themed('class="dark"', ""));
+    await ready(page);
+    expect((await look(page)).theme).toBe("dark");
+    await host(page, "/theme-furo.html", themed("", 'data-theme="dark"'));
+    await ready(page);
+    expect((await look(page)).theme).toBe("dark");
+    await page.locator("washing-machine-sim").evaluate((el) => el.setAttribute("theme", "light"));
+    expect((await look(page)).theme).toBe("light");
+    await page.locator("washing-machine-sim").evaluate((el) => el.setAttribute("theme", "purple"));
+    await expect(page.locator("washing-machine-sim .error")).toContainText('theme: unknown "purple"');
+  });
+
+  test("a host's --wms-* properties set its own palette; ?theme=dark works on the embed page", async ({ page }) => {
+    await host(page, "/theme-palette.html", themed("", "", "", "washing-machine-sim { --wms-bg: #fdf6e3; --wms-accent: #268bd2; }"));
+    await ready(page);
+    expect(await page.locator("washing-machine-sim").evaluate((el) => [el.colors.bg, el.colors.accent])).toEqual(["#fdf6e3", "#268bd2"]);
+    await page.goto("/embed.html?theme=dark");
+    await ready(page);
+    expect((await look(page)).theme).toBe("dark");
+  });
+});

@@ -50,6 +50,7 @@ export const CSS = `
   color: var(--wms-fg);
   font: 14px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
   text-align: left;
+  color-scheme: light;
 }
 .wms:not(.failed) { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
 .panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
@@ -120,9 +121,13 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
 `;
 
-/** The dark palette, for an OS in dark mode. */
+/**
+ * The dark palette (src/theme.js decides when it applies). Screen only: a
+ * printed page always gets the light one.
+ */
 export const DARK = `
-@media (prefers-color-scheme: dark) {
+@media screen {
+  .wms { color-scheme: dark; }
   :host {
     --wms-bg: #161b22;
     --wms-panel: #1f2630;
@@ -144,12 +149,12 @@ export const DARK = `
 
 /** @type {CSSStyleSheet[] | null} */
 let sheets = null;
-/** The widget's stylesheets, constructed on first use. */
-export function styleSheets() {
+/** The widget's stylesheets for a theme, constructed on first use. @param {string} [theme] "light" or "dark" */
+export function styleSheets(theme = "light") {
   sheets ??= [CSS, DARK].map((text) => {
     const sheet = new CSSStyleSheet();
     sheet.replaceSync(text);
     return sheet;
   });
-  return sheets;
+  return theme === "dark" ? sheets : sheets.slice(0, 1);
 }
