@@ -34,6 +34,7 @@ import { h } from "./src/dom.js";
 import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
+import { watchPrint, unwatchPrint, printing } from "./src/print.js";
 
 /** For the standalone page: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage } = attrs;
@@ -144,6 +145,8 @@ export class WashingMachineSim extends HTMLElement {
     /** The theme attribute's value (auto, light, dark) and what it resolved to. */
     this.themeSetting = "auto";
     this.theme = "";
+    /** While printing: the live run, put aside for the still. */
+    this.live = null;
   }
 
   connectedCallback() {
@@ -156,6 +159,7 @@ export class WashingMachineSim extends HTMLElement {
     for (const s of this.surfaces) s.start();
     watchTheme(this);
     this.themeChanged();
+    watchPrint(this);
     // A widget moved in the page keeps its simulation; only a new one starts.
     loadWasm().then(
       () => this.isConnected && (this.sim ? this.updateRunning() : this.start()),
@@ -168,6 +172,7 @@ export class WashingMachineSim extends HTMLElement {
     this.io?.disconnect();
     for (const s of this.surfaces) s.stop();
     unwatchTheme(this);
+    unwatchPrint(this);
   }
 
   /** A preset restarts; a parameter applies mid-run; a view attribute only redraws. */
@@ -493,11 +498,16 @@ export class WashingMachineSim extends HTMLElement {
     const p = (this.current = this.sim.params());
     // What the measured-amplitude trace needs while the speed changes.
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x) => this.response.addTrail(r, x) };
-    const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
-    this.response.setCurve((w) => this.sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
+    this.setCurve(this.response, p, d);
     this.syncInputs(p, d);
     this.readouts(true);
     this.draw();
+  }
+
+  /** The frequency-response curve for parameters `p` (derived `d`). @param {ResponsePlot} plot */
+  setCurve(plot, p, d) {
+    const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
+    plot.setCurve((w) => this.sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
   }
 
   restart() {
@@ -567,7 +577,7 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   updateRunning() {
-    run(this, this.playing && this.visible && !!this.sim && !this.halted);
+    run(this, this.playing && this.visible && !!this.sim && !this.halted && !this.live);
   }
 
   userReset() {
@@ -670,6 +680,63 @@ export class WashingMachineSim extends HTMLElement {
       this.showProblems();
       if (resume) this.setPlaying(true);
     });
+  }
+
+  // ---- printing ---------------------------------------------------------------
+
+  /**
+   * Swaps in the preset's characteristic moment for the printed page: a
+   * second simulation with the same parameters, run from t = 0 to the end of
+   * any spin-up plus one chart window (so the chart is full and, after a
+   * spin-up, the measured amplitude is traced over the response curve), in
+   * light colours. The live run is untouched and comes back after printing.
+   */
+  beforePrint() {
+    if (this.live || !this.sim || this.halted) return;
+    try {
+      const params = this.sim.params();
+      const still = new Simulation(params);
+      this.live = { sim: this.sim, sampling: this.sampling, samples: this.samples, response: this.response, dTheta: this.dTheta };
+      this.sim = still;
+      this.sampling = new Sampling();
+      this.samples = this.sampling.samples;
+      this.response = new ResponsePlot();
+      this.setCurve(this.response, params, this.derived);
+      this.sampling.setTimeScale(this.timeScale, 0);
+      this.chart.reset();
+      const frame = this.timeScale / 60;
+      const until = Math.max(params.spinUpTime, 0) + this.sampling.window - frame;
+      const chunk = this.sampling.window / 50;
+      this.advance(0);
+      while (still.time < until - 1e-12) this.advance(Math.min(chunk, until - still.time));
+      this.advance(frame); // the last step one frame long, so the drum's blur is a frame's
+      this.updateRunning();
+      // The print sheet is light whatever the screen's theme; the canvases follow it.
+      this.root.adoptedStyleSheets = styleSheets("light");
+      this.colors = readColors(this);
+      this.draw();
+      this.readouts(true);
+    } catch (err) {
+      this.afterPrint();
+      console.warn("washing-machine-sim: no still for printing:", err);
+    }
+  }
+
+  /** Back to the live run, as it was, after printing. */
+  afterPrint() {
+    if (!this.live || printing()) return;
+    const still = this.sim;
+    Object.assign(this, this.live);
+    this.live = null;
+    this.chart.reset();
+    still.free();
+    this.theme = ""; // re-adopt the screen's sheets
+    this.themeChanged();
+    this.guard(() => {
+      this.draw();
+      this.readouts(true);
+    });
+    this.updateRunning();
   }
 
   // ---- drawing ----------------------------------------------------------------

@@ -372,3 +372,46 @@ test.describe("5. theme", () => {
     expect((await look(page)).theme).toBe("dark");
   });
 });
+
+test.describe("6. print", () => {
+  test("printed: no controls, light colours on a dark OS, whole figures, and a still that is not t = 0", async ({ page }) => {
+    await page.emulateMedia({ colorScheme: "dark" });
+    await host(
+      page,
+      "/print-host.html",
+      `<!doctype html><meta charset="utf-8"><title>print host</title><style>washing-machine-sim { width: 700px; }</style>
+<washing-machine-sim preset="spinup"></washing-machine-sim>
+<script type="module" src="/washing-machine-sim.js"></script>`,
+    );
+    await ready(page);
+    const w = page.locator("washing-machine-sim");
+    const state = () =>
+      w.evaluate((el) => ({
+        t: el.sim.time,
+        bg: el.colors.bg,
+        scene: el.shadowRoot.querySelector(".scene canvas").toDataURL(),
+        trail: el.response.trail.n,
+      }));
+    const screen = await state();
+    expect(screen.t).toBe(0);
+    expect(screen.bg).toBe("#161b22");
+    await page.emulateMedia({ media: "print", colorScheme: "dark" });
+    await expect.poll(async () => (await state()).t).toBeGreaterThan(12); // after the 12 s spin-up
+    const printed = await state();
+    expect(printed.bg).toBe("#ffffff");
+    expect(printed.trail).toBeGreaterThan(10); // the measured amplitude traced over the spin-up
+    expect(printed.scene).not.toBe(screen.scene);
+    for (const sel of ['[data-panel="controls"]', '[data-panel="mini"]']) await expect(w.locator(sel).first()).toBeHidden();
+    await expect(w.locator(".scene canvas")).toBeVisible();
+    const css = await w.evaluate((el) => ({
+      host: getComputedStyle(el).breakInside,
+      panel: getComputedStyle(el.shadowRoot.querySelector(".panel")).breakInside,
+      panelBg: getComputedStyle(el.shadowRoot.querySelector(".panel")).backgroundColor,
+    }));
+    expect(css).toEqual({ host: "avoid", panel: "avoid", panelBg: "rgb(245, 246, 248)" });
+    // Back on screen: the live run exactly as it was, in the screen's colours.
+    await page.emulateMedia({ media: "screen", colorScheme: "dark" });
+    await expect.poll(async () => (await state()).t).toBe(0);
+    expect(await state()).toEqual(screen);
+  });
+});

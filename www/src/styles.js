@@ -119,6 +119,16 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 .error ul { margin: 4px 0 0; padding-left: 1.2em; font-weight: 400; }
 .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
+/* Printed: the figures only, each kept whole on one page, in the light
+   palette (DARK is screen-only); the element draws a still for it (print.js). */
+@media print {
+  :host { break-inside: avoid; }
+  .panel { break-inside: avoid; }
+  [data-panel="controls"], [data-panel="mini"], .sr { display: none !important; }
+  @container (min-width: 720px) {
+    .wms.full { grid-template-areas: "error error" "scene chart" "response response"; }
+  }
+}
 `;
 
 /**
