@@ -415,3 +415,40 @@ test.describe("6. print", () => {
     expect(await state()).toEqual(screen);
   });
 });
+
+test.describe("7. fallback content", () => {
+  const FIGURE = `<!doctype html><meta charset="utf-8"><title>fallback host</title>
+<figure>
+  <washing-machine-sim preset="spinup" panels="chart response">
+    <img src="/favicon.svg" alt="The measured amplitude during a spin-up, traced over the frequency response" width="64" height="64">
+    <p>A 12 s spin-up through resonance (static picture: the interactive figure needs JavaScript and WebAssembly).</p>
+  </washing-machine-sim>
+  <figcaption>Figure 9.8. A spin-up to 1000 rpm.</figcaption>
+</figure>
+<script type="module" src="/washing-machine-sim.js"></script>`;
+
+  test("the element's own children show when the wasm request is blocked, under the widget's message", async ({ page }) => {
+    await page.route("**/*.wasm", (route) => route.abort());
+    await host(page, "/fallback.html", FIGURE);
+    const w = page.locator("washing-machine-sim");
+    await expect(w.locator(".error")).toContainText("could not start");
+    await expect(w.locator("img")).toBeVisible();
+    await expect(w.getByText("static picture")).toBeVisible();
+  });
+
+  test("they show when scripts do not run at all", async ({ browser, baseURL }) => {
+    const context = await browser.newContext({ javaScriptEnabled: false });
+    const page = await context.newPage();
+    await page.route("**/fallback-noscript.html", (route) => route.fulfill({ contentType: "text/html", body: FIGURE }));
+    await page.goto(`${baseURL}/fallback-noscript.html`);
+    await expect(page.locator("washing-machine-sim img")).toBeVisible();
+    await expect(page.getByText("static picture")).toBeVisible();
+    await context.close();
+  });
+
+  test("while the widget runs they stay hidden", async ({ page }) => {
+    await host(page, "/fallback-ok.html", FIGURE);
+    await ready(page);
+    await expect(page.locator("washing-machine-sim img")).toBeHidden();
+  });
+});
