@@ -3,10 +3,13 @@
 //   1. bytes the embed transfers (JS, wasm, CSS), gzipped at level 9;
 //   2. script time per frame for one playing widget (its own step + draw work);
 //   3. frame rate with twelve playing widgets on one page;
-//   4. time from navigation to the first frame drawn, served from localhost.
+//   4. time from navigation to the first frame drawn, served from localhost;
+//   5. the embed page's transfer and the single file's size, gzipped;
+//   6. the height embed.html posts, per panels combination and frame width.
 // Wall-clock figures are medians; the machine is shared, so expect noise.
 import { chromium } from "@playwright/test";
 import { gzipSync } from "node:zlib";
+import { readFile } from "node:fs/promises";
 import { serve } from "./serve.mjs";
 import { launchOptions } from "./browser.mjs";
 
@@ -94,6 +97,51 @@ const ready = (page) =>
     await page.close();
   }
   console.log(`first     frame drawn ${median(times).toFixed(0)} ms after navigation start (median of 7; all: ${times.map((t) => t.toFixed(0)).join(", ")}) (budget 300 ms)`);
+}
+
+// 5. The embed page's transfer, and the single file.
+{
+  const page = await browser.newPage();
+  const bodies = [];
+  page.on("response", async (r) => bodies.push([new URL(r.url()).pathname, await r.body()]));
+  await page.goto(`${base}/embed.html?autoplay`);
+  await ready(page);
+  await page.waitForTimeout(300);
+  let total = 0;
+  for (const [path, body] of bodies) {
+    const gz = gzipSync(body, { level: 9 }).length;
+    total += gz;
+    console.log(`embed     ${path}: ${body.length} B, ${gz} B gzipped`);
+  }
+  console.log(`embed     total gzipped: ${(total / 1024).toFixed(1)} KiB (budget 60 KB)`);
+  const single = await readFile("dist/washing-machine-sim.html");
+  console.log(`single    dist/washing-machine-sim.html: ${(single.length / 1024).toFixed(1)} KiB, ${(gzipSync(single, { level: 9 }).length / 1024).toFixed(1)} KiB gzipped`);
+  await page.close();
+}
+
+// 6. Heights embed.html posts (the fixed height a no-script host needs).
+{
+  const combos = ["scene chart response controls", "scene chart response", "scene chart", "chart response", "scene", "chart", "response"];
+  const widths = [320, 480, 800];
+  const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
+  const rows = [];
+  for (const panels of combos) {
+    const row = [];
+    for (const width of widths) {
+      const html = `<!doctype html><meta charset="utf-8"><body style="margin:0"><iframe style="width:${width}px;height:200px;border:0" src="/embed.html?panels=${encodeURIComponent(panels)}"></iframe>
+<script>addEventListener("message", (e) => { if (e.data?.type === "washing-machine-sim:resize") { document.querySelector("iframe").style.height = e.data.height + "px"; window.last = e.data.height; } });</script>`;
+      await page.route("**/heights.html", (r) => r.fulfill({ contentType: "text/html", body: html }));
+      await page.goto(`${base}/heights.html`);
+      await page.waitForFunction(() => window.last > 0 && Math.abs(document.querySelector("iframe").getBoundingClientRect().height - window.last) < 1);
+      await page.waitForTimeout(400);
+      row.push(await page.evaluate(() => window.last));
+      await page.unroute("**/heights.html");
+    }
+    rows.push(`| ${panels === combos[0] ? "all (default)" : panels} | ${row.join(" | ")} |`);
+  }
+  console.log(`heights   posted by embed.html, CSS px, at frame widths ${widths.join(", ")}:`);
+  console.log(`| panels | ${widths.map((w) => `${w} px`).join(" | ")} |\n|---|${widths.map(() => "---").join("|")}|\n${rows.join("\n")}`);
+  await page.close();
 }
 
 await browser.close();
