@@ -32,6 +32,9 @@ const swap = (from, to) => {
 swap('<link rel="icon" href="favicon.svg" type="image/svg+xml">', '<link rel="icon" href="data:,">');
 swap('<link rel="stylesheet" href="embed.css">', `<style>\n${css}</style>`);
 swap('<script type="module" src="embed.js"></script>', `<script type="module">${js}</script>`);
+// The page's fallback tells a reader who opened embed.html from disk to open
+// this file; this file's own fallback only says what it needs.
+html = html.replace(/<p class="fallback">[^<]*<\/p>/, '<p class="fallback">This interactive figure needs JavaScript and WebAssembly.</p>');
 swap("<!doctype html>\n", "<!doctype html>\n<!-- washing-machine-sim, self-contained: built by scripts/single-file.mjs from www/ (do not edit). -->\n");
 await writeFile(out, html);
 console.log(`${out}: ${Buffer.byteLength(html)} bytes`);

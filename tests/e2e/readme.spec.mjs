@@ -1,0 +1,162 @@
+// The README's "Embedding" section, run as written: each snippet is read
+// from README.md and served as a host page (the module and pages from dist/
+// under the paths the snippets use), so the documentation cannot drift from
+// what works.
+import { test, expect } from "@playwright/test";
+import { readFileSync } from "node:fs";
+import { resolve, extname } from "node:path";
+import { pathToFileURL } from "node:url";
+import { STRICT_CSP } from "../../scripts/serve.mjs";
+
+const DIST = resolve(process.env.WMS_DIST ?? "dist");
+const README = readFileSync("README.md", "utf8");
+const EMBEDDING = README.slice(README.indexOf("\n## Embedding\n"), README.indexOf("\n## ", README.indexOf("\n## Embedding\n") + 5));
+
+/** The code blocks (```lang … ```) of the subsection whose heading starts with `heading`. */
+function blocks(heading, lang = "html") {
+  const start = EMBEDDING.indexOf(`\n### ${heading}`);
+  if (start < 0) throw new Error(`README has no "### ${heading}" under "## Embedding"`);
+  const end = EMBEDDING.indexOf("\n### ", start + 5);
+  const text = EMBEDDING.slice(start, end < 0 ? undefined : end);
+  return [...text.matchAll(/^(`{3,})(\S*)\n([^]*?)\n\1$/gm)].filter((m) => m[2] === lang).map((m) => m[3]);
+}
+
+const TYPES = { ".js": "text/javascript", ".wasm": "application/wasm", ".html": "text/html", ".css": "text/css", ".svg": "image/svg+xml" };
+/** Serves dist/ at every URL under `prefix` (a glob-free URL prefix). */
+async function mountDist(page, prefix) {
+  await page.route(`${prefix}**`, (route) => {
+    const rest = new URL(route.request().url()).pathname.slice(new URL(prefix).pathname.length);
+    const file = resolve(DIST, rest);
+    if (!file.startsWith(DIST)) return route.fulfill({ status: 404 });
+    return route.fulfill({ path: file, contentType: TYPES[extname(file)] ?? "application/octet-stream" }).catch(() => route.fulfill({ status: 404 }));
+  });
+}
+/** Serves `html` as the page at `url` (with extra headers) and opens it. */
+async function open(page, url, html, headers = {}) {
+  await page.route(url, (route) => route.fulfill({ contentType: "text/html", body: `<!doctype html><meta charset="utf-8"><title>host</title>\n${html}`, headers }));
+  await page.goto(url);
+}
+async function ready(frame) {
+  await frame.waitForFunction(() => {
+    const all = [...document.querySelectorAll("washing-machine-sim")];
+    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
+  });
+}
+const simTime = (frame) => frame.$eval("washing-machine-sim", (el) => el.sim.time);
+
+test.describe("README, Embedding", () => {
+  test("Plain HTML: the figure runs, also under the strict CSP, and its fallback shows without wasm", async ({ page, baseURL }) => {
+    const [snippet] = blocks("Plain HTML");
+    await mountDist(page, `${baseURL}/book/wms/`);
+    const violations = [];
+    await page.exposeFunction("__violation", (v) => violations.push(v));
+    await page.addInitScript(() => document.addEventListener("securitypolicyviolation", (e) => /** @type {any} */ (window).__violation(e.violatedDirective)));
+    await open(page, `${baseURL}/book/ch9.html`, snippet, { "content-security-policy": STRICT_CSP });
+    await ready(page);
+    await expect.poll(() => simTime(page)).toBeGreaterThan(0);
+    await expect(page.locator("washing-machine-sim img")).toBeHidden();
+    expect(violations).toEqual([]);
+    await page.unrouteAll();
+    await mountDist(page, `${baseURL}/book/wms/`);
+    await page.route("**/*.wasm", (route) => route.abort()); // the later route is asked first
+    await open(page, `${baseURL}/book/ch9-nowasm.html`, snippet);
+    await expect(page.locator("washing-machine-sim .error")).toContainText("could not start");
+    await expect(page.locator("washing-machine-sim img")).toBeVisible();
+    await expect(page.getByText("a still: the live figure needs")).toBeVisible();
+  });
+
+  test("Strict Content Security Policy: the header quoted is the one the test server sends", () => {
+    const [header] = blocks("Strict Content Security Policy", "text");
+    expect(header).toBe(`Content-Security-Policy: ${STRICT_CSP}`);
+  });
+
+  test("An LMS iframe: the resize snippet sizes a cross-origin frame to its content", async ({ page, baseURL }) => {
+    const [resizing] = blocks("An LMS iframe");
+    await mountDist(page, "https://example.edu/wms/");
+    await open(page, `${baseURL}/lms/page.html`, resizing);
+    const frame = page.frames()[1];
+    await ready(frame);
+    await expect
+      .poll(async () => {
+        const outer = await page.locator("iframe").evaluate((f) => f.getBoundingClientRect().height);
+        const inner = await frame.evaluate(() => Math.ceil(document.documentElement.getBoundingClientRect().height));
+        return outer === inner && outer !== 862;
+      })
+      .toBe(true);
+    expect(await frame.evaluate(() => [innerWidth - document.documentElement.clientWidth, document.documentElement.scrollHeight - innerHeight])).toEqual([0, 0]);
+  });
+
+  test("An LMS iframe: the height table is what embed.html posts, and the fixed-height snippet fits", async ({ page, baseURL }) => {
+    const [, fixed] = blocks("An LMS iframe");
+    const start = EMBEDDING.indexOf("| panels |");
+    const table = EMBEDDING.slice(start, EMBEDDING.indexOf("\n\n", start)).split("\n");
+    const widths = table[0].split("|").slice(2, -1).map((c) => parseInt(c, 10));
+    const rows = new Map(table.slice(2).map((l) => l.split("|").slice(1, -1).map((c) => c.trim())).map(([name, ...hs]) => [name, hs.map(Number)]));
+    await mountDist(page, "https://example.edu/wms/");
+    for (const [name, panels] of [["all (default)", ""], ["scene chart", "scene chart"], ["chart response", "chart response"]]) {
+      for (const [i, width] of widths.entries()) {
+        const q = panels ? `?panels=${encodeURIComponent(panels)}` : "";
+        await page.unroute(`${baseURL}/lms/table.html`);
+        await open(
+          page,
+          `${baseURL}/lms/table.html`,
+          `<body style="margin:0"><iframe style="width:${width}px;height:100px;border:0" src="https://example.edu/wms/embed.html${q}"></iframe>
+<script>addEventListener("message", (e) => { window.last = e.data.height; document.querySelector("iframe").style.height = e.data.height + "px"; });</script>`,
+        );
+        await page.waitForFunction(() => window.last > 0 && Math.abs(document.querySelector("iframe").getBoundingClientRect().height - window.last) < 1);
+        await page.waitForTimeout(200);
+        expect(await page.evaluate(() => window.last), `${name} at ${width} px`).toBe(rows.get(name)[i]);
+      }
+    }
+    // The fixed-height snippet (scene chart, 889 px, the 480 px column's height) fits at each width.
+    expect(fixed).toContain('height="889"');
+    for (const width of widths) {
+      await page.setViewportSize({ width: width + 16, height: 1000 }); // 8 px body margin each side
+      await page.unroute(`${baseURL}/lms/fixed.html`);
+      await open(page, `${baseURL}/lms/fixed.html`, fixed);
+      const frame = page.frames()[1];
+      await ready(frame);
+      expect(await frame.evaluate(() => document.documentElement.scrollHeight - innerHeight), `at ${width} px`).toBeLessThanOrEqual(0);
+    }
+  });
+
+  test("A sandboxed iframe: the single file runs with origin null", async ({ page, baseURL }) => {
+    const [snippet] = blocks("A sandboxed iframe");
+    await mountDist(page, `${baseURL}/book/wms/`);
+    await open(page, `${baseURL}/book/sandboxed.html`, snippet);
+    const frame = page.frames()[1];
+    await ready(frame);
+    expect(await frame.evaluate(() => origin)).toBe("null");
+    await expect.poll(() => simTime(frame)).toBeGreaterThan(0);
+  });
+
+  test("Opened from file://: the single file runs; the multi-file page says to open it", async ({ page }) => {
+    const [url] = blocks("Opened from file://", "text");
+    await page.goto(url.replace("file:///path/to/wms/", pathToFileURL(DIST).href + "/"));
+    await ready(page);
+    await expect.poll(() => simTime(page)).toBeGreaterThan(0);
+    await page.goto(pathToFileURL(resolve(DIST, "embed.html")).href);
+    await expect(page.getByText("open washing-machine-sim.html instead")).toBeVisible();
+  });
+
+  test("Jupyter Book 1 and Sphinx: the raw HTML block runs from a page one folder down", async ({ page, baseURL }) => {
+    const [md] = blocks("Jupyter Book 1", "md");
+    const html = /```\{raw\} html\n([^]*?)\n```/.exec(md)[1];
+    expect(blocks("Jupyter Book 1", "yaml")[0]).toContain('html_extra_path: ["extra"]');
+    await mountDist(page, `${baseURL}/_build/html/wms/`);
+    await open(page, `${baseURL}/_build/html/chapter/resonance.html`, html);
+    await ready(page);
+  });
+
+  test("Theme and colours: the documented properties set the palette", async ({ page, baseURL }) => {
+    const [css] = blocks("Theme and colours", "css");
+    await mountDist(page, `${baseURL}/book/wms/`);
+    await open(page, `${baseURL}/book/palette.html`, `<style>${css}</style><washing-machine-sim preset="resonance"></washing-machine-sim>
+<script type="module" src="wms/washing-machine-sim.js"></script>`);
+    await ready(page);
+    const documented = Object.fromEntries([...css.matchAll(/--wms-([\w-]+):\s*(#[0-9a-f]+)/g)].map((m) => [m[1], m[2]]));
+    const used = await page.locator("washing-machine-sim").evaluate((el) => el.colors);
+    // Every colour the canvases use is documented, and takes the host's value.
+    for (const [k, v] of Object.entries(used)) expect(documented[k], `--wms-${k}`).toBe(v);
+  });
+});
