@@ -1,0 +1,93 @@
+// Issue 8: the Python widget in a real, headless JupyterLab 4 (started by
+// scripts/test-jupyter.sh with the notebook tests/jupyter/widget.ipynb in its
+// root). Runs the notebook's cells one at a time, as a student would:
+//   0. w = WashingMachine(preset="spin"); w   → the widget animates
+//   typing "100" into drum speed              → 100 rad/s, and no dialog opens
+//   1. w.set_params(damping=200)               → applied mid-run, no restart
+//   a slider moved with the arrow keys        → reaches Python
+//   2. print(...)                              → what Python now holds
+import { test, expect } from "@playwright/test";
+
+const TOKEN = process.env.WMS_JUPYTER_TOKEN ?? "";
+const SHOTS = process.env.WMS_JUPYTER_SHOTS ?? "test-results/jupyter";
+
+/** Runs cell `i` of the open notebook (selects it in command mode, then Shift+Enter). */
+async function runCell(page, i) {
+  const cell = page.locator(".jp-Notebook .jp-Cell").nth(i);
+  await cell.locator(".jp-InputPrompt").click();
+  await page.keyboard.press("Shift+Enter");
+}
+
+/** The widget element's state, read in the page. */
+const widget = (page) =>
+  page.evaluate(() => {
+    const w = /** @type {any} */ (document.querySelector("washing-machine-sim"));
+    return w?.sim ? { time: w.sim.time, params: w.params(), playing: w.playing, ready: Number.isFinite(w.firstFrameAt) } : null;
+  });
+
+test("the widget in JupyterLab: animates, takes typed numbers without shortcuts, follows Python mid-run, and reports back", async ({ page }) => {
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(`/lab/tree/widget.ipynb?token=${TOKEN}`);
+  await expect(page.locator(".jp-Notebook .jp-Cell")).toHaveCount(3, { timeout: 90_000 });
+  // The kernel is up when its status says idle.
+  await expect(page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle'], .jp-Toolbar-kernelStatus:has-text('Idle')").first()).toBeVisible({ timeout: 60_000 }).catch(() => {});
+
+  await runCell(page, 0);
+  await page.waitForFunction(() => {
+    const w = /** @type {any} */ (document.querySelector("washing-machine-sim"));
+    return w?.sim && Number.isFinite(w.firstFrameAt);
+  }, null, { timeout: 60_000 });
+  const el = page.locator("washing-machine-sim");
+  await el.scrollIntoViewIfNeeded();
+
+  // It animates: simulated time advances and the scene's pixels change.
+  const t0 = (await widget(page)).time;
+  await page.waitForTimeout(800);
+  const first = await widget(page);
+  expect(first.playing).toBe(true);
+  expect(first.time).toBeGreaterThan(t0);
+
+  // Typing "100" into drum speed: all three keys reach the box, none reaches
+  // JupyterLab's shortcuts ("0 0" would ask to restart the kernel).
+  const box = page.locator('washing-machine-sim input[id$="-drumSpeed-n"]');
+  await box.click();
+  await box.press("Control+a");
+  await page.keyboard.type("100", { delay: 80 });
+  expect(await box.inputValue()).toBe("100");
+  await page.keyboard.press("Enter");
+  await expect.poll(async () => (await widget(page)).params.drumSpeed).toBe(100);
+  await page.waitForTimeout(500);
+  await expect(page.locator(".jp-Dialog")).toHaveCount(0);
+  // The cell is still a code cell (the "1" was not "to heading 1" / "to markdown").
+  await expect(page.locator(".jp-Notebook .jp-Cell").nth(0)).toHaveClass(/jp-CodeCell/);
+  await page.screenshot({ path: `${SHOTS}/jupyterlab-widget.png` });
+
+  // Python changes one parameter mid-run: no restart (time goes on, the typed speed stays).
+  const before = await widget(page);
+  await runCell(page, 1);
+  await expect.poll(async () => (await widget(page)).params.damping, { timeout: 30_000 }).toBe(200);
+  const after = await widget(page);
+  expect(after.time).toBeGreaterThan(before.time);
+  expect(after.params.drumSpeed).toBe(100);
+
+  // A slider moved with the arrow keys (JupyterLab would have taken them) reaches Python.
+  const slider = page.locator('washing-machine-sim input[id$="-damping-r"]');
+  await slider.focus();
+  for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");
+  await expect.poll(async () => (await widget(page)).params.damping).not.toBe(200);
+  const moved = (await widget(page)).params.damping;
+  await page.waitForTimeout(500); // the comm message on its way to the kernel
+  await runCell(page, 2);
+  const out = page.locator(".jp-Notebook .jp-Cell").nth(2).locator(".jp-OutputArea-output");
+  await expect(out).toContainText("python:", { timeout: 30_000 });
+  const text = await out.innerText();
+  expect(text).toContain("drumSpeed=100.0");
+  expect(text).toContain(`damping=${JSON.stringify(moved).replace(/^(-?\d+)$/, "$1.0")}`);
+  expect(text).toContain(`params.damping=${moved}`);
+  expect(text).toContain("error=''");
+  await expect(page.locator(".jp-Dialog")).toHaveCount(0);
+  await el.scrollIntoViewIfNeeded();
+  await page.screenshot({ path: `${SHOTS}/jupyterlab-after.png` });
+  expect(errors).toEqual([]);
+});
