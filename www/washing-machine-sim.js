@@ -34,7 +34,7 @@ import { h } from "./src/dom.js";
 import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
-import { watchPrint, unwatchPrint, printing } from "./src/print.js";
+import { watchPrint, unwatchPrint } from "./src/print.js";
 
 /** For the standalone page: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage } = attrs;
@@ -724,7 +724,7 @@ export class WashingMachineSim extends HTMLElement {
 
   /** Back to the live run, as it was, after printing. */
   afterPrint() {
-    if (!this.live || printing()) return;
+    if (!this.live) return;
     const still = this.sim;
     Object.assign(this, this.live);
     this.live = null;

@@ -416,6 +416,18 @@ test.describe("6. print", () => {
   });
 });
 
+test("6. print: the beforeprint and afterprint events alone (a real print dialog) swap the still in and out", async ({ page }) => {
+  await page.goto("/index.html?preset=spinup");
+  await ready(page);
+  const w = page.locator("washing-machine-sim");
+  await w.evaluate((el) => el.pause());
+  const t0 = await w.evaluate((el) => el.sim.time);
+  expect(await w.evaluate((el) => (dispatchEvent(new Event("beforeprint")), el.sim.time))).toBeGreaterThan(12);
+  expect(await w.evaluate((el) => (dispatchEvent(new Event("afterprint")), el.sim.time))).toBe(t0);
+  await w.evaluate((el) => el.play());
+  await expect.poll(() => w.evaluate((el) => el.sim.time)).toBeGreaterThan(t0); // and it runs again
+});
+
 test.describe("7. fallback content", () => {
   const FIGURE = `<!doctype html><meta charset="utf-8"><title>fallback host</title>
 <figure>

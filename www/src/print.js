@@ -14,7 +14,11 @@ const each = (fn) => () => {
 const before = each((w) => w.beforePrint());
 const after = each((w) => w.afterPrint());
 
-/** Calls `w.beforePrint()` and `w.afterPrint()` around printing (each may come twice; they must be idempotent). */
+/**
+ * Calls `w.beforePrint()` and `w.afterPrint()` around printing. Each may come
+ * twice (the event and the media change), in either order at the end: both
+ * must be idempotent, and the first "after" restores.
+ */
 export function watchPrint(w) {
   widgets.add(w);
   if (listening) return;
@@ -27,6 +31,3 @@ export function watchPrint(w) {
 export function unwatchPrint(w) {
   widgets.delete(w);
 }
-
-/** True while the page is being printed. */
-export const printing = () => matchMedia("print").matches;
