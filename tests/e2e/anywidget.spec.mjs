@@ -149,9 +149,10 @@ test("a host change applies mid-run through setParams, without a restart; a refu
   expect(presetDamping).not.toBe(200);
   // A refused value: nothing changes, the model's error is the simulation's own words.
   await page.evaluate(() => window.host.model.hostSet({ stiffness: -1 }));
-  const refused = await page.evaluate(() => ({ error: window.host.model.get("error"), k: document.querySelector("washing-machine-sim").params().stiffness }));
+  const refused = await page.evaluate(() => ({ error: window.host.model.get("error"), k: document.querySelector("washing-machine-sim").params().stiffness, model: window.host.model.get("stiffness") }));
   expect(refused.error).toBe("stiffness = -1 is out of range: it must be ≥ 1e-3 and ≤ 1e9 N/m");
   expect(refused.k).toBeGreaterThan(0);
+  expect(refused.model).toBe(null); // the model goes back to what the widget runs: the preset's value
   // A new preset restarts the run; the model's overrides (clothesMass) stay on top of it.
   await page.evaluate(() => window.host.model.hostSet({ stiffness: null, preset: "hop" }));
   await page.waitForFunction(() => window.host.model.get("params")?.eccentricity === 0.25);

@@ -86,6 +86,10 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   expect(text).toContain(`damping=${JSON.stringify(moved).replace(/^(-?\d+)$/, "$1.0")}`);
   expect(text).toContain(`params.damping=${moved}`);
   expect(text).toContain("error=''");
+  // The chart's samples reached Python (a DataFrame: pandas is in the test virtualenv).
+  expect(Number(/rows=(\d+)/.exec(text)?.[1])).toBeGreaterThan(10);
+  const zeta = await page.evaluate(() => /** @type {any} */ (document.querySelector("washing-machine-sim")).derived.dampingRatio);
+  expect(text).toContain(`zeta=${zeta.toFixed(4)}`);
   await expect(page.locator(".jp-Dialog")).toHaveCount(0);
   await el.scrollIntoViewIfNeeded();
   await page.screenshot({ path: `${SHOTS}/jupyterlab-after.png` });

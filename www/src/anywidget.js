@@ -170,7 +170,11 @@ function render({ model, el }) {
       w.setParams(values);
       write(state());
     } catch (err) {
-      write({ error: message(err) });
+      // Refused, all or nothing: the model goes back to what the widget runs, with the reason.
+      /** @type {Record<string, unknown>} */
+      const back = { error: message(err) };
+      for (const k of Object.keys(values)) back[k] = Object.is(now[k], presetValue(w.preset, k)) ? null : now[k];
+      write(back);
     }
   };
   /** @type {Array<[string, () => void]>} */
