@@ -3,7 +3,9 @@
 # again: every step first checks whether its result is already present.
 #
 #   scripts/provision.sh            everything (Rust wasm target, wasm-bindgen-cli,
-#                                   wasm-pack, Chromium + ChromeDriver, npm packages)
+#                                   wasm-pack, Chromium + ChromeDriver, Firefox +
+#                                   geckodriver, WebKitGTK's WebKitWebDriver + Xvfb,
+#                                   npm packages)
 #   scripts/provision.sh --web      only what building and serving the page needs
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
@@ -72,11 +74,12 @@ wasm_rust() {
 }
 
 # -- wasm-bindgen-cli at exactly Cargo.lock's version, and wasm-pack ----------
-cargo_tool() { # name version bin-dir crate
+cargo_tool() { # name version bin-dir crate [extra cargo-install flags]
   local name=$1 version=$2 bin=$3 crate=$4
+  shift 4
   if [ -x "$bin/$name" ] && "$bin/$name" --version 2>/dev/null | grep -q " $version"; then return; fi
   say "building $crate $version with cargo install (a few minutes, once per machine)"
-  cargo install --quiet --force "$crate" --version "$version" --root "$(dirname "$bin")" ||
+  cargo install --quiet --force "$crate" --version "$version" --root "$(dirname "$bin")" "$@" ||
     die "cargo install $crate --version $version failed; it needs the crates registry and a C compiler."
 }
 
@@ -86,8 +89,24 @@ browser() {
     die "no headless Chrome or Chromium with a matching ChromeDriver: install them (Debian: apt-get install chromium chromium-driver), or set CHROME_PATH and CHROMEDRIVER, and run npm test again."
 }
 
+# Firefox and WebKitGTK: installed where apt can, else the tests in those
+# engines are skipped with a sentence saying what to install.
+other_browsers() {
+  local want=()
+  find_firefox >/dev/null || want+=(firefox-esr)
+  find_webkitdriver >/dev/null || want+=(webkit2gtk-driver)
+  have_display || want+=(xvfb)
+  if [ ${#want[@]} -gt 0 ] && ! apt_install "${want[@]}"; then
+    say "cannot install ${want[*]} here (needs root and apt): the tests in those engines will be skipped; install Firefox and WebKitGTK's WebKitWebDriver (Debian: firefox-esr webkit2gtk-driver xvfb) to run them."
+  fi
+  if find_firefox >/dev/null && ! find_geckodriver >/dev/null; then
+    cargo_tool geckodriver "$GECKODRIVER_VERSION" "$(geckodriver_bin)" geckodriver --locked
+  fi
+}
+
 npm_deps
 [ "$mode" = --web ] || browser
+[ "$mode" = --web ] || other_browsers
 wasm_rust
 cargo_tool wasm-bindgen "$(wasm_bindgen_version)" "$(wasm_bindgen_bin)" wasm-bindgen-cli
 cargo_tool wasm-pack "$WASM_PACK_VERSION" "$(wasm_pack_bin)" wasm-pack

@@ -29,6 +29,18 @@ cargo test --quiet
   fi
   say "wasm-pack test --headless --chrome (the JS API in a real browser)"
   CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web
+  if find_firefox >/dev/null && find_geckodriver >/dev/null; then
+    say "wasm-pack test --headless --firefox"
+    PATH="$(dirname "$(find_firefox)"):$PATH" wasm-pack test --headless --firefox --geckodriver "$(find_geckodriver)" -- --test web
+  else
+    say "skipped in Firefox: no Firefox with geckodriver here (see the provisioning message above)"
+  fi
+  if find_webkitdriver >/dev/null && have_display; then
+    say "wasm-pack test --headless --safari (WebKitGTK's WebKitWebDriver)"
+    with_display wasm-pack test --headless --safari --safaridriver "$(find_webkitdriver)" -- --test web
+  else
+    say "skipped in WebKit: no WebKitWebDriver with a display or Xvfb here (see the provisioning message above)"
+  fi
 )
 
 bash scripts/build.sh

@@ -8,6 +8,9 @@ WASM_TARGET=wasm32-unknown-unknown
 # what an earlier run built instead of spending minutes rebuilding it.
 TOOLS_CACHE=${WMS_TOOLS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/washing-machine-sim/tools}
 WASM_PACK_VERSION=0.15.1
+# geckodriver (Firefox's WebDriver), built from crates.io: npm's and GitHub's
+# geckodriver packages download prebuilt binaries, which cannot work here.
+GECKODRIVER_VERSION=0.37.1
 
 say() { printf '\033[1m[%s]\033[0m %s\n' "${WMS_STEP:-setup}" "$*" >&2; }
 die() {
@@ -22,6 +25,7 @@ wasm_bindgen_version() {
 
 wasm_bindgen_bin() { echo "$TOOLS_CACHE/wasm-bindgen-$(wasm_bindgen_version)/bin"; }
 wasm_pack_bin() { echo "$TOOLS_CACHE/wasm-pack-$WASM_PACK_VERSION/bin"; }
+geckodriver_bin() { echo "$TOOLS_CACHE/geckodriver-$GECKODRIVER_VERSION/bin"; }
 
 # WMS_FORCE_DEBIAN_RUST=1 ignores rustup's wasm32 target, to exercise the
 # Debian fallback on a machine where rustup happens to work.
@@ -74,4 +78,39 @@ find_chromium() {
     [ -n "$c" ] && [ -x "$c" ] && { echo "$c"; return 0; }
   done
   return 1
+}
+
+# Firefox and WebKit (Safari's engine) through W3C WebDriver. Each prints the
+# path and returns 0 when usable here.
+find_firefox() {
+  local c
+  for c in "${FIREFOX_PATH:-}" /usr/bin/firefox /usr/bin/firefox-esr "$(command -v firefox 2>/dev/null)"; do
+    [ -n "$c" ] && [ -x "$c" ] && { echo "$c"; return 0; }
+  done
+  return 1
+}
+
+find_geckodriver() {
+  local c
+  for c in "${GECKODRIVER:-}" "$(geckodriver_bin)/geckodriver" "$(command -v geckodriver 2>/dev/null)"; do
+    [ -n "$c" ] && [ -x "$c" ] && { echo "$c"; return 0; }
+  done
+  return 1
+}
+
+# WebKitGTK's driver; its MiniBrowser has no headless mode, so it needs an X
+# server (xvfb-run) where there is no display.
+find_webkitdriver() {
+  local c
+  for c in "${WEBKIT_WEBDRIVER:-}" /usr/bin/WebKitWebDriver "$(command -v WebKitWebDriver 2>/dev/null)"; do
+    [ -n "$c" ] && [ -x "$c" ] && { echo "$c"; return 0; }
+  done
+  return 1
+}
+
+have_display() { [ -n "${DISPLAY:-}" ] || command -v xvfb-run >/dev/null 2>&1; }
+
+# Runs a command with a display: as is when there is one, else under Xvfb.
+with_display() {
+  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a "$@"; fi
 }
