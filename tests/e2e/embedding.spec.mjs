@@ -8,12 +8,12 @@ import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
 /** Collects CSP violations, uncaught errors and console errors from every frame of the page. */
-function watch(page) {
+async function watch(page) {
   const seen = { violations: [], errors: [] };
   page.on("pageerror", (e) => seen.errors.push(String(e)));
   page.on("console", (m) => m.type() === "error" && seen.errors.push(m.text()));
-  page.exposeFunction("__wmsViolation", (v) => seen.violations.push(v));
-  page.addInitScript(() => {
+  await page.exposeFunction("__wmsViolation", (v) => seen.violations.push(v));
+  await page.addInitScript(() => {
     document.addEventListener("securitypolicyviolation", (e) =>
       /** @type {any} */ (window).__wmsViolation(`${e.violatedDirective} blocked ${e.blockedURI || "(inline)"} at ${e.sourceFile}:${e.lineNumber}`),
     );
@@ -33,7 +33,7 @@ const times = (frame) => frame.$$eval("washing-machine-sim", (all) => all.map((e
 test.describe("3. strict CSP and Trusted Types", () => {
   for (const path of ["index.html", "textbook.html", "embed.html?autoplay"]) {
     test(`${path} under the strict policy: no violation, styled, and it animates`, async ({ page }) => {
-      const seen = watch(page);
+      const seen = await watch(page);
       const response = await page.goto(`/csp/${path}`);
       expect(response.headers()["content-security-policy"]).toContain("require-trusted-types-for 'script'");
       await ready(page);
@@ -57,7 +57,7 @@ test.describe("3. strict CSP and Trusted Types", () => {
   }
 
   test("without 'wasm-unsafe-eval' the widget names the directive to add", async ({ page }) => {
-    const seen = watch(page);
+    const seen = await watch(page);
     await page.goto("/csp-no-wasm/index.html");
     const error = page.locator("washing-machine-sim").first().locator(".error");
     await expect(error).toContainText("'wasm-unsafe-eval'");
@@ -69,7 +69,7 @@ test.describe("3. strict CSP and Trusted Types", () => {
 
 test.describe("8. host API: setParams, params, play, pause, reset", () => {
   test("setParams applies mid-run like a slider, without a restart, and refuses a bad set whole", async ({ page }) => {
-    const seen = watch(page);
+    const seen = await watch(page);
     await page.goto("/index.html?preset=below");
     await ready(page);
     const w = page.locator("washing-machine-sim");
@@ -157,7 +157,7 @@ async function host(page, path, html) {
 test.describe("1. the embed page in an iframe", () => {
   for (const width of [320, 480, 800]) {
     test(`at ${width} px the posted heights fit the content, with no inner scrollbar`, async ({ page }) => {
-      const seen = watch(page);
+      const seen = await watch(page);
       await page.addInitScript(() => {
         /** @type {any} */ (window).__posted = [];
         addEventListener("message", (e) => e.data?.type === "washing-machine-sim:resize" && /** @type {any} */ (window).__posted.push(e.data.height));
@@ -213,7 +213,7 @@ test.describe("2. the single file", () => {
   };
 
   test('in <iframe sandbox="allow-scripts"> it animates with no request after the document', async ({ page, baseURL }) => {
-    const seen = watch(page);
+    const seen = await watch(page);
     const urls = requests(page);
     await host(
       page,
