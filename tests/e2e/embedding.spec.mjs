@@ -28,6 +28,12 @@ async function ready(frame) {
     return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
   });
 }
+/** The page's (first) iframe's Frame, once it is attached. */
+async function innerFrame(page) {
+  const frame = await (await page.waitForSelector("iframe")).contentFrame();
+  if (!frame) throw new Error("the iframe has no frame");
+  return frame;
+}
 const times = (frame) => frame.$$eval("washing-machine-sim", (all) => all.map((el) => el.sim.time));
 
 test.describe("3. strict CSP and Trusted Types", () => {
@@ -170,7 +176,7 @@ test.describe("1. the embed page in an iframe", () => {
 ${RESIZE_SNIPPET}`,
       );
       const frame = page.frameLocator("iframe");
-      const inner = page.frames()[1];
+      const inner = await innerFrame(page);
       await ready(inner);
       // Settled: the frame is as tall as the last posted height, and that is the content's height.
       await expect
@@ -221,7 +227,7 @@ test.describe("2. the single file", () => {
       `<!doctype html><meta charset="utf-8"><title>host</title>
 <iframe sandbox="allow-scripts" src="/washing-machine-sim.html?preset=resonance&amp;autoplay" title="Washing machine" style="width:700px; height:900px; border:0"></iframe>`,
     );
-    const inner = page.frames()[1];
+    const inner = await innerFrame(page);
     await ready(inner);
     const origin = await inner.evaluate(() => origin);
     expect(origin).toBe("null"); // really sandboxed

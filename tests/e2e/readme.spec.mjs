@@ -42,6 +42,12 @@ async function ready(frame) {
     return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
   });
 }
+/** The page's (first) iframe's Frame, once it is attached. */
+async function innerFrame(page) {
+  const frame = await (await page.waitForSelector("iframe")).contentFrame();
+  if (!frame) throw new Error("the iframe has no frame");
+  return frame;
+}
 const simTime = (frame) => frame.$eval("washing-machine-sim", (el) => el.sim.time);
 
 test.describe("README, Embedding", () => {
@@ -74,7 +80,7 @@ test.describe("README, Embedding", () => {
     const [resizing] = blocks("An LMS iframe");
     await mountDist(page, "https://example.edu/wms/");
     await open(page, `${baseURL}/lms/page.html`, resizing);
-    const frame = page.frames()[1];
+    const frame = await innerFrame(page);
     await ready(frame);
     await expect
       .poll(async () => {
@@ -103,9 +109,10 @@ test.describe("README, Embedding", () => {
           `<body style="margin:0"><iframe style="width:${width}px;height:100px;border:0" src="https://example.edu/wms/embed.html${q}"></iframe>
 <script>addEventListener("message", (e) => { window.last = e.data.height; document.querySelector("iframe").style.height = e.data.height + "px"; });</script>`,
         );
-        await page.waitForFunction(() => window.last > 0 && Math.abs(document.querySelector("iframe").getBoundingClientRect().height - window.last) < 1);
-        await page.waitForTimeout(200);
-        expect(await page.evaluate(() => window.last), `${name} at ${width} px`).toBe(rows.get(name)[i]);
+        // Settled on the table's value (the first posts come from a 100 px frame with a scrollbar).
+        await expect
+          .poll(() => page.evaluate(() => [window.last, Math.round(document.querySelector("iframe").getBoundingClientRect().height)]), { message: `${name} at ${width} px` })
+          .toEqual([rows.get(name)[i], rows.get(name)[i]]);
       }
     }
     // The fixed-height snippet (scene chart, 889 px, the 480 px column's height) fits at each width.
@@ -114,7 +121,7 @@ test.describe("README, Embedding", () => {
       await page.setViewportSize({ width: width + 16, height: 1000 }); // 8 px body margin each side
       await page.unroute(`${baseURL}/lms/fixed.html`);
       await open(page, `${baseURL}/lms/fixed.html`, fixed);
-      const frame = page.frames()[1];
+      const frame = await innerFrame(page);
       await ready(frame);
       expect(await frame.evaluate(() => document.documentElement.scrollHeight - innerHeight), `at ${width} px`).toBeLessThanOrEqual(0);
     }
@@ -124,7 +131,7 @@ test.describe("README, Embedding", () => {
     const [snippet] = blocks("A sandboxed iframe");
     await mountDist(page, `${baseURL}/book/wms/`);
     await open(page, `${baseURL}/book/sandboxed.html`, snippet);
-    const frame = page.frames()[1];
+    const frame = await innerFrame(page);
     await ready(frame);
     expect(await frame.evaluate(() => origin)).toBe("null");
     await expect.poll(() => simTime(frame)).toBeGreaterThan(0);
