@@ -59,7 +59,7 @@ for i in $(seq 120); do
 done
 
 say "Playwright: the widget in JupyterLab (tests/jupyter/)"
-mkdir -p test-results/jupyter
+mkdir -p test-results screenshots/jupyter
 status=0
 WMS_JUPYTER_URL="http://127.0.0.1:$port" WMS_JUPYTER_TOKEN=$token CHROME_PATH=$(find_chromium) \
   timeout 300 node_modules/.bin/playwright test -c tests/jupyter/playwright.config.mjs || status=$?

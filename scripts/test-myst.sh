@@ -17,13 +17,15 @@ bash scripts/build-anywidget.sh
 book=examples/jupyter-book
 rm -rf "$book/_build"
 say "myst build --site (the site content; the theme cannot be fetched here)"
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
 status=0
-(cd "$book" && timeout 120 "$MYST" build --site --ci) >"$ROOT/test-results/myst-build.log" 2>&1 || status=$?
+(cd "$book" && timeout 120 "$MYST" build --site --ci) >"$log" 2>&1 || status=$?
 if [ "$status" != 0 ]; then
-  if [ -f "$book/_build/site/content/index.json" ] && grep -q "templates/site/myst/book-theme" "$ROOT/test-results/myst-build.log"; then
+  if [ -f "$book/_build/site/content/index.json" ] && grep -q "templates/site/myst/book-theme" "$log"; then
     say "site content built; the theme download failed, as it must here"
   else
-    cat "$ROOT/test-results/myst-build.log" >&2
+    cat "$log" >&2
     die "myst build --site failed before writing the site content (log above)."
   fi
 fi

@@ -9,7 +9,8 @@
 import { test, expect } from "@playwright/test";
 
 const TOKEN = process.env.WMS_JUPYTER_TOKEN ?? "";
-const SHOTS = process.env.WMS_JUPYTER_SHOTS ?? "test-results/jupyter";
+// Outside test-results/, which every Playwright run empties (screenshots/ is git-ignored).
+const SHOTS = process.env.WMS_JUPYTER_SHOTS ?? "screenshots/jupyter";
 
 /** Runs cell `i` of the open notebook (selects it in command mode, then Shift+Enter). */
 async function runCell(page, i) {
@@ -93,5 +94,15 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   await expect(page.locator(".jp-Dialog")).toHaveCount(0);
   await el.scrollIntoViewIfNeeded();
   await page.screenshot({ path: `${SHOTS}/jupyterlab-after.png` });
+
+  // JupyterLab's dark theme (Settings → Theme) turns the widget dark (theme "auto").
+  expect(await page.evaluate(() => /** @type {any} */ (document.querySelector("washing-machine-sim")).theme)).toBe("light");
+  await page.locator(".lm-MenuBar-itemLabel", { hasText: "Settings" }).click();
+  await page.locator(".lm-Menu-itemLabel", { hasText: /^Theme$/ }).click();
+  await page.locator(".lm-Menu-itemLabel", { hasText: /^JupyterLab Dark$/ }).click();
+  await expect.poll(() => page.evaluate(() => /** @type {any} */ (document.querySelector("washing-machine-sim")).theme)).toBe("dark");
+  await page.waitForTimeout(1500); // the theme's own CSS
+  await el.scrollIntoViewIfNeeded();
+  await page.screenshot({ path: `${SHOTS}/jupyterlab-dark.png` });
   expect(errors).toEqual([]);
 });

@@ -111,6 +111,6 @@ test("each figure renders from the hashed module through a MyST-like host, with 
   await page.keyboard.type("450");
   await page.keyboard.press("Enter");
   await expect.poll(async () => (await state())[1].damping).toBe(450);
-  await page.locator(".myst-anywidget").first().screenshot({ path: "test-results/myst/book-spinup.png" });
+  await page.locator(".myst-anywidget").first().screenshot({ path: "screenshots/myst/book-spinup.png" });
   expect(errors).toEqual([]);
 });
