@@ -15,9 +15,21 @@
 // - the receiver must be an object this module constructed and has not freed,
 //   with its pointer untouched (a forged or copied `__wbg_ptr` is refused);
 // - while `setParams` reads its argument (which can run user code), any other
-//   call on the same object is refused.
+//   call on the same object is refused;
+// - constructors and `setParams` calls nested inside one another's getters
+//   are refused beyond MAX_NESTING levels: each level holds wasm stack, and
+//   about a thousand levels overflowed wasm's shadow stack into its memory.
 //
-// The check is one WeakMap lookup per call: a frame makes a handful.
+// One more way in remains that JS cannot refuse in advance: a page whose own
+// runaway recursion calls the API with the JS stack all but exhausted, so the
+// engine throws "Maximum call stack size exceeded" (or traps) from inside a
+// wasm frame. What that leaves behind cannot be repaired from JS (a borrow
+// flag set, the shadow stack pointer moved), so the module stops: that call
+// and every later one throws an Error saying so, instead of running on a
+// corrupted instance. Errors the simulation reports (bad arguments) are
+// returned normally by wasm and never trigger this.
+//
+// The checks cost one WeakMap lookup and a try block per call.
 
 import init, * as glue from "./washing_machine_sim_glue.js";
 
@@ -30,6 +42,40 @@ const live = new WeakMap();
 const busy = new WeakSet();
 /** Methods that read user objects (getters, Proxies) and so may be re-entered. */
 const REENTRANT = new Set(["setParams"]);
+/** How deeply constructors and setParams may nest inside one another's getters. */
+const MAX_NESTING = 16;
+let nesting = 0;
+/** @type {string | null} why the module stopped, once it has */
+let stopped = null;
+
+/** Runs `enter` (a call into wasm); an exception escaping from inside wasm stops the module. */
+function intoWasm(/** @type {string} */ what, /** @type {() => any} */ enter) {
+  if (stopped) throw new Error(stopped);
+  try {
+    return enter();
+  } catch (e) {
+    if (e instanceof RangeError || e instanceof WebAssembly.RuntimeError) {
+      stopped =
+        `washing-machine-sim stopped: ${what} was interrupted inside WebAssembly (${String(e).slice(0, 120)}), ` +
+        "which leaves its memory in an unknown state, so every simulation on this page refuses further calls; reload the page";
+      throw new Error(stopped);
+    }
+    throw e;
+  }
+}
+
+/** A nesting level for a call that can run user code. */
+function nested(/** @type {string} */ what, /** @type {() => any} */ enter) {
+  if (nesting >= MAX_NESTING) {
+    throw new Error(`${what} refused: constructors and setParams nested more than ${MAX_NESTING} deep inside one another's getters`);
+  }
+  nesting++;
+  try {
+    return intoWasm(what, enter);
+  } finally {
+    nesting--;
+  }
+}
 
 /**
  * @template {abstract new (...args: any) => any} C
@@ -65,7 +111,7 @@ function guarded(cls, name) {
           free() {
             check(this, member);
             live.delete(this);
-            fn.call(this);
+            if (!stopped) fn.call(this); // after a stop, leave the memory alone
           },
         }.free;
       } else if (REENTRANT.has(member)) {
@@ -74,7 +120,7 @@ function guarded(cls, name) {
             check(this, member);
             busy.add(this);
             try {
-              return fn.apply(this, args);
+              return nested(`${name}.${member}`, () => fn.apply(this, args));
             } finally {
               busy.delete(this);
             }
@@ -84,7 +130,7 @@ function guarded(cls, name) {
         d.value = {
           [member](/** @type {any[]} */ ...args) {
             check(this, member);
-            return fn.apply(this, args);
+            return intoWasm(`${name}.${member}`, () => fn.apply(this, args));
           },
         }[member];
       }
@@ -93,7 +139,7 @@ function guarded(cls, name) {
       const get = d.get;
       d.get = function () {
         check(this, member);
-        return get.call(this);
+        return intoWasm(`${name}.${member}`, () => get.call(this));
       };
     }
     Object.defineProperty(proto, member, d);
@@ -102,7 +148,7 @@ function guarded(cls, name) {
   // `instanceof`, `prototype` and statics are the class's own.
   return new Proxy(cls, {
     construct(target, args, newTarget) {
-      const self = Reflect.construct(target, args, newTarget);
+      const self = nested(`new ${name}`, () => Reflect.construct(target, args, newTarget));
       live.set(self, self.__wbg_ptr);
       return self;
     },

@@ -172,3 +172,54 @@ test("a short seeded fuzz of every hostile class keeps every promise", () => {
     assert.equal(r.tableAfter, r.tableBefore, `seed ${seed}: externref table grew`);
   }
 });
+
+test("constructors nested inside getters are refused beyond 16 levels, before wasm's stack overflows", () => {
+  // A thousand levels used to overflow wasm's shadow stack into its memory.
+  let deepest = 0;
+  let refusal = "";
+  const nest = (n, level = 1) => (n === 0 ? { damping: 1 } : {
+    get damping() {
+      deepest = Math.max(deepest, level);
+      try {
+        new Simulation(nest(n - 1, level + 1)).free();
+      } catch (e) {
+        if (!refusal && /refused/.test(e.message)) refusal = e.message;
+        throw e;
+      }
+      return 1;
+    },
+  });
+  assert.doesNotThrow(() => new Simulation(nest(10)).free());
+  assert.throws(() => new Simulation(nest(1000)), (e) => e instanceof Error && e.message.startsWith('params["damping"]: reading its value threw'));
+  assert.equal(deepest, 16, "getter levels reached");
+  assert.equal(refusal, "new Simulation refused: constructors and setParams nested more than 16 deep inside one another's getters");
+  const sim = new Simulation();
+  assert.throws(() => sim.setParams({ get damping() { return new Simulation(nest(1000)).time; } }), /reading its value threw/);
+  stillWorks(sim, {});
+  sim.free();
+});
+
+test("a page that exhausts the JS stack gets clear Errors, never a corrupted instance", async () => {
+  // Its own runaway recursion calls the API at every depth, so some call hits
+  // the stack limit inside wasm. Run apart: by design that stops the module.
+  const { spawnSync } = await import("node:child_process");
+  const script = `
+    import { readFileSync } from "node:fs";
+    import { initSync, Simulation } from ${JSON.stringify(new URL("../../www/pkg/washing_machine_sim.js", import.meta.url).href)};
+    initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", ${JSON.stringify(import.meta.url)})) });
+    const sim = new Simulation();
+    const seen = new Set();
+    const note = (e) => seen.add(e instanceof Error && e.constructor === Error ? e.message.replace(/ \\(.*$/, "").slice(0, 60) : "NOT A PLAIN Error: " + e);
+    function f(d) {
+      try { sim.setParams({ damping: 100 + (d % 7) }); sim.step(0.001); new Simulation({ damping: 3 }).free(); sim.time; } catch (e) { note(e); }
+      try { f(d + 1); } catch {}
+    }
+    for (let i = 0; i < 5; i++) f(0);
+    try { new Simulation().step(0.1); seen.add("still running"); } catch (e) { note(e); }
+    console.log(JSON.stringify([...seen]));`;
+  const r = spawnSync(process.execPath, ["--input-type=module", "-e", script], { encoding: "utf8", timeout: 60000 });
+  assert.equal(r.status, 0, r.stderr);
+  const seen = JSON.parse(r.stdout);
+  for (const s of seen) assert.ok(!s.startsWith("NOT A PLAIN Error"), s);
+  assert.ok(seen.every((s) => s === "still running" || s.startsWith("washing-machine-sim stopped: ")), JSON.stringify(seen));
+});
