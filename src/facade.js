@@ -20,14 +20,15 @@
 //   are refused beyond MAX_NESTING levels: each level holds wasm stack, and
 //   about a thousand levels overflowed wasm's shadow stack into its memory.
 //
-// One more way in remains that JS cannot refuse in advance: a page whose own
-// runaway recursion calls the API with the JS stack all but exhausted, so the
-// engine throws "Maximum call stack size exceeded" (or traps) from inside a
-// wasm frame. What that leaves behind cannot be repaired from JS (a borrow
-// flag set, the shadow stack pointer moved), so the module stops: that call
-// and every later one throws an Error saying so, instead of running on a
-// corrupted instance. Errors the simulation reports (bad arguments) are
-// returned normally by wasm and never trigger this.
+// One more way in remains that JS cannot refuse in advance: an exception
+// thrown from inside a wasm frame, such as "Maximum call stack size exceeded"
+// when a page's own runaway recursion calls the API with the JS stack all but
+// exhausted, or a trap. What that leaves behind cannot be repaired from JS (a
+// borrow flag set, the shadow stack pointer moved), so the module stops: that
+// call and every later one throws an Error saying so, instead of running on a
+// corrupted instance. The Errors the simulation reports (bad arguments) are
+// returned by wasm, not thrown through it, and carry a mark (RETURNED, set by
+// src/read-params.js) that tells them apart.
 //
 // The checks cost one WeakMap lookup and a try block per call.
 
@@ -47,6 +48,16 @@ const MAX_NESTING = 16;
 let nesting = 0;
 /** @type {string | null} why the module stopped, once it has */
 let stopped = null;
+const RETURNED = Symbol.for("washing-machine-sim.returned-error");
+
+/** True for an Error that wasm returned (see src/read-params.js). */
+function returned(/** @type {unknown} */ e) {
+  try {
+    return e instanceof Error && Object.getOwnPropertyDescriptor(e, RETURNED)?.value === true;
+  } catch {
+    return false;
+  }
+}
 
 /** Runs `enter` (a call into wasm); an exception escaping from inside wasm stops the module. */
 function intoWasm(/** @type {string} */ what, /** @type {() => any} */ enter) {
@@ -54,7 +65,7 @@ function intoWasm(/** @type {string} */ what, /** @type {() => any} */ enter) {
   try {
     return enter();
   } catch (e) {
-    if (e instanceof RangeError || e instanceof WebAssembly.RuntimeError) {
+    if (!returned(e)) {
       stopped =
         `washing-machine-sim stopped: ${what} was interrupted inside WebAssembly (${String(e).slice(0, 120)}), ` +
         "which leaves its memory in an unknown state, so every simulation on this page refuses further calls; reload the page";

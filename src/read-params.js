@@ -1,5 +1,7 @@
-// Reads a params object for the wasm facade (src/wasm.rs) without ever
-// throwing into wasm. A params object can run arbitrary code: getters, Proxy
+// The JS side of the wasm facade (src/wasm.rs): reads params objects, builds
+// result objects and errors, and never throws into wasm.
+//
+// Reading a params object without ever throwing into wasm. A params object can run arbitrary code: getters, Proxy
 // traps, a thrown value's `toString`. Each is caught here and becomes a
 // message, because an exception unwinding through wasm leaves the object
 // borrowed and the shadow stack unrestored, and because wasm-bindgen's
@@ -10,8 +12,15 @@
 // `obj[key]` would. The builtins are captured at load so that a page that
 // later replaces `Reflect.get` cannot make this throw either.
 
-const { ownKeys, getOwnPropertyDescriptor, get } = Reflect;
+const { ownKeys, getOwnPropertyDescriptor, get, defineProperty } = Reflect;
 const toText = String;
+const JsError = Error;
+/**
+ * Marks the Errors that wasm returns (as opposed to exceptions escaping from
+ * inside wasm, which src/facade.js treats as fatal): a registered symbol, so
+ * the facade can see it without importing this file.
+ */
+const RETURNED = Symbol.for("washing-machine-sim.returned-error");
 const KEY_LIMIT = 80;
 const TEXT_LIMIT = 200;
 
@@ -65,4 +74,31 @@ export function readParams(obj) {
   } catch (e) {
     return [false, `${at}: could not be read (${text(e)})`];
   }
+}
+
+/**
+ * An Error for wasm to return, marked as returned.
+ * @param {string} message
+ */
+export function returnedError(message) {
+  const e = new JsError(message);
+  defineProperty(e, RETURNED, { value: true });
+  return e;
+}
+
+/**
+ * A plain object `{ key0: values[0], … }` for `params()`, `derived()` and
+ * `steadyStart()`. Its properties are defined, not assigned, so setters a
+ * page may have put on Object.prototype never run (assignment would call
+ * them, and one that throws would throw into wasm).
+ * @param {string} keys comma-separated
+ * @param {Float64Array} values
+ */
+export function record(keys, values) {
+  const o = {};
+  const names = keys.split(",");
+  for (let i = 0; i < names.length; i++) {
+    defineProperty(o, names[i], { value: values[i], writable: true, enumerable: true, configurable: true });
+  }
+  return o;
 }

@@ -12,11 +12,10 @@
 //! plain objects through serde-wasm-bindgen and are meant for configuration and
 //! readouts, not for the hot path.
 
-use crate::model::{Param, ParamError, Params};
+use crate::model::{Param, ParamError, Params, SPECS};
 use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
 use crate::{rk4, spin::Spin};
-use js_sys::{Array, Object, Reflect};
-use serde::Serialize;
+use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
 fn install_panic_hook() {
@@ -49,6 +48,12 @@ extern "C" {
     /// `[true, key, value, …]` or `[false, message]`; see the file.
     #[wasm_bindgen(js_name = readParams)]
     fn read_params(obj: &JsValue) -> Array;
+    /// `new Error(message)`, marked as returned by wasm (see src/facade.js).
+    #[wasm_bindgen(js_name = returnedError)]
+    fn returned_error(message: &str) -> JsValue;
+    /// A plain object of the comma-separated `keys` and `values`, built with
+    /// defined (not assigned) properties.
+    fn record(keys: &str, values: &[f64]) -> JsValue;
 }
 
 /// Longest piece of user text quoted in a message.
@@ -96,7 +101,7 @@ fn js_num(v: f64) -> String {
 }
 
 fn js_err(message: &str) -> JsValue {
-    JsError::new(message).into()
+    returned_error(message)
 }
 
 fn param_err(e: ParamError) -> JsValue {
@@ -150,9 +155,11 @@ fn params_from(value: &JsValue) -> Result<Params, JsValue> {
     Ok(params)
 }
 
-fn to_object<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
-    value.serialize(&serde_wasm_bindgen::Serializer::new()).map_err(JsValue::from)
-}
+/// `params()`'s keys, in the order of SPECS (tests/web.rs checks both lists).
+const PARAM_KEYS: &str = "washerMass,drumMass,clothesMass,drumInertia,eccentricity,stiffness,damping,\
+                          drumSpeed,gravity,freeLength,spinUpTime,initialDisplacement,initialVelocity";
+const DERIVED_KEYS: &str = "totalMass,equilibrium,naturalFrequency,dampingRatio,frequencyRatio,\
+                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude";
 
 fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
     number_arg("dt", &format!("{STEP_RANGE} (simulated seconds to advance)"), dt)
@@ -228,15 +235,28 @@ impl Simulation {
     }
 
     /// All current parameters, as a plain object.
-    pub fn params(&self) -> Result<JsValue, JsValue> {
-        to_object(self.inner.params())
+    pub fn params(&self) -> JsValue {
+        let p = self.inner.params();
+        record(PARAM_KEYS, &SPECS.map(|s| p.get(s.param)))
     }
 
     /// `{ totalMass, equilibrium, naturalFrequency, dampingRatio,
     /// frequencyRatio, forcingAmplitude, steadyAmplitude, phase,
     /// floorForceAmplitude }` for the target drum speed.
-    pub fn derived(&self) -> Result<JsValue, JsValue> {
-        to_object(&self.inner.derived())
+    pub fn derived(&self) -> JsValue {
+        let d = self.inner.derived();
+        let values = [
+            d.total_mass,
+            d.equilibrium,
+            d.natural_frequency,
+            d.damping_ratio,
+            d.frequency_ratio,
+            d.forcing_amplitude,
+            d.steady_amplitude,
+            d.phase,
+            d.floor_force_amplitude,
+        ];
+        record(DERIVED_KEYS, &values)
     }
 
     /// Simulated time t, s.
@@ -310,16 +330,15 @@ impl Simulation {
     /// `{ initialDisplacement, initialVelocity }` that start the machine on its
     /// steady motion at the current drumSpeed (no start-up transient); pass it
     /// to `setParams` and `reset()`. Throws at undamped resonance, where the
-    /// amplitude grows without bound and no steady motion exists.
+    /// amplitude grows without bound and no steady motion exists, and near it,
+    /// where the steady motion needs an initialDisplacement or initialVelocity
+    /// that `setParams` refuses (the message names it, its value and range).
     #[wasm_bindgen(js_name = steadyStart)]
     pub fn steady_start(&self) -> Result<JsValue, JsValue> {
         let (x0, v0) = self.inner.params().steady_start().ok_or_else(|| {
             js_err("no steady motion exists at undamped resonance (damping = 0 and drumSpeed = natural frequency)")
         })?;
-        let o = Object::new();
-        Reflect::set(&o, &"initialDisplacement".into(), &x0.into())?;
-        Reflect::set(&o, &"initialVelocity".into(), &v0.into())?;
-        Ok(o.into())
+        Ok(record("initialDisplacement,initialVelocity", &[x0, v0]))
     }
 }
 

@@ -64,7 +64,7 @@ fn snapshot(sim: &Simulation) -> Vec<u64> {
         sim.drum_speed_now(),
         sim.floor_force(),
     ];
-    let p = sim.params().unwrap();
+    let p = sim.params();
     v.extend(KEYS.iter().map(|k| get(&p, k)));
     v.into_iter().map(f64::to_bits).collect()
 }
@@ -73,7 +73,7 @@ fn snapshot(sim: &Simulation) -> Vec<u64> {
 fn defaults_fill_every_key() {
     for arg in [JsValue::UNDEFINED, JsValue::NULL, Object::new().into()] {
         let sim = Simulation::new(arg).unwrap();
-        let p = sim.params().unwrap();
+        let p = sim.params();
         assert_eq!(keys_of(&p), KEYS);
         assert_eq!(get(&p, "stiffness"), 1e5);
         assert_eq!(sim.time(), 0.0);
@@ -83,7 +83,7 @@ fn defaults_fill_every_key() {
 #[wasm_bindgen_test]
 fn derived_has_the_documented_keys() {
     let sim = Simulation::new(obj(&[("drumSpeed", num(40.0)), ("washerMass", num(47.0))])).unwrap();
-    let d = sim.derived().unwrap();
+    let d = sim.derived();
     assert_eq!(
         keys_of(&d),
         [
@@ -217,14 +217,14 @@ fn set_params_keeps_y_velocity_and_angle_continuous() {
     assert!((sim.position() - y).abs() <= 1e-15, "{} vs {y}", sim.position());
     assert_eq!(sim.velocity(), v);
     assert_eq!(sim.drum_angle(), theta);
-    let eq = get(&sim.derived().unwrap(), "equilibrium");
+    let eq = get(&sim.derived(), "equilibrium");
     assert!((sim.displacement() - (sim.position() - eq)).abs() <= 1e-15);
-    assert_eq!(get(&sim.params().unwrap(), "gravity"), 1.62);
+    assert_eq!(get(&sim.params(), "gravity"), 1.62);
     // An instant speed change is the limit of a short ramp, whose forcing
     // −m_c e θ̈ cos θ integrates to the impulse −m_c e Δω cos θ: y and θ stay
     // put, the velocity jumps by −(m_c e / m_T) Δω cos θ.
-    let (omega, p) = (sim.drum_speed_now(), sim.params().unwrap());
-    let ratio = get(&p, "clothesMass") * get(&p, "eccentricity") / get(&sim.derived().unwrap(), "totalMass");
+    let (omega, p) = (sim.drum_speed_now(), sim.params());
+    let ratio = get(&p, "clothesMass") * get(&p, "eccentricity") / get(&sim.derived(), "totalMass");
     sim.set_params(obj(&[("drumSpeed", num(30.0))])).unwrap();
     assert!((sim.position() - y).abs() <= 1e-15);
     assert_eq!(sim.drum_angle(), theta);
@@ -238,7 +238,7 @@ fn floor_force_goes_negative_when_the_machine_would_hop() {
     let mut sim =
         Simulation::new(obj(&[("clothesMass", num(4.0)), ("eccentricity", num(0.25)), ("drumSpeed", num(146.6))]))
             .unwrap();
-    let d = sim.derived().unwrap();
+    let d = sim.derived();
     assert!(get(&d, "floorForceAmplitude") > get(&d, "totalMass") * 9.81);
     let mut lowest = f64::INFINITY;
     for _ in 0..600 {

@@ -223,3 +223,23 @@ test("a page that exhausts the JS stack gets clear Errors, never a corrupted ins
   for (const s of seen) assert.ok(!s.startsWith("NOT A PLAIN Error"), s);
   assert.ok(seen.every((s) => s === "still running" || s.startsWith("washing-machine-sim stopped: ")), JSON.stringify(seen));
 });
+
+test("setters a page put on Object.prototype neither run nor break params(), derived() or steadyStart()", () => {
+  const sim = new Simulation({ drumSpeed: 60 });
+  const keys = [...Object.keys(sim.params()), ...Object.keys(sim.derived()), "initialDisplacement", "initialVelocity"];
+  const ran = [];
+  for (const k of keys) Object.defineProperty(Object.prototype, k, { set() { ran.push(k); throw new Error(`setter ${k}`); }, configurable: true });
+  try {
+    const p = sim.params();
+    const d = sim.derived();
+    const start = sim.steadyStart();
+    assert.equal(p.drumSpeed, 60);
+    assert.equal(d.totalMass, 65.5);
+    assert.ok(Number.isFinite(start.initialVelocity));
+  } finally {
+    for (const k of keys) delete Object.prototype[k];
+  }
+  assert.deepEqual(ran, []);
+  stillWorks(sim, { drumSpeed: 60 });
+  sim.free();
+});
