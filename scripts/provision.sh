@@ -111,4 +111,6 @@ wasm_rust
 cargo_tool wasm-bindgen "$(wasm_bindgen_version)" "$(wasm_bindgen_bin)" wasm-bindgen-cli
 cargo_tool wasm-pack "$WASM_PACK_VERSION" "$(wasm_pack_bin)" wasm-pack
 use_wasm_toolchain || die "no Rust here can build wasm32 (unexpected after provisioning)."
+# The notebook tests: a virtualenv with JupyterLab and anywidget, and mystmd.
+[ "$mode" = --web ] || bash scripts/provision-jupyter.sh
 say "ready: wasm built with $WMS_WASM_RUST"

@@ -52,3 +52,13 @@ say "node --test (the generated bindings as JS sees them)"
 node --test tests/js/
 say "Playwright: the built pages in headless Chromium"
 CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test
+
+WMS_STEP=jupyter
+say "notebooks: pytest on python/, the widget in headless JupyterLab, the Jupyter Book example"
+if ! bash scripts/test-jupyter.sh; then
+  # JupyterLab's start-up has timed out once on a heavily loaded machine; a
+  # second failure is a real one.
+  say "the JupyterLab run failed; running it once more"
+  bash scripts/test-jupyter.sh
+fi
+bash scripts/test-myst.sh
