@@ -17,4 +17,5 @@ cp www/pkg/washing_machine_sim_bg.wasm dist/pkg/
 # embed module, so it is copied as written rather than bundled.
 cp www/index.html www/index.js www/index.css www/textbook.html www/textbook.css www/embed.html www/embed.js www/embed.css www/favicon.svg dist/
 node scripts/single-file.mjs
+bash scripts/build-anywidget.sh
 say "dist/: $(cd dist && find . -type f | sort | tr '\n' ' ')"
