@@ -7,9 +7,20 @@
 //! `Result` instead of panicking; a panic would still be reported to the console
 //! by the hook below rather than as a bare `unreachable` trap.
 //!
-//! Per frame the page makes one `step(dt)` call and reads a few `f64` getters:
-//! numbers cross the boundary, never objects. `params()` and `derived()` build
-//! plain objects through serde-wasm-bindgen and are meant for configuration and
+//! No JS exception may unwind through wasm: it would skip restoring the
+//! shadow-stack pointer and leave the object's borrow flag set, poisoning the
+//! instance. So everything that can run user code happens in JS, in
+//! `src/read-params.js`, which catches it (reading a params object, whose
+//! getters and Proxy traps are user code) or avoids it (result objects are
+//! built by defining properties, so setters on `Object.prototype` never run),
+//! and calls on freed, forged or busy objects are refused by `src/facade.js`
+//! before they reach wasm. Errors this facade returns are marked by
+//! `read-params.js`, so that `facade.js` can tell them from an exception that
+//! escaped from inside wasm (a stack overflow, a trap), which stops the module.
+//!
+//! Per frame the page makes one `advanceSampled` call and reads a few `f64`
+//! getters: numbers cross the boundary, never objects. `params()` and
+//! `derived()` build plain objects and are meant for configuration and
 //! readouts, not for the hot path.
 
 use crate::model::{Param, ParamError, Params, SPECS};
