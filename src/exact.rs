@@ -30,6 +30,22 @@
 
 use crate::model::Params;
 
+/// `a · b` exactly as `(p, err)`, by a fused multiply-add: independent of
+/// the simulation's Dekker split (native only; this module is for tests).
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// `k − m ω²` from exact products, rounded once.
+fn dynamic_stiffness(m: f64, k: f64, w: f64) -> f64 {
+    let (p1, e1) = two_prod(m, w);
+    let (p2, e2) = two_prod(p1, w);
+    // k − p2 is exact wherever it cancels (Sterbenz); elsewhere its rounding
+    // is ½ ulp of the result.
+    (k - p2) - (e2 + e1 * w)
+}
+
 /// Free motion of `m ẍ + c ẋ + k x = 0`.
 #[derive(Clone, Copy, Debug)]
 pub struct Free {
@@ -117,15 +133,25 @@ pub fn constant_speed(p: &Params, t: f64) -> (f64, f64) {
 pub fn constant_speed_from(p: &Params, theta0: f64, start: (f64, f64), tau: f64) -> (f64, f64) {
     let (m, c, k, w) = (p.total_mass(), p.damping, p.stiffness, p.drum_speed);
     let f0 = p.clothes_mass * p.eccentricity * w * w;
-    let re = k - m * w * w;
+    // k − m ω² with exact products, so that near resonance the particular
+    // solution is not 1e-16/|1 − r²| off.
+    let re = dynamic_stiffness(m, k, w);
     let im = c * w;
-    // Undamped resonance to within the rounding of k − m ω² (8 ulps of k):
-    // there the beat period of the rounded residue is far beyond any run,
-    // and the secular solution is the one to compare with (the beating form
-    // would cancel two terms 1e13 times larger than the motion).
+    // Undamped resonance to within 8 ulps of k: there the beat period of the
+    // residue is far beyond any run, and the secular solution is the one to
+    // compare with (the beating form would cancel two terms 1e13 times
+    // larger than the motion).
     let secular = im == 0.0 && re.abs() <= 8.0 * f64::EPSILON * k;
     let particular = |tau: f64| -> (f64, f64) {
-        let (s, co) = (theta0 + w * tau).sin_cos();
+        // θ0 + ω τ as a double-double, so that a long run's phase is exact:
+        // sin(hi + lo) = sin hi + lo cos hi.
+        let (wt, lo) = two_prod(w, tau);
+        let hi = theta0 + wt;
+        // Knuth's two-sum of θ0 and ω τ.
+        let (bb, aa) = (hi - theta0, hi - (hi - theta0));
+        let lo = lo + ((theta0 - aa) + (wt - bb));
+        let (sh, ch) = hi.sin_cos();
+        let (s, co) = (sh + lo * ch, ch - lo * sh);
         if f0 == 0.0 {
             return (0.0, 0.0);
         }

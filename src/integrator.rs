@@ -88,7 +88,7 @@
 //!
 //! Nothing here allocates.
 
-use crate::spin::Spin;
+use crate::spin::{split, two_prod, two_sum, Angle, Spin};
 use glam::{DMat2, DMat4, DVec2, DVec4};
 use std::ops::{Add, Mul};
 
@@ -149,8 +149,9 @@ impl Frame {
     }
 
     /// `(Δy, Δẏ)` from a state in this frame, with `u = m_c e / m_T` (m) and
-    /// the drum's `(θ, θ̇, θ̈)` at the state's time.
-    pub fn to_housing(self, q: State, u: f64, (theta, omega, _): (f64, f64, f64)) -> State {
+    /// the drum's `(θ, θ̇, θ̈)` at the state's time ([`Spin::state`]: `sin θ`
+    /// is formed from the double-double angle, which a long run needs).
+    pub fn to_housing(self, q: State, u: f64, (theta, omega, _): (Angle, f64, f64)) -> State {
         match self {
             Frame::Housing => q,
             Frame::CentreOfMass => {
@@ -161,7 +162,7 @@ impl Frame {
     }
 
     /// The state in this frame from `(Δy, Δẏ)`; the inverse of [`Frame::to_housing`].
-    pub fn from_housing(self, x: State, u: f64, (theta, omega, _): (f64, f64, f64)) -> State {
+    pub fn from_housing(self, x: State, u: f64, (theta, omega, _): (Angle, f64, f64)) -> State {
         match self {
             Frame::Housing => x,
             Frame::CentreOfMass => {
@@ -377,7 +378,7 @@ impl Integrator {
             self.advance_ramp(q, ramp_frame, spin, t, to);
             let frame = self.frame_at(spin, to);
             if frame != ramp_frame {
-                let at = spin.at(to);
+                let at = spin.state(to);
                 *q = frame.from_housing(ramp_frame.to_housing(*q, self.offset, at), self.offset, at);
             }
             if to < end {
@@ -412,12 +413,25 @@ impl Integrator {
         let u = self.offset;
         let mut z = DVec2::new(q[DISPLACEMENT], q[VELOCITY] / s);
         // The drum angle at each substep is θ(from) + ω·i·h. Taking sin and cos
-        // of θ(from) once and of the small ω·i·h per substep (angle addition)
-        // keeps each substep's phase to ~1e-16 rad instead of one ulp of a
-        // large θ (1e-11 rad at θ ~ 1e5).
-        let (s0, c0) = spin.at(from).0.sin_cos();
+        // of θ(from) once, from the double-double angle, and of the small
+        // ω·i·h per substep (angle addition) keeps each substep's phase to
+        // ~1e-16 rad, instead of one ulp of a large θ (6e-8 rad at θ ~ 1e9).
+        // ω·i·h itself (up to 1e5 rad in a 10 s step) is formed exactly too:
+        // rounded, its ½ ulp (7e-12 rad) per substep added up, in an undamped
+        // run, to 2.6e-9 of X after an hour. With ω h = w1 + w2 + wl (Dekker's
+        // split of fl(ω h) into 26-bit halves, and the product's error), the
+        // products i·w1 and i·w2 are exact for i < 2^27 (n ≤ 3e5 + 1 here).
+        let (s0, c0) = spin.state(from).0.sin_cos();
+        let (wh, wl) = two_prod(omega, h);
+        let (w1, w2) = split(wh);
+        debug_assert!(n < 1 << 27);
         for i in 0..n {
-            let (si, ci) = (omega * (i as f64 * h)).sin_cos();
+            let k = i as f64;
+            let (a, b) = (k * w1, k * w2);
+            let hi = a + b;
+            let lo = (b - (hi - a)) + k * wl;
+            let (sh, ch) = hi.sin_cos();
+            let (si, ci) = (sh + lo * ch, ch - lo * sh);
             let (sn, cs) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
             let next = phi * DVec4::new(z.x, z.y, u * sn, u * cs);
             z = DVec2::new(next.x, next.y);
@@ -448,7 +462,7 @@ impl Integrator {
         // The forcing of the scaled velocity, per frame (see the module docs).
         let u = self.offset / s;
         let (wn2, two_sigma) = (self.omega_n * self.omega_n, self.two_sigma);
-        let forcing = |(theta, omega, accel): (f64, f64, f64)| -> f64 {
+        let forcing = |(theta, omega, accel): (Angle, f64, f64)| -> f64 {
             let (sn, cs) = theta.sin_cos();
             match frame {
                 Frame::Housing => u * (omega * omega * sn - accel * cs),
@@ -456,11 +470,21 @@ impl Integrator {
             }
         };
         let mut z = DVec2::new(q[DISPLACEMENT], q[VELOCITY] / s);
+        let accel = spin.accel();
         for i in 0..n {
-            let t0 = from + i as f64 * h;
+            // The drum at the substep's start to a double-double, placed from
+            // `from` exactly (see `Spin::state_after`; `from + i h` rounded
+            // is off by an ulp of t, 4.5e-9 rad at t = 3600 s and 1e4 rad/s),
+            // then the nodes by the small increment θ̇ δ + ½ θ̈ δ² (≤ 1 rad,
+            // so its rounding is ~1e-16 rad): one double-double angle per
+            // substep instead of eight.
+            let (theta, speed, _) = spin.state_after(from, two_prod(i as f64, h));
             let mut next = cache.phi * z;
             for (k, &(x, _)) in cache.kernel.iter().zip(GL8.iter()) {
-                next += *k * forcing(spin.at(t0 + x * h));
+                let d = x * h;
+                let (hi, e) = two_sum(theta.hi, d * (speed + 0.5 * accel * d));
+                let at = Angle { hi, lo: e + theta.lo };
+                next += *k * forcing((at, speed + accel * d, accel));
             }
             z = next;
         }

@@ -20,5 +20,5 @@ pub mod spin;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use model::{Derived, Param, ParamError, Params};
+pub use model::{Derived, Param, ParamError, Params, SteadyStartError};
 pub use simulation::{Simulation, StepError, MAX_MAGNITUDE, MAX_STEP, WORK_LIMIT};

@@ -219,9 +219,14 @@ pub const SPECS: [Spec; 13] = {
 pub const MAX_RATE: f64 = 1e5;
 const MAX_RATE_TEXT: &str = "1e5";
 
-/// How close to zero, in ulps of `k`, `k − m_T ω²` must be for undamped
-/// resonance (see [`Params::undamped_resonance`]).
-const RESONANCE_ULPS: f64 = 8.0;
+/// How close to zero, in ulps of `k`, the exactly evaluated `k − m_T ω²`
+/// must be for undamped resonance (see [`Params::undamped_resonance`]).
+const RESONANCE_ULPS: f64 = 2.0;
+
+/// Above this drum speed, rad/s, [`Params::steady_response`] forms
+/// `k/ω² − m_T` directly (no cancellation is possible there for any accepted
+/// machine, and the exact products would overflow near 1e150).
+const EXACT_D_BELOW: f64 = 1e100;
 
 impl Param {
     pub fn spec(self) -> &'static Spec {
@@ -437,14 +442,21 @@ impl Params {
     /// `X = m_c e / |k/ω² − m_T + i c/ω|`, so that neither `ω²` nor the forcing
     /// overflows: at `ω → ∞` X tends to `m_c e / m_T` (the clothes stay put and
     /// the machine circles them) instead of becoming 0 or NaN.
+    ///
+    /// `D = k − m_T ω²` comes from [`Params::dynamic_stiffness`], exact to
+    /// about 1e-16 of itself however close to resonance, so X and φ are
+    /// accurate to a few ulps there too (in f64 `k − m_T ω²` cancels: X was
+    /// 3.4e-8 off at r = 1 + 1e-9 and 12 % off at |r − 1| ≈ 1e-15).
     pub fn steady_response(&self, omega: f64) -> (f64, f64) {
         let (m, k, c) = (self.total_mass(), self.stiffness, self.damping);
         let unbalance = self.clothes_mass * self.eccentricity;
         // (numerator, Re D, Im D), all divided by ω² above 1 rad/s.
-        let (force, re, im) = if omega > 1.0 {
+        let (force, re, im) = if omega >= EXACT_D_BELOW {
             (unbalance, k / (omega * omega) - m, c / omega)
+        } else if omega > 1.0 {
+            (unbalance, self.dynamic_stiffness(omega) / (omega * omega), c / omega)
         } else {
-            (unbalance * omega * omega, k - m * omega * omega, c * omega)
+            (unbalance * omega * omega, self.dynamic_stiffness(omega), c * omega)
         };
         if self.undamped_resonance(omega) {
             // No forcing, no motion; otherwise the amplitude grows without bound.
@@ -455,27 +467,69 @@ impl Params {
         (x, im.atan2(re))
     }
 
+    /// The dynamic stiffness `D = k − m_T ω²`, N/m, evaluated with exact
+    /// products (Dekker's two-product, see [`crate::spin::two_prod`]) and an
+    /// exact difference, then rounded once: its error is about ½ ulp of `D`
+    /// plus 3ε² k, however close to resonance.
+    ///
+    /// "Exact" is for the `f64` parameters as the simulation holds them:
+    /// `m_T` is the rounded sum `m_w + m_d + m_c` ([`Params::total_mass`]),
+    /// because that is the mass the integrator integrates, so resonance and
+    /// `X` are those of the machine that is simulated. (With the three masses
+    /// summed exactly instead, `m_T` would differ by up to ½ ulp, which moves
+    /// `D` by up to ε k: a different machine by a part in 1e16.)
+    /// For `omega` below [`EXACT_D_BELOW`] (above it, `k − m_T ω²` has no
+    /// cancellation and the caller forms it scaled).
+    pub fn dynamic_stiffness(&self, omega: f64) -> f64 {
+        use crate::spin::{two_prod, two_sum};
+        let (p1, e1) = two_prod(self.total_mass(), omega);
+        let (p2, e2) = two_prod(p1, omega);
+        let (d, err) = two_sum(self.stiffness, -p2);
+        d + (err - (e2 + e1 * omega))
+    }
+
     /// Whether a drum at `omega` (rad/s) drives this machine at undamped
-    /// resonance: `c = 0` and `k − m_T ω²` is zero to within the rounding of
-    /// its terms (8 ulps of `k`; `ω = √(k/m_T)` computed in `f64` lands within
-    /// about three). There the steady amplitude is infinite and the motion
-    /// grows like `t`.
+    /// resonance: `c = 0` and the exactly evaluated `D = k − m_T ω²`
+    /// ([`Params::dynamic_stiffness`]) is within 2 ulps of `k` of zero.
+    ///
+    /// That is as close as the inputs can resolve: adjacent `f64` drum speeds
+    /// are 1–2 ulps apart relatively, so they step `D` by 1–2 ulps of `k`
+    /// (`δD = −2 m_T ω δω`). The float nearest to `√(k/m_T)` has
+    /// `|D| ≤ ε k`, and `ω_n = √(k/m_T)` computed in `f64` (within 0.75 ulp
+    /// of the root) has `|D| ≤ 1.5 ε k`; both are resonance, and so is an
+    /// exact root (`D = 0`, e.g. `m_T = 62.5 kg`, `k = 1e5 N/m`, `ω = 40`).
+    /// Any other speed has a finite `X`, exact to a few ulps. There the
+    /// steady amplitude is infinite and the motion grows like `t`.
     pub fn undamped_resonance(&self, omega: f64) -> bool {
-        let m = self.total_mass();
-        let inertia = m * omega * omega;
         self.damping == 0.0
             && omega.is_finite()
-            && (self.stiffness - inertia).abs() <= RESONANCE_ULPS * f64::EPSILON * self.stiffness
+            && omega < EXACT_D_BELOW
+            && self.dynamic_stiffness(omega).abs() <= RESONANCE_ULPS * f64::EPSILON * self.stiffness
     }
 
     /// Initial conditions `(Δy(0), Δẏ(0))` that put the machine on its steady
     /// motion `X sin(ωt − φ)` at the target speed from `θ(0) = 0`, so a run at
     /// constant speed starts without a start-up transient: `(−X sin φ, X ω cos φ)`.
-    /// `None` at undamped resonance, where no steady motion exists.
-    pub fn steady_start(&self) -> Option<(f64, f64)> {
+    ///
+    /// # Errors
+    /// [`SteadyStartError::UndampedResonance`] at undamped resonance, where no
+    /// steady motion exists, and [`SteadyStartError::OutOfRange`] when the
+    /// steady motion needs an initial displacement or velocity outside the
+    /// ranges [`Params::set`] accepts (near undamped resonance, e.g. already
+    /// at `r = 1 + 1e-6` undamped on the default machine: `Δẏ(0) = −3e4 m/s`).
+    pub fn steady_start(&self) -> Result<(f64, f64), SteadyStartError> {
         let w = self.drum_speed;
         let (x, phi) = self.steady_response(w);
-        x.is_finite().then(|| (-x * phi.sin(), x * w * phi.cos()))
+        if !x.is_finite() {
+            return Err(SteadyStartError::UndampedResonance);
+        }
+        let start = (-x * phi.sin(), x * w * phi.cos());
+        for (param, value) in [(Param::InitialDisplacement, start.0), (Param::InitialVelocity, start.1)] {
+            if !param.spec().contains(value) {
+                return Err(SteadyStartError::OutOfRange { param, value, drum_speed: w, amplitude: x });
+            }
+        }
+        Ok(start)
     }
 
     /// The quantities [`Derived`] lists, for the target drum speed `ω`.
@@ -495,6 +549,46 @@ impl Params {
         }
     }
 }
+
+/// Why [`Params::steady_start`] has no initial conditions to offer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SteadyStartError {
+    /// `c = 0` and the drum at the natural frequency: the motion grows
+    /// without bound.
+    UndampedResonance,
+    /// The steady motion (amplitude `amplitude` m at `drum_speed` rad/s)
+    /// would need `param = value`, outside its range.
+    OutOfRange { param: Param, value: f64, drum_speed: f64, amplitude: f64 },
+}
+
+impl SteadyStartError {
+    /// The message, with values written by `num` (see [`ParamError::message`]).
+    pub fn message(&self, num: &dyn Fn(f64) -> String) -> String {
+        match *self {
+            SteadyStartError::UndampedResonance => {
+                "no steady motion exists at undamped resonance (damping = 0 and drumSpeed = natural frequency)".into()
+            }
+            SteadyStartError::OutOfRange { param, value, drum_speed, amplitude } => format!(
+                "no usable steady start: at drumSpeed = {} the steady amplitude is {} m, and starting on it \
+                 needs {} = {}, which is out of range (it must be {}). The drum is too close to undamped \
+                 resonance; add damping or move drumSpeed away from the natural frequency",
+                num(drum_speed),
+                num(amplitude),
+                param.name(),
+                num(value),
+                param.spec().range
+            ),
+        }
+    }
+}
+
+impl fmt::Display for SteadyStartError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(&js_number))
+    }
+}
+
+impl std::error::Error for SteadyStartError {}
 
 /// Quantities that follow from the parameters (see the module docs for the
 /// formulas). At undamped resonance (no damping and `r = 1` to within
@@ -630,7 +724,7 @@ mod tests {
         undamped.set(Param::Damping, 0.0).unwrap();
         undamped.set(Param::WasherMass, 47.0).unwrap();
         undamped.set(Param::DrumSpeed, 40.0).unwrap();
-        assert_eq!(undamped.steady_start(), None);
+        assert_eq!(undamped.steady_start(), Err(SteadyStartError::UndampedResonance));
     }
 
     /// The textbook form `X = (m_c e / m_T) r² / √((1 − r²)² + (2ζr)²)`,
@@ -683,7 +777,7 @@ mod tests {
         let d = p.derived();
         assert_eq!((d.steady_amplitude, d.phase), (f64::INFINITY, std::f64::consts::FRAC_PI_2));
         assert_eq!(d.floor_force_amplitude, f64::INFINITY);
-        assert_eq!(p.steady_start(), None);
+        assert_eq!(p.steady_start(), Err(SteadyStartError::UndampedResonance));
         // A part in a million off resonance the undamped response is finite,
         // in phase below and in antiphase above, as the closed form says.
         for (r, phase) in [(1.0 - 1e-6, 0.0), (1.0 + 1e-6, std::f64::consts::PI)] {
@@ -694,11 +788,73 @@ mod tests {
             assert!((x - want).abs() <= 1e-8 * want && phi == phase, "r = {r}: X = {x:e}, φ = {phi}");
             let mut q = p;
             q.set(Param::DrumSpeed, omega).unwrap();
-            assert!(q.steady_start().is_some());
+            assert!(matches!(q.steady_start(), Err(SteadyStartError::OutOfRange { .. })));
         }
         // Damped, r = 1 is finite: X = F0 / (c ω).
         p.set(Param::Damping, 1e-6).unwrap();
         assert!(p.derived().steady_amplitude.is_finite());
+    }
+
+    #[test]
+    fn steady_amplitude_is_exact_near_undamped_resonance() {
+        // The reviewer's cases (default masses, m_T = 65.5 kg, undamped):
+        // with k − m_T ω² in f64, X was 3.4e-8 off at r = 1 + 1e-9, 4.4e-5 at
+        // 1 ± 1e-12 and 12 % at |r − 1| ≈ 1e-15. Reference: D from exact
+        // products by fused multiply-add (not the Dekker split under test).
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        let m = p.total_mass();
+        let wn = (1e5f64 / 65.5).sqrt();
+        for eps in [1e-6, 1e-9, 1e-12, -1e-12, 1e-14, 1e-15, -1e-15] {
+            let w = wn * (1.0 + eps);
+            let (p1, e1) = (m * w, m.mul_add(w, -(m * w)));
+            let (p2, e2) = (p1 * w, p1.mul_add(w, -(p1 * w)));
+            let d = (1e5 - p2) - (e2 + e1 * w);
+            let want = 0.1 * w * w / d.abs();
+            assert!(!p.undamped_resonance(w), "r − 1 = {eps:e}");
+            let (x, phi) = p.steady_response(w);
+            assert!((x - want).abs() <= 1e-14 * want, "r − 1 = {eps:e}: X = {x:e}, want {want:e}");
+            assert_eq!(phi, if d > 0.0 { 0.0 } else { std::f64::consts::PI });
+            assert!((p.dynamic_stiffness(w) - d).abs() <= 1e-15 * d.abs());
+        }
+        // Damped near resonance, φ near π/2 from the exact D as well.
+        p.set(Param::Damping, 1e-9).unwrap();
+        let w = wn * (1.0 + 1e-12);
+        let (x, phi) = p.steady_response(w);
+        let d = p.dynamic_stiffness(w);
+        let want = 0.1 * w * w / d.hypot(1e-9 * w);
+        assert!((x - want).abs() <= 1e-14 * want && (phi - (1e-9 * w).atan2(d)).abs() <= 1e-15);
+    }
+
+    #[test]
+    fn steady_start_refuses_what_set_params_would() {
+        // At r = 1 + 1e-6, undamped, the steady motion needs Δẏ(0) = −3e4
+        // m/s, beyond the ±1e4 m/s initialVelocity accepts; steadyStart used
+        // to return it anyway.
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        p.set(Param::DrumSpeed, p.natural_frequency() * (1.0 + 1e-6)).unwrap();
+        let err = p.steady_start().unwrap_err();
+        let SteadyStartError::OutOfRange { param, value, .. } = err else { panic!("{err:?}") };
+        assert_eq!(param, Param::InitialVelocity);
+        assert!((value + 29_826.97).abs() < 0.1, "{value}");
+        let msg = err.to_string();
+        assert!(msg.contains("initialVelocity = -29826.97"), "{msg}");
+        assert!(msg.contains("it must be ≥ -1e4 and ≤ 1e4 m/s") && msg.contains("undamped resonance"), "{msg}");
+        // Displacement: below resonance and undamped φ = 0, so Δy(0) = 0, but
+        // a lag just off 0 or π with a huge X puts it out of range.
+        p.set(Param::Damping, 1e-12).unwrap();
+        p.set(Param::DrumSpeed, p.natural_frequency() * (1.0 + 1e-15)).unwrap();
+        let err = p.steady_start().unwrap_err();
+        assert!(matches!(err, SteadyStartError::OutOfRange { param: Param::InitialDisplacement, .. }), "{err:?}");
+        // Whatever it returns, set accepts.
+        for r in [0.5, 0.999, 1.0, 1.001, 3.0] {
+            let mut q = Params::default();
+            q.set(Param::DrumSpeed, r * q.natural_frequency()).unwrap();
+            let (x0, v0) = q.steady_start().unwrap();
+            q.set(Param::InitialDisplacement, x0).unwrap();
+            q.set(Param::InitialVelocity, v0).unwrap();
+        }
     }
 
     #[test]

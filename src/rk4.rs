@@ -5,10 +5,12 @@
 //! `Δÿ = (f(t) − c Δẏ − k Δy) / m_T` with `f` from [`crate::spin::forcing`].
 
 use crate::integrator::{Coefficients, State};
-use crate::spin::{forcing, Spin};
+use crate::spin::{forcing, Angle, Spin};
 
 fn derivative(k: &Coefficients, spin: &Spin, t: f64, s: State) -> State {
-    let f = forcing(k.unbalance, spin.at(t));
+    // The plain baseline: the drum angle as one f64, as a textbook RK4 has it.
+    let (theta, speed, accel) = spin.at_plain(t);
+    let f = forcing(k.unbalance, (Angle::new(theta), speed, accel));
     [s[1], (f - k.damping * s[1] - k.stiffness * s[0]) / k.mass]
 }
 

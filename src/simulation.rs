@@ -211,13 +211,13 @@ impl Simulation {
     /// `(Δy, Δẏ)` now.
     fn housing(&self) -> State {
         let frame = self.integrator.frame_at(&self.spin, self.time);
-        frame.to_housing(self.state, self.integrator.offset(), self.spin.at(self.time))
+        frame.to_housing(self.state, self.integrator.offset(), self.spin.state(self.time))
     }
 
     /// Sets `(Δy, Δẏ)` now.
     fn set_housing(&mut self, x: State) {
         let frame = self.integrator.frame_at(&self.spin, self.time);
-        self.state = frame.from_housing(x, self.integrator.offset(), self.spin.at(self.time));
+        self.state = frame.from_housing(x, self.integrator.offset(), self.spin.state(self.time));
     }
 
     /// The longest `dt` that [`Simulation::step`] accepts now, s: [`MAX_STEP`]
@@ -420,11 +420,11 @@ impl Simulation {
             self.integrator = Integrator::new(coefficients(&next));
         }
         if new_speed {
-            let (theta, omega, _) = self.spin.at(self.time);
+            let (theta, omega, _) = self.spin.state(self.time);
             self.spin = Spin::new(self.time, theta, omega, next.drum_speed, next.spin_up_time);
             if self.spin.ramp == 0.0 && self.spin.omega1 != omega {
                 // The limit of a short ramp: ∫ f dt / m_T = −u [θ̇ cos θ].
-                dv -= self.integrator.offset() * (self.spin.omega1 - omega) * theta.cos();
+                dv -= self.integrator.offset() * (self.spin.omega1 - omega) * theta.sin_cos().1;
             }
         }
         self.params = next;
@@ -473,7 +473,7 @@ impl Simulation {
 
     /// The forcing now, `f = m_c e (θ̇² sin θ − θ̈ cos θ)`, N.
     pub fn forcing(&self) -> f64 {
-        crate::spin::forcing(self.params.clothes_mass * self.params.eccentricity, self.spin.at(self.time))
+        crate::spin::forcing(self.params.clothes_mass * self.params.eccentricity, self.spin.state(self.time))
     }
 
     /// `F_floor = m_T g − k Δy − c Δẏ`, N: the feet's push on the floor;

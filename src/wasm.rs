@@ -346,9 +346,7 @@ impl Simulation {
     /// that `setParams` refuses (the message names it, its value and range).
     #[wasm_bindgen(js_name = steadyStart)]
     pub fn steady_start(&self) -> Result<JsValue, JsValue> {
-        let (x0, v0) = self.inner.params().steady_start().ok_or_else(|| {
-            js_err("no steady motion exists at undamped resonance (damping = 0 and drumSpeed = natural frequency)")
-        })?;
+        let (x0, v0) = self.inner.params().steady_start().map_err(|e| js_err(&e.message(&js_num)))?;
         Ok(record("initialDisplacement,initialVelocity", &[x0, v0]))
     }
 }

@@ -77,8 +77,25 @@ fn run_with_velocity(p: Params, steps: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>)
 }
 
 fn relative_error(got: &[f64], want: &[f64]) -> f64 {
-    let worst = got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    worst / want.iter().map(|v| v.abs()).fold(0.0, f64::max)
+    max_error(got, want) / largest(want)
+}
+
+fn max_error(got: &[f64], want: &[f64]) -> f64 {
+    got.iter().zip(want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
+}
+
+fn largest(v: &[f64]) -> f64 {
+    v.iter().map(|v| v.abs()).fold(0.0, f64::max)
+}
+
+/// The velocity metric: max |Δẏ error| over the larger of max |Δẏ| and
+/// `ω_n` max |Δy|. A displacement known to a relative ε (one rounding of
+/// the state) leaves a free oscillation of velocity `ω_n ε X`, so velocity
+/// errors are measured against that scale where the velocity itself is
+/// smaller (below resonance, `ω X < ω_n X`): there max |Δẏ| alone is
+/// ill-conditioned by `1/r` (see `velocity_bar_at_tiny_frequency_ratios`).
+fn velocity_error(p: &Params, got_v: &[f64], want_v: &[f64], want: &[f64]) -> f64 {
+    max_error(got_v, want_v) / largest(want_v).max(p.natural_frequency() * largest(want))
 }
 
 fn with_initial_conditions(mut p: Params) -> Params {
@@ -97,7 +114,7 @@ fn constant_speed_matches_closed_form_in_every_regime() {
             let (times, got, got_v) = run_with_velocity(p, &steps);
             let (want, want_v): (Vec<f64>, Vec<f64>) = times.iter().map(|&t| exact::constant_speed(&p, t)).unzip();
             let err = relative_error(&got, &want);
-            let err_v = relative_error(&got_v, &want_v);
+            let err_v = velocity_error(&p, &got_v, &want_v, &want);
             report.push(format!("{name:26} {sched:18} {err:.2e}  (velocity {err_v:.2e})"));
             assert!(
                 err <= 1e-9 && err_v <= 1e-9,
@@ -150,7 +167,11 @@ fn spin_up_agrees_with_a_fine_rk4() {
     // An independent check of the reference and integrator together: classical
     // RK4 at 10 µs (ρh ≈ 2e-3, global error ~1e-10 here) on the same spin-up
     // through resonance.
-    use washing_machine_sim::{rk4, simulation::coefficients, spin::Spin};
+    use washing_machine_sim::{
+        rk4,
+        simulation::coefficients,
+        spin::{Angle, Spin},
+    };
     let mut p = machine(2.0, 0.05);
     p.set(Param::SpinUpTime, 4.0).unwrap();
     let k = coefficients(&p);
@@ -161,7 +182,7 @@ fn spin_up_agrees_with_a_fine_rk4() {
     // where θ̈ jumps, and the first leg's last stage sees the ramp's side of
     // the jump (a ramp to 2ω over 8 s is the same motion up to t = 4 s).
     // Otherwise RK4 drops to first order there.
-    let ramp = Spin::new(0.0, 0.0, 0.0, 2.0 * p.drum_speed, 8.0);
+    let ramp = Spin::new(0.0, Angle::new(0.0), 0.0, 2.0 * p.drum_speed, 8.0);
     for (start, spin) in [(0.0, ramp), (4.0, spin)] {
         for i in 0..200_000u32 {
             rk4::step(&k, &spin, start + 2.0 * f64::from(i) * h, &mut s, h);
@@ -217,11 +238,79 @@ fn a_day_of_motion_keeps_its_phase() {
     }
     let err = relative_error(&got, &want);
     println!("12 s after one simulated day at 60 Hz: {err:.2e}");
-    // At t ≈ 9e4 s an f64 resolves ωt ≈ 9e6 rad only to ωt·ε ≈ 2e-9 rad, in
-    // the closed form as in the simulation, and a phase error δ is a relative
-    // error δ: allow four such ulps, far below anything a longer run could add.
-    let ulp = p.drum_speed * sim.time() * f64::EPSILON;
-    assert!(err <= 4.0 * ulp, "after a day: relative error {err:e} > 4 ulp of ωt ({:e})", 4.0 * ulp);
+    // At t ≈ 9e4 s one f64 holds ωt ≈ 9e6 rad only to ½ ulp ≈ 1e-9 rad; the
+    // drum angle and the closed form's phase are double-doubles, so the error
+    // is round-off of the motion itself (it was 9.0e-10 with one f64).
+    assert!(err <= 1e-12, "after a day: relative error {err:e} > 1e-12");
+}
+
+#[test]
+fn hours_at_high_speed_keep_the_phase() {
+    // At ω = 1e4 rad/s the drum angle after an hour is 3.6e7 rad, which one
+    // f64 holds to ½ ulp ≈ 3.7e-9 rad; sin θ from it put that error into
+    // Δy = z − u sin θ (2.96e-9 of X after 1 h, 6.3e-9 after 3 h at r = 3).
+    // Now the angle is a double-double, and the closed form's phase is too.
+    // Big steps (10 s) for the hours, then 12 s at 60 Hz compared.
+    // Undamped too, where nothing decays: the rounding of ω·i·h within a
+    // step (7e-12 rad per substep) used to add up to 2.6e-9 of X in an hour.
+    for (r, zeta, hours) in [(3.0, 0.05, 2.0), (20.0, 0.05, 1.0), (3.0, 0.0, 1.0)] {
+        let p = on_steady_motion(machine_at(1e4, r, zeta));
+        let mut sim = Simulation::new(p).unwrap();
+        for _ in 0..(360.0 * hours) as usize {
+            sim.step(10.0).unwrap();
+        }
+        let (mut got, mut want) = (Vec::new(), Vec::new());
+        for _ in 0..720 {
+            sim.step(1.0 / 60.0).unwrap();
+            got.push(sim.displacement());
+            want.push(exact::constant_speed(&p, sim.time()).0);
+        }
+        let err = relative_error(&got, &want);
+        println!("r = {r}, ζ = {zeta}, 12 s after {hours} h at 1e4 rad/s in 10 s steps: {err:.2e}");
+        assert!(err <= 1e-10, "r = {r}, ζ = {zeta}, after {hours} h: relative error {err:e} > 1e-10");
+    }
+}
+
+#[test]
+fn velocity_bar_at_tiny_frequency_ratios() {
+    // k = 1e9 N/m on 1 kg (ω_n = 3.2e4 rad/s), undamped, drum at 1e-6 rad/s
+    // (r = 3.2e-11), on the steady motion: Δy = X sin ωt, Δẏ = X ω cos ωt.
+    // The reviewer saw 4.4e-9 relative to max |Δẏ|. That metric is
+    // ill-conditioned as r → 0: Δy held to one rounding of the steady
+    // amplitude (ε X) leaves a free oscillation of velocity ω_n ε X =
+    // (ε/r) ω X, and the closed form itself moves by that much (7e-6 here,
+    // 1600 times the simulation's error). Against ω_n max |Δy| the error is
+    // 2.8e-14: the round-off of 1.6e5 undamped substeps (√n ε ≈ 9e-14), with
+    // Δy itself to 2.7e-14 of max |Δy|. No digits are lost to the method.
+    let mut p = Params::default();
+    for (k, v) in [
+        (Param::Stiffness, 1e9),
+        (Param::WasherMass, 0.6),
+        (Param::DrumMass, 0.35),
+        (Param::ClothesMass, 0.05),
+        (Param::Damping, 0.0),
+        (Param::DrumSpeed, 1e-6),
+    ] {
+        p.set(k, v).unwrap();
+    }
+    let p = on_steady_motion(p);
+    let (times, got, got_v) = run_with_velocity(p, &[0.1; 50]);
+    let (want, want_v): (Vec<f64>, Vec<f64>) = times.iter().map(|&t| exact::constant_speed(&p, t)).unzip();
+    let plain = max_error(&got_v, &want_v) / largest(&want_v);
+    let scaled = velocity_error(&p, &got_v, &want_v, &want);
+    // One ulp of X added to Δy(0): how far the exact velocity moves.
+    let x = p.derived().steady_amplitude;
+    let mut nudged = p;
+    nudged.set(Param::InitialDisplacement, p.initial_displacement + x * f64::EPSILON).unwrap();
+    let moved: Vec<f64> = times.iter().map(|&t| exact::constant_speed(&nudged, t).1).collect();
+    let sensitivity = max_error(&moved, &want_v) / largest(&want_v);
+    println!(
+        "r = {:.1e}: Δẏ error {plain:.2e} of max |Δẏ|, {scaled:.2e} of ω_n max |Δy|; one ulp of Δy(0) moves Δẏ by {sensitivity:.2e}",
+        p.drum_speed / p.natural_frequency()
+    );
+    let err = relative_error(&got, &want);
+    assert!(err <= 1e-12 && scaled <= 1e-12, "Δy {err:e}, Δẏ {scaled:e}");
+    assert!(sensitivity >= 100.0 * plain, "{sensitivity:e} vs {plain:e}");
 }
 
 /// A machine of natural frequency `omega / r` with the drum at `omega`
@@ -270,7 +359,7 @@ fn constant_speed_keeps_the_bar_at_every_frequency_ratio() {
                     let (want, want_v): (Vec<f64>, Vec<f64>) =
                         times.iter().map(|&t| exact::constant_speed(&p, t)).unzip();
                     let err = relative_error(&got, &want);
-                    let err_v = relative_error(&got_v, &want_v);
+                    let err_v = velocity_error(&p, &got_v, &want_v, &want);
                     report.push(format!(
                         "r = {r:8.2e} ζ = {zeta:4} {start:7} {sched:18} {err:.2e} (velocity {err_v:.2e})"
                     ));
@@ -332,7 +421,7 @@ fn spin_up_keeps_the_bar_far_above_resonance() {
             assert!(moved < 1e-10, "reference moved by {moved:e} when panels were halved");
         }
         let err = relative_error(&got, &want);
-        let err_v = relative_error(&got_v, &want_v);
+        let err_v = velocity_error(&p, &got_v, &want_v, &want);
         report.push(format!("ω = {omega:6} r = {r:8.2e} ζ = {zeta:4} {err:.2e} (velocity {err_v:.2e})"));
         assert!(err <= 1e-7 && err_v <= 1e-7, "{}", report.join("\n"));
     }

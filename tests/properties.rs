@@ -133,7 +133,7 @@ fn check_finite(sim: &Simulation) -> Result<(), TestCaseError> {
     ];
     prop_assert!(fields.iter().all(|v| v.is_finite()), "non-finite derived: {d:?}");
     if p.undamped_resonance(p.drum_speed) {
-        prop_assert!(p.steady_start().is_none());
+        prop_assert!(p.steady_start().is_err());
     } else {
         prop_assert!(d.steady_amplitude.is_finite() && d.floor_force_amplitude.is_finite(), "{d:?}");
     }
@@ -217,7 +217,7 @@ fn constant_speed_agrees_with_the_closed_form() {
     let strategy = (params(), proptest::collection::vec(log_uniform(1e-6, 10.0), 1..5), 0..3u8);
     let result = runner(60_000, 1).run(&strategy, |(mut p, steps, start)| {
         p.set(Param::SpinUpTime, 0.0).unwrap();
-        if let (0, Some((x0, v0))) = (start, p.steady_start()) {
+        if let (0, Ok((x0, v0))) = (start, p.steady_start()) {
             if p.set(Param::InitialDisplacement, x0).is_err() || p.set(Param::InitialVelocity, v0).is_err() {
                 return Ok(());
             }
