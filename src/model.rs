@@ -827,6 +827,31 @@ mod tests {
     }
 
     #[test]
+    fn the_computed_natural_frequency_is_always_resonance() {
+        // ω_n = √(k/m_T) in f64 is within 0.75 ulp of the root, so the exact
+        // |k − m_T ω_n²| ≤ 1.5 ulps of k, inside the 2-ulp test; checked
+        // over masses and stiffnesses spread across their ranges.
+        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut uniform = || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut p = Params::default();
+        p.set(Param::Damping, 0.0).unwrap();
+        let mut worst: f64 = 0.0;
+        for _ in 0..200_000 {
+            p.washer_mass = 10f64.powf(-3.0 + 7.0 * uniform());
+            p.drum_mass = 10f64.powf(-3.0 + 7.0 * uniform());
+            p.clothes_mass = 10f64.powf(-3.0 + 6.0 * uniform());
+            p.stiffness = 10f64.powf(-3.0 + 12.0 * uniform());
+            let w = p.natural_frequency();
+            worst = worst.max(p.dynamic_stiffness(w).abs() / (f64::EPSILON * p.stiffness));
+            assert!(p.undamped_resonance(w), "{p:?}");
+        }
+        assert!(worst <= 1.5, "{worst} ulps");
+    }
+
+    #[test]
     fn steady_start_refuses_what_set_params_would() {
         // At r = 1 + 1e-6, undamped, the steady motion needs Δẏ(0) = −3e4
         // m/s, beyond the ±1e4 m/s initialVelocity accepts; steadyStart used
