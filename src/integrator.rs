@@ -79,6 +79,18 @@
 //! norm below ½ (truncation below 1e-19, far under round-off), with squaring.
 //! They are cached per substep length, so steady frame rates pay for them once.
 //!
+//! # Phase in long runs
+//!
+//! Every `sin θ`, `cos θ` (seeds, frame changes, ramp nodes) comes from the
+//! double-double drum angle ([`crate::spin::Angle`]), and the angle a
+//! substep adds within a step, `ω·i·h`, is formed exactly too, so the
+//! forced motion keeps its phase to ~1e-16 rad however long the run (one
+//! `f64` angle was ½ ulp of ωt off: 3.7e-9 rad after an hour at 1e4 rad/s).
+//! What is not re-synchronised is a free oscillation: `exp(M h)` is rounded,
+//! so an undamped transient drifts in phase by about `ε ω_n t` (2.6e-9 of
+//! its amplitude after an hour at ω_n = 3333 rad/s). Damping removes it with
+//! the transient.
+//!
 //! # Work
 //!
 //! A call costs about one unit per constant-speed substep and [`RAMP_COST`]
