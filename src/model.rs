@@ -478,7 +478,7 @@ impl Params {
     /// `X` are those of the machine that is simulated. (With the three masses
     /// summed exactly instead, `m_T` would differ by up to ½ ulp, which moves
     /// `D` by up to ε k: a different machine by a part in 1e16.)
-    /// For `omega` below [`EXACT_D_BELOW`] (above it, `k − m_T ω²` has no
+    /// For `omega` below 1e100 rad/s (above it, `k − m_T ω²` has no
     /// cancellation and the caller forms it scaled).
     pub fn dynamic_stiffness(&self, omega: f64) -> f64 {
         use crate::spin::{two_prod, two_sum};
