@@ -41,10 +41,9 @@ use std::fmt;
 
 /// Every parameter of the model, in SI units. Construct with [`Params::default`]
 /// and change through [`Params::set`], which validates each value.
-// The wasm facade hands this to JS as a plain object with the API's camelCase
-// keys; native builds do not compile serde at all.
+// The wasm facade hands this to JS as a plain object keyed by the API's
+// camelCase names, in the order of SPECS.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(target_arch = "wasm32", derive(serde::Serialize), serde(rename_all = "camelCase"))]
 pub struct Params {
     /// `m_w`, mass of the housing, kg.
     pub washer_mass: f64,
@@ -595,7 +594,6 @@ impl std::error::Error for SteadyStartError {}
 /// rounding, [`Params::undamped_resonance`]) the two amplitudes are `+∞` and
 /// `φ = π/2`; otherwise every field is finite.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(target_arch = "wasm32", derive(serde::Serialize), serde(rename_all = "camelCase"))]
 pub struct Derived {
     /// `m_T`, kg.
     pub total_mass: f64,
