@@ -432,7 +432,7 @@ impl Integrator {
         // rounded, its ½ ulp (7e-12 rad) per substep added up, in an undamped
         // run, to 2.6e-9 of X after an hour. With ω h = w1 + w2 + wl (Dekker's
         // split of fl(ω h) into 26-bit halves, and the product's error), the
-        // products i·w1 and i·w2 are exact for i < 2^27 (n ≤ 3e5 + 1 here).
+        // products i·w1 and i·w2 are exact for i < 2^27 (n ≤ WORK_LIMIT + 1 here).
         let (s0, c0) = spin.state(from).0.sin_cos();
         let (wh, wl) = two_prod(omega, h);
         let (w1, w2) = split(wh);

@@ -17,10 +17,11 @@
 //!   one per constant-speed substep; a substep covers about one radian of the
 //!   fastest motion, `ω_n + c/m_T + ω`). So `dt` (and `until − t`) must be at
 //!   most [`Simulation::max_step`]: 10 s for ordinary machines, down to about
-//!   2.7 s at constant speed and 0.45 s during a spin-up at the fastest rate
-//!   the parameters allow (about 1.1e5 substeps per second). Measured: about
-//!   10 ms natively for the costliest accepted calls
-//!   (`cargo bench --bench worst_case`).
+//!   2.2 s at constant speed and 0.33 s during a spin-up at the fastest rates
+//!   the parameters allow (about 1e5 substeps per second). Measured: about
+//!   6 ms natively and 7–14 ms in wasm under Node for the costliest accepted
+//!   calls (`cargo bench --bench worst_case`, `scripts/bench-worst-case.mjs`),
+//!   well inside the 50 ms the API promises even on a loaded machine.
 //! * **Finite state.** The amplitude of the motion and its peak speed stay
 //!   within [`MAX_MAGNITUDE`], so
 //!   every getter is finite (the one exception is the steady amplitude at
@@ -49,10 +50,12 @@ use std::fmt;
 /// [`Simulation::max_step`] for the bound of the present ones.
 pub const MAX_STEP: f64 = 10.0;
 
-/// Work units one call may take (see the module docs): about 8 ms natively at
-/// constant speed and 5–8 ms during a spin-up on the development machine.
-pub const WORK_LIMIT: f64 = 3e5;
-const WORK_LIMIT_TEXT: &str = "3e5";
+/// Work units one call may take (see the module docs): about 6 ms natively on
+/// the development machine. (3e5 measured 7–9 ms natively and 11–21 ms in
+/// wasm, with single runs up to 44 ms on the loaded machine: too little margin
+/// under the 50 ms promise.)
+pub const WORK_LIMIT: f64 = 2e5;
+const WORK_LIMIT_TEXT: &str = "2e5";
 
 /// Largest amplitude `A = √(Δy² + (Δẏ/ω_n)²)` (m) and peak speed `ω_n A`
 /// (m/s) an accepted call may leave. `A` is the energy norm: without forcing
