@@ -497,7 +497,7 @@ export class WashingMachineSim extends HTMLElement {
     const d = (this.derived = this.sim.derived());
     const p = (this.current = this.sim.params());
     // What the measured-amplitude trace needs while the speed changes.
-    this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x) => this.response.addTrail(r, x) };
+    this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
     this.setCurve(this.response, p, d);
     this.syncInputs(p, d);
     this.readouts(true);
@@ -620,9 +620,9 @@ export class WashingMachineSim extends HTMLElement {
     this.dTheta = this.sampling.advance(this.sim, memory, span, this.trail);
   }
 
-  /** The amplitude measured from the motion at drum speed `speed`, m (NaN until there is enough). */
-  measured(speed) {
-    return this.sampling.measuredAmplitude(speed, this.sim.time);
+  /** The amplitude measured from the motion now, m (NaN while the drum is at rest): see sampling.js. */
+  measured() {
+    return this.sampling.amplitudeNow(this.sim);
   }
 
   // ---- the host page's API ------------------------------------------------------
@@ -773,7 +773,7 @@ export class WashingMachineSim extends HTMLElement {
         rNow: speed / d.naturalFrequency,
         xNow: sim.steadyAmplitudeAt(speed),
         rTarget: d.frequencyRatio,
-        measured: this.measured(speed),
+        measured: this.measured(),
       });
     }
     if (Number.isNaN(this.firstFrameAt)) {
@@ -787,7 +787,7 @@ export class WashingMachineSim extends HTMLElement {
     const now = performance.now();
     if (!force && now - this.lastReadout < 250) return;
     this.lastReadout = now;
-    const hop = writeReadouts(this.$, this.sim, this.derived, this.measured(this.sim.drumSpeedNow));
+    const hop = writeReadouts(this.$, this.sim, this.derived, this.measured());
     if (hop && !this.hopAnnounced) {
       this.hopAnnounced = true;
       this.announce("The floor force went below zero: the machine would hop, so the model's no-lift-off assumption fails.");

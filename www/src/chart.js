@@ -49,24 +49,6 @@ export class SampleBuffer {
     }
     return lo;
   }
-  /** θ̇ of the first sample at or after t0 (the latest if none), rad/s. */
-  speedAt(t0) {
-    if (!this.length) return NaN;
-    return this.data.speed[this.at(Math.min(this.firstAfter(t0), this.length - 1))];
-  }
-
-  /** Half the peak-to-peak Δy over samples with t ≥ t0: the measured amplitude. */
-  amplitudeSince(t0) {
-    let lo = Infinity;
-    let hi = -Infinity;
-    const dy = this.data.dy;
-    for (let k = this.firstAfter(t0); k < this.length; k++) {
-      const v = dy[this.at(k)];
-      if (v < lo) lo = v;
-      if (v > hi) hi = v;
-    }
-    return hi >= lo ? (hi - lo) / 2 : NaN;
-  }
   /** CSV of every stored sample, SI units. */
   csv() {
     const rows = ["t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m"];

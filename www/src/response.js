@@ -40,9 +40,12 @@ export class ResponsePlot {
     this.lastFrame = "";
   }
 
-  addTrail(r, x) {
+  /** Appends a point to the measured trace, or with `replace` moves the latest one. */
+  addTrail(r, x, replace = false) {
     const t = this.trail;
-    if (!Number.isFinite(x) || t.n >= t.r.length) return;
+    if (!Number.isFinite(x)) return;
+    if (replace && t.n > 0) t.n--;
+    else if (t.n >= t.r.length) return;
     t.r[t.n] = r;
     t.x[t.n] = x;
     t.n++;

@@ -5,12 +5,32 @@
 // memory, read here through a Float64Array view made anew each time (memory
 // may have grown). While the drum speed changes, the amplitude measured from
 // the motion is traced over the response curve.
+//
+// The measured amplitude is the instantaneous one, read from the state at
+// the end of each frame and plotted at the drum speed θ̇ of that same
+// instant. Near the drum's frequency the motion is Δy = Re W, W = Z e^{iθ},
+// with Z a slowly changing complex amplitude (the forced motion, and near
+// resonance also the free motion at ω_n, whose frequency is then close to
+// θ̇: they add into one Z that swells and fades as they beat). Then
+// Ẇ = (λ + iθ̇) W with λ = d(ln Z)/dt = a + ib (a: relative growth rate, b:
+// drift of the phase), so from Δy = Re W and Δẏ = a Re W − (θ̇ + b) Im W,
+//   |Z| = √(Δy² + ((Δẏ − a Δy)/(θ̇ + b))²).
+// With λ = 0 this is √(Δy² + (Δẏ/θ̇)²), exact for a steady sinusoid at θ̇;
+// while the amplitude grows (a spin-up: a/θ̇ is 0.06 at r = 0.5) it would
+// ripple by ±a/2θ̇ at twice the drum frequency, so λ is measured from the
+// motion: the change of ln Z̃ over the last half period, Z̃ the estimate with
+// λ = 0, over which that ripple comes back to the same phase and cancels.
+// No window is looked back over for the amplitude itself, so nothing lags:
+// the largest |Δy| of the last periods, plotted at the speed mid-window (as
+// before), put each point too far left while the amplitude grew, above the
+// theory curve before resonance.
 
 import { SampleBuffer } from "./chart.js";
 
 const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
 const FASTEST_DRUM = 180; // rad/s, the drum-speed slider's end
+const HISTORY = 512; // frame-end states kept for the growth rate (half a period at 60 frames/s down to θ̇ ≈ 0.4 rad/s)
 
 export class Sampling {
   constructor() {
@@ -20,6 +40,9 @@ export class Sampling {
     this.index = 0; // the next sample is at index · step
     this.timeScale = 1;
     this.lastTrail = -Infinity;
+    // Frame-end estimates Z̃ (t, Re, Im) for the growth rate λ: see above.
+    this.history = new Float64Array(3 * HISTORY);
+    this.historyN = 0;
   }
 
   /** A new grid for time scale `s` (simulated s per wall s) from simulated time `now`; the samples are cleared. */
@@ -38,6 +61,7 @@ export class Sampling {
 
   clearTrail() {
     this.lastTrail = -Infinity;
+    this.historyN = 0;
   }
 
   /**
@@ -46,45 +70,95 @@ export class Sampling {
    * @param {import("../pkg/washing_machine_sim.js").Simulation} sim
    * @param {WebAssembly.Memory} memory the wasm instance's memory
    * @param {number} span
-   * @param {{drumSpeed: number, naturalFrequency: number, addTrail: (r: number, x: number) => void} | null} trail
+   * @param {{drumSpeed: number, naturalFrequency: number, addTrail: (r: number, x: number, replace: boolean) => void} | null} trail
    */
   advance(sim, memory, span, trail) {
     const until = sim.time + span;
     const theta0 = sim.drumAngle;
     for (let calls = 0; calls < 64; calls++) {
       const n = sim.advanceSampled(until, this.step, this.index);
-      if (n) this.consume(sim, memory, n, trail);
+      if (n) this.consume(sim, memory, n);
       this.index += n;
       if (sim.time >= until) break;
     }
+    this.remember(sim);
+    if (trail) this.traceNow(sim, trail);
     return sim.drumAngle - theta0;
   }
 
-  consume(sim, memory, n, trail) {
+  consume(sim, memory, n) {
     const rec = new Float64Array(memory.buffer, sim.sampleRecords(), n * RECORD);
     for (let o = 0; o < rec.length; o += RECORD) {
-      const t = rec[o];
-      const speed = rec[o + 4];
-      this.samples.push(t, rec[o + 1], rec[o + 2], rec[o + 3], speed, rec[o + 5]);
-      if (trail && Math.abs(speed - trail.drumSpeed) > 1e-9 && t - this.lastTrail >= this.window / 100) {
-        this.lastTrail = t;
-        // The amplitude measured over the last few periods belongs to the
-        // speed at the middle of that window, not at its end.
-        const mid = this.samples.speedAt(t - this.measureSpan(speed) / 2);
-        trail.addTrail(mid / trail.naturalFrequency, this.measuredAmplitude(speed, t));
-      }
+      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
     }
   }
 
-  /** The window the measured amplitude looks back over: three forcing periods (or 0.3 s), s. */
-  measureSpan(speed) {
-    return Math.min(Math.max(speed > 0 ? (3 * 2 * Math.PI) / speed : 0.3, 0.3 * this.timeScale), this.window);
+  /** Keeps the frame-end estimate Z̃ = (Δy − iΔẏ/θ̇) e^{−iθ}; a jump back in time (reset) forgets the rest. */
+  remember(sim) {
+    const w = sim.drumSpeedNow;
+    const t = sim.time;
+    const h = this.history;
+    const last = ((this.historyN - 1) % HISTORY) * 3;
+    if (this.historyN && !(t > h[last])) this.historyN = t === h[last] ? this.historyN - 1 : 0;
+    if (!(w > 0)) return;
+    const u = sim.displacement;
+    const v = -sim.velocity / w;
+    const c = Math.cos(sim.drumAngle);
+    const s = Math.sin(sim.drumAngle);
+    const o = (this.historyN % HISTORY) * 3;
+    h[o] = t;
+    h[o + 1] = u * c + v * s;
+    h[o + 2] = v * c - u * s;
+    this.historyN++;
   }
 
-  /** Half the peak-to-peak Δy over the measuring span before `now`; NaN until there is one. */
-  measuredAmplitude(speed, now) {
-    const span = this.measureSpan(speed);
-    if (now < span * 0.99) return NaN;
-    return this.samples.amplitudeSince(now - span);
+  /** λ = d(ln Z)/dt over about the last half period, [a, b] in 1/s; [0, 0] until there is one. */
+  growth(sim) {
+    const w = sim.drumSpeedNow;
+    const n = Math.min(this.historyN, HISTORY);
+    if (!(w > 0) || n < 2) return [0, 0];
+    const h = this.history;
+    const now = ((this.historyN - 1) % HISTORY) * 3;
+    const want = h[now] - Math.PI / w;
+    let best = -1;
+    for (let k = 1; k < n; k++) {
+      const o = ((this.historyN - 1 - k + HISTORY) % HISTORY) * 3;
+      if (best < 0 || Math.abs(h[o] - want) < Math.abs(h[best] - want)) best = o;
+      if (h[o] < want) break;
+    }
+    const dt = h[now] - h[best];
+    // Too short a span, or the run has not lasted half a period yet: no estimate.
+    if (!(dt > 0.75 * (Math.PI / w))) return [0, 0];
+    const m0 = Math.hypot(h[best + 1], h[best + 2]);
+    const m1 = Math.hypot(h[now + 1], h[now + 2]);
+    if (!(m0 > 0 && m1 > 0)) return [0, 0];
+    // arg(Z1/Z0), in (−π, π]
+    const turn = Math.atan2(h[now + 2] * h[best + 1] - h[now + 1] * h[best + 2], h[now + 1] * h[best + 1] + h[now + 2] * h[best + 2]);
+    return [Math.log(m1 / m0) / dt, turn / dt];
+  }
+
+  /** The measured amplitude now, m; NaN while the drum is at rest (see the top of this file). */
+  amplitudeNow(sim) {
+    const w = sim.drumSpeedNow;
+    if (!(w > 0)) return NaN;
+    const [a, b] = this.growth(sim);
+    const y = sim.displacement;
+    const wb = w + b > 0.5 * w ? w + b : w; // a phase drift beyond half of θ̇ is not this motion's: ignore it
+    return Math.hypot(y, (sim.velocity - a * y) / wb);
+  }
+
+  /**
+   * While the drum speed changes, the measured amplitude now, at r = θ̇/ω_n
+   * now. A new point starts at most every 1/100 of the chart window of
+   * simulated time; in between the latest point moves with the motion, so it
+   * is always the ring drawn at the present speed.
+   */
+  traceNow(sim, trail) {
+    const speed = sim.drumSpeedNow;
+    if (!(Math.abs(speed - trail.drumSpeed) > 1e-9)) return;
+    const t = sim.time;
+    const fresh = t - this.lastTrail >= this.window / 100;
+    if (fresh) this.lastTrail = t;
+    trail.addTrail(speed / trail.naturalFrequency, this.amplitudeNow(sim), !fresh);
   }
 }
