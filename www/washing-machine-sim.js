@@ -23,7 +23,7 @@ import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
 import { StripChart } from "./src/chart.js";
 import { Sampling } from "./src/sampling.js";
-import { writeReadouts } from "./src/readouts.js";
+import { writeReadouts, growthRate } from "./src/readouts.js";
 import { ResponsePlot } from "./src/response.js";
 import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
 import * as attrs from "./src/attributes.js";
@@ -482,7 +482,7 @@ export class WashingMachineSim extends HTMLElement {
     this.paramsChanged();
     this.markModified();
     const d = this.derived;
-    this.changed(`${attrs.PARAM_LABELS.get(key)} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${amplitude(d.steadyAmplitude)}.`);
+    this.changed(`${attrs.PARAM_LABELS.get(key)} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${amplitude(d.steadyAmplitude, growthRate(d, d.frequencyRatio * d.naturalFrequency))}.`);
   }
 
   /** The preset's note no longer describes what is on screen: say so. */
@@ -620,9 +620,9 @@ export class WashingMachineSim extends HTMLElement {
     this.dTheta = this.sampling.advance(this.sim, memory, span, this.trail);
   }
 
-  /** The amplitude measured from the motion now, m (NaN while the drum is at rest): see sampling.js. */
+  /** The amplitude measured from the motion now, m (NaN below r = 1/4): see sampling.js. */
   measured() {
-    return this.sampling.amplitudeNow(this.sim);
+    return this.sampling.amplitudeNow(this.sim, this.derived.naturalFrequency);
   }
 
   // ---- the host page's API ------------------------------------------------------

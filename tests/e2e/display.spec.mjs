@@ -77,7 +77,11 @@ test("spin-up: the measured trace follows the envelope of the motion, and the ri
       reference: envelopeAt((r * wn * p.spinUpTime) / p.drumSpeed),
       steady: sim.steadyAmplitudeAt(r * wn),
     }));
-    return { rows, ringOff, frames, points: trail.n };
+    // Nowhere before r = 0.9 does the trace rise above the theory curve (the old
+    // trace did from the start, and a reading near r = 0 spiked to millimetres).
+    let above = 0;
+    for (let k = 0; k < tr.length && tr[k] <= 0.9; k++) above = Math.max(above, tx[k] / sim.steadyAmplitudeAt(tr[k] * wn));
+    return { rows, ringOff, frames, points: trail.n, above };
   });
   console.log(JSON.stringify(out.rows.map((o) => ({ r: o.r, trace_mm: +(o.trace * 1e3).toFixed(3), ref_mm: +(o.reference * 1e3).toFixed(3), X_mm: +(o.steady * 1e3).toFixed(3) }))));
   expect(out.points).toBeGreaterThan(20);
@@ -87,4 +91,64 @@ test("spin-up: the measured trace follows the envelope of the motion, and the ri
     expect(o.trace).toBeLessThan(o.steady);
   }
   expect(out.ringOff).toBeLessThan(1e-9);
+  expect(out.above).toBeLessThan(1);
+});
+
+test("undamped resonance: X reads as growth ∝ t at F0/(2 m_T ω_n), no envelope, the Δy axis follows the motion", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance&damping=0");
+  await ready(page);
+  const w = widget(page);
+  // Drive it frame by frame (60 frames/s of wall time at the preset's ×0.25) to t = 1.5 s.
+  const out = await w.evaluate((el) => {
+    el.pause();
+    el.reset();
+    let lo = Infinity;
+    let hi = -Infinity;
+    while (el.sim.time < 1.5) el.frame(1 / 60);
+    el.readouts(true);
+    const t1 = el.sim.time;
+    for (let k = el.samples.firstAfter(t1 - el.sampling.window); k < el.samples.length; k++) {
+      const v = el.samples.data.dy[el.samples.at(k)];
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+    }
+    const p = el.sim.params();
+    const d = el.derived;
+    const $ = (s) => el.shadowRoot.querySelector(s).textContent;
+    return {
+      steady: el.sim.steadyAmplitudeAt(el.sim.drumSpeedNow),
+      x: $('[data-out="x"]'),
+      summary: $('[data-out="summary"]'),
+      rate: (p.clothesMass * p.eccentricity * d.naturalFrequency ** 2) / (2 * d.totalMass * d.naturalFrequency),
+      envelope: el.overlays.envelope,
+      envelopeShown: el.chart.envelopeShown,
+      dyScale: el.chart.dyScale.value,
+      motion: Math.max(hi, -lo),
+      t: t1,
+    };
+  });
+  expect(out.steady).toBe(Infinity);
+  expect(out.x).toBe(`unbounded: grows ∝ t, ${(out.rate * 1000).toPrecision(3)} mm/s`);
+  expect(out.rate * 1000).toBeGreaterThan(29);
+  expect(out.rate * 1000).toBeLessThan(31);
+  expect(out.summary).toContain("X = unbounded: grows ∝ t");
+  // The envelope overlay is on, but there is no steady envelope to draw.
+  expect(out.envelope).toBe(true);
+  expect(out.envelopeShown).toBe(false);
+  // Δy has grown about linearly to rate · t (some 45 mm): the axis spans it, without wasting half the chart.
+  expect(out.motion).toBeGreaterThan(0.8 * out.rate * out.t);
+  expect(out.motion).toBeLessThan(1.2 * out.rate * out.t);
+  expect(out.dyScale).toBeGreaterThanOrEqual(out.motion);
+  expect(out.dyScale).toBeLessThan(1.5 * out.motion);
+
+  // A student setting damping to 0 at resonance: the live region says the same, no absurd number.
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  const damping = widget(page).locator('input[id$="-damping-n"]');
+  await damping.fill("0");
+  await damping.press("Enter");
+  const live = await widget(page).locator("[data-live]").textContent();
+  expect(live).toMatch(/steady amplitude unbounded: grows ∝ t, [\d.]+ mm\/s\./);
+  expect(live).not.toMatch(/\d{5,}|∞|Infinity|NaN/);
+  await expect(widget(page).locator('[data-out="x"]')).toHaveText(/^unbounded: grows ∝ t, [\d.]+ mm\/s$/);
 });

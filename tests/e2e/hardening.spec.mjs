@@ -311,7 +311,7 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   expect(text).not.toMatch(/\d{7,}/);
   expect(text).not.toMatch(/NaN|Infinity|undefined/);
   const x = await w.locator('[data-out="x"]').textContent();
-  expect(x === "∞ (grows without bound)" || /×\s10/.test(x) || / m$/.test(x), `X reads ${x}`).toBe(true);
+  expect(/^unbounded: grows ∝ t, [\d.]+ mm\/s$/.test(x) || /×\s10/.test(x) || / m$/.test(x), `X reads ${x}`).toBe(true);
   const scales = await w.evaluate((el) => [el.chart.dyScale.value, el.chart.forceScale.value, el.response.geometry.yMax]);
   for (const s of scales) expect(Number.isFinite(s)).toBe(true);
   await allAdvance(page);

@@ -24,7 +24,8 @@ test("formatting never prints 17 digits, NaN or Infinity", () => {
   expect(fmt(NaN)).toBe("—");
   expect(mm(1.05e13)).toBe("1.05 × 10¹³ m");
   expect(mm(0.00488)).toBe("4.88 mm");
-  expect(amplitude(Infinity)).toBe("∞ (grows without bound)");
+  expect(amplitude(Infinity)).toBe("unbounded: grows ∝ t");
+  expect(amplitude(Infinity, 0.02983)).toBe("unbounded: grows ∝ t, 29.8 mm/s");
   expect(whole(1.05e18)).toBe("1.05 × 10¹⁸");
   expect(whole(-700.4)).toBe("-700");
   expect(quote("a\u202Eb\u0000c" + "x".repeat(60))).toBe(`"abc${"x".repeat(36)}…"`);

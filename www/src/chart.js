@@ -81,6 +81,7 @@ export class StripChart {
   constructor() {
     this.dyScale = new AutoScale(1e-4);
     this.forceScale = new AutoScale(1);
+    this.envelopeShown = false; // whether the last frame drew the ±X envelope
   }
   reset() {
     this.dyScale.reset();
@@ -113,9 +114,12 @@ export class StripChart {
     let fMax = 0;
     let forcingMax = 0;
     let theoryMax = 0;
+    let bounded = false; // some sample in view has a steady amplitude (none at undamped resonance)
     for (let k = first; k < buf.length; k++) {
       const i = buf.at(k);
-      const x = Number.isFinite(d.theory[i]) ? d.theory[i] : 0;
+      const finite = Number.isFinite(d.theory[i]);
+      bounded ||= finite;
+      const x = finite ? d.theory[i] : 0;
       theoryMax = Math.max(theoryMax, x);
       dyMax = Math.max(dyMax, Math.abs(d.dy[i]), o.envelope ? x : 0);
       fMax = Math.max(fMax, Math.abs(d.floor[i] - o.weight));
@@ -137,7 +141,10 @@ export class StripChart {
 
     ctx.save();
     clip(ctx, pane1);
-    if (o.envelope) {
+    // At undamped resonance there is no steady envelope (X = ∞: Δy grows ∝ t),
+    // so none is drawn there and the Δy axis follows the motion alone.
+    this.envelopeShown = o.envelope && bounded;
+    if (this.envelopeShown) {
       ctx.setLineDash([4, 3]);
       ctx.strokeStyle = c.ok;
       ctx.lineWidth = 1.5;
@@ -185,7 +192,7 @@ export class StripChart {
       lx -= ctx.measureText(label).width + 12;
     };
     legend("Δy", c.accent);
-    if (o.envelope) legend("±X steady", c.ok);
+    if (this.envelopeShown) legend("±X steady", c.ok);
     if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
     ctx.fillStyle = c.muted;
     tag(ctx, c, `weight ${Math.round(o.weight)} N`, pane2.x + 4, yF(o.weight) - 3, "left");
@@ -281,8 +288,13 @@ function trace(ctx, buf, first, xOf, yOf) {
     const x = xOf(t[i]);
     const c = Math.floor(x);
     if (c === col) continue;
-    if (Number.isNaN(col)) ctx.moveTo(x, yOf(i));
-    else ctx.lineTo(x, yOf(i));
+    const y = yOf(i);
+    if (!Number.isFinite(y)) {
+      col = NaN; // a gap (X = ∞): the path starts again after it
+      continue;
+    }
+    if (Number.isNaN(col)) ctx.moveTo(x, y);
+    else ctx.lineTo(x, y);
     col = c;
   }
   ctx.stroke();

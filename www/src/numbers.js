@@ -64,9 +64,14 @@ export function mm(v) {
   return `${(v * 1000).toFixed(Math.abs(v) < 0.01 ? 2 : 1)} mm`;
 }
 
-/** A steady amplitude: infinite at undamped resonance, where the motion grows without bound. */
-export function amplitude(v) {
-  return v === Infinity ? "∞ (grows without bound)" : mm(v);
+/**
+ * A steady amplitude. It is infinite at undamped resonance, where there is no
+ * steady motion: Δy grows in proportion to t, its amplitude at `rate` (m/s,
+ * F0/(2 m_T ω_n)), written in mm/s when given.
+ */
+export function amplitude(v, rate = NaN) {
+  if (v !== Infinity) return mm(v);
+  return Number.isFinite(rate) ? `unbounded: grows ∝ t, ${fmt(rate * 1000)} mm/s` : "unbounded: grows ∝ t";
 }
 
 /** A whole number of units (newtons, rpm, degrees) without 17 digits. */

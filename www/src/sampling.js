@@ -30,6 +30,7 @@ import { SampleBuffer } from "./chart.js";
 const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
 const FASTEST_DRUM = 180; // rad/s, the drum-speed slider's end
+const MEASURED_FROM = 0.25; // r below which no amplitude is measured: see amplitudeNow
 const HISTORY = 512; // frame-end states kept for the growth rate (half a period at 60 frames/s down to θ̇ ≈ 0.4 rad/s)
 
 export class Sampling {
@@ -137,10 +138,17 @@ export class Sampling {
     return [Math.log(m1 / m0) / dt, turn / dt];
   }
 
-  /** The measured amplitude now, m; NaN while the drum is at rest (see the top of this file). */
-  amplitudeNow(sim) {
+  /**
+   * The measured amplitude now, m (see the top of this file); NaN below
+   * r = θ̇/ω_n = 1/4. There a free motion at ω_n left from the start would
+   * count ω_n/θ̇ times too much in Δẏ/θ̇ (a spin-up's first jerk, some
+   * microns, read as millimetres near r = 0), while the forced amplitude is
+   * under 7 % of m_c e/m_T.
+   * @param {number} wn the natural frequency ω_n, rad/s
+   */
+  amplitudeNow(sim, wn) {
     const w = sim.drumSpeedNow;
-    if (!(w > 0)) return NaN;
+    if (!(w >= MEASURED_FROM * wn && w > 0)) return NaN;
     const [a, b] = this.growth(sim);
     const y = sim.displacement;
     const wb = w + b > 0.5 * w ? w + b : w; // a phase drift beyond half of θ̇ is not this motion's: ignore it
@@ -157,8 +165,10 @@ export class Sampling {
     const speed = sim.drumSpeedNow;
     if (!(Math.abs(speed - trail.drumSpeed) > 1e-9)) return;
     const t = sim.time;
+    const x = this.amplitudeNow(sim, trail.naturalFrequency);
+    if (!Number.isFinite(x)) return;
     const fresh = t - this.lastTrail >= this.window / 100;
     if (fresh) this.lastTrail = t;
-    trail.addTrail(speed / trail.naturalFrequency, this.amplitudeNow(sim), !fresh);
+    trail.addTrail(speed / trail.naturalFrequency, x, !fresh);
   }
 }
