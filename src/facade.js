@@ -30,7 +30,8 @@
 // returned by wasm, not thrown through it, and carry a mark (RETURNED, set by
 // src/read-params.js) that tells them apart.
 //
-// The checks cost one WeakMap lookup and a try block per call.
+// The checks cost one WeakMap lookup and a try block per call, and allocate
+// nothing unless they throw.
 
 import init, * as glue from "./washing_machine_sim_glue.js";
 
@@ -59,30 +60,30 @@ function returned(/** @type {unknown} */ e) {
   }
 }
 
-/** Runs `enter` (a call into wasm); an exception escaping from inside wasm stops the module. */
-function intoWasm(/** @type {string} */ what, /** @type {() => any} */ enter) {
-  if (stopped) throw new Error(stopped);
-  try {
-    return enter();
-  } catch (e) {
-    if (!returned(e)) {
-      stopped =
-        `washing-machine-sim stopped: ${what} was interrupted inside WebAssembly (${String(e).slice(0, 120)}), ` +
-        "which leaves its memory in an unknown state, so every simulation on this page refuses further calls; reload the page";
-      throw new Error(stopped);
-    }
-    throw e;
-  }
+/**
+ * What to throw for `e`, caught from a call into wasm (`what`): an Error wasm
+ * returned passes through; anything else escaped from inside wasm and stops
+ * the module.
+ */
+function escaped(/** @type {string} */ what, /** @type {unknown} */ e) {
+  if (returned(e)) return e;
+  stopped =
+    `washing-machine-sim stopped: ${what} was interrupted inside WebAssembly (${String(e).slice(0, 120)}), ` +
+    "which leaves its memory in an unknown state, so every simulation on this page refuses further calls; reload the page";
+  return new Error(stopped);
 }
 
-/** A nesting level for a call that can run user code. */
+/** A call into wasm that can run user code: one nesting level, and `escaped` on a throw. */
 function nested(/** @type {string} */ what, /** @type {() => any} */ enter) {
   if (nesting >= MAX_NESTING) {
     throw new Error(`${what} refused: constructors and setParams nested more than ${MAX_NESTING} deep inside one another's getters`);
   }
+  if (stopped) throw new Error(stopped);
   nesting++;
   try {
-    return intoWasm(what, enter);
+    return enter();
+  } catch (e) {
+    throw escaped(what, e);
   } finally {
     nesting--;
   }
@@ -96,7 +97,10 @@ function nested(/** @type {string} */ what, /** @type {() => any} */ enter) {
  */
 function guarded(cls, name) {
   const proto = cls.prototype;
+  // Per frame the element makes a handful of these calls: the checks below
+  // allocate nothing unless they throw.
   const check = (/** @type {any} */ self, /** @type {string} */ member) => {
+    if (stopped) throw new Error(stopped);
     const ptr = live.get(self);
     if (ptr === undefined) {
       let freed = false;
@@ -114,6 +118,7 @@ function guarded(cls, name) {
   };
   for (const member of Object.getOwnPropertyNames(proto)) {
     if (member === "constructor" || member.startsWith("__")) continue;
+    const what = `${name}.${member}`;
     const d = /** @type {PropertyDescriptor} */ (Object.getOwnPropertyDescriptor(proto, member));
     if (typeof d.value === "function") {
       const fn = d.value;
@@ -131,7 +136,7 @@ function guarded(cls, name) {
             check(this, member);
             busy.add(this);
             try {
-              return nested(`${name}.${member}`, () => fn.apply(this, args));
+              return nested(what, () => fn.apply(this, args));
             } finally {
               busy.delete(this);
             }
@@ -139,9 +144,13 @@ function guarded(cls, name) {
         }[member];
       } else {
         d.value = {
-          [member](/** @type {any[]} */ ...args) {
+          [member]() {
             check(this, member);
-            return intoWasm(`${name}.${member}`, () => fn.apply(this, args));
+            try {
+              return fn.apply(this, arguments);
+            } catch (e) {
+              throw escaped(what, e);
+            }
           },
         }[member];
       }
@@ -150,7 +159,11 @@ function guarded(cls, name) {
       const get = d.get;
       d.get = function () {
         check(this, member);
-        return intoWasm(`${name}.${member}`, () => get.call(this));
+        try {
+          return get.call(this);
+        } catch (e) {
+          throw escaped(what, e);
+        }
       };
     }
     Object.defineProperty(proto, member, d);
