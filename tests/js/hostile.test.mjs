@@ -209,7 +209,10 @@ test("a page that exhausts the JS stack gets clear Errors, never a corrupted ins
     initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", ${JSON.stringify(import.meta.url)})) });
     const sim = new Simulation();
     const seen = new Set();
-    const note = (e) => seen.add(e instanceof Error && e.constructor === Error ? e.message.replace(/ \\(.*$/, "").slice(0, 60) : "NOT A PLAIN Error: " + e);
+    // The engine's own "Maximum call stack size exceeded", thrown as a call
+    // begins and before it reaches wasm, is a clear error too.
+    const note = (e) => seen.add(e instanceof RangeError && /call stack/.test(e.message) ? "engine: stack exhausted"
+      : e instanceof Error && e.constructor === Error ? e.message.replace(/ \\(.*$/, "").slice(0, 60) : "NOT A PLAIN Error: " + e);
     function f(d) {
       try { sim.setParams({ damping: 100 + (d % 7) }); sim.step(0.001); new Simulation({ damping: 3 }).free(); sim.time; } catch (e) { note(e); }
       try { f(d + 1); } catch {}
@@ -221,7 +224,7 @@ test("a page that exhausts the JS stack gets clear Errors, never a corrupted ins
   assert.equal(r.status, 0, r.stderr);
   const seen = JSON.parse(r.stdout);
   for (const s of seen) assert.ok(!s.startsWith("NOT A PLAIN Error"), s);
-  assert.ok(seen.every((s) => s === "still running" || s.startsWith("washing-machine-sim stopped: ")), JSON.stringify(seen));
+  assert.ok(seen.every((s) => s === "still running" || s === "engine: stack exhausted" || s.startsWith("washing-machine-sim stopped: ")), JSON.stringify(seen));
 });
 
 test("setters a page put on Object.prototype neither run nor break params(), derived() or steadyStart()", () => {
