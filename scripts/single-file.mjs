@@ -2,22 +2,11 @@
 // embed page (www/embed.html) with its stylesheet, its script, the element
 // and the wasm (base64, through esbuild's binary loader) all inline. Run by
 // scripts/build.sh after the multi-file build: `node scripts/single-file.mjs`.
-import { build } from "esbuild";
 import { readFile, writeFile } from "node:fs/promises";
+import { bundleInline } from "./bundle-inline.mjs";
 
 const out = "dist/washing-machine-sim.html";
-const { outputFiles } = await build({
-  entryPoints: ["www/single.js"],
-  bundle: true,
-  format: "esm",
-  minify: true,
-  target: "es2022",
-  legalComments: "none",
-  loader: { ".wasm": "binary" },
-  write: false,
-  logLevel: "warning",
-});
-const js = outputFiles[0].text;
+const js = await bundleInline("www/single.js");
 const css = await readFile("www/embed.css", "utf8");
 // An inline script ends at the first "</script"; esbuild escapes it in
 // strings, and this checks nothing else produced one.

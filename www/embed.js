@@ -7,19 +7,13 @@
 // After every change of its content height it posts
 // `{ type: "washing-machine-sim:resize", height }` (CSS pixels) to the parent,
 // so a host script of a few lines can size the frame (README, "Embedding").
-import { attributesFromQuery, ignoredKeysMessage } from "./washing-machine-sim.js";
+import { applyQuery } from "./washing-machine-sim.js";
 
 /** The message's `type`, which a host checks before trusting `height`. */
 export const RESIZE = "washing-machine-sim:resize";
 
 const el = /** @type {HTMLElement} */ (document.getElementById("sim"));
-const { apply, ignored } = attributesFromQuery(location.search);
-for (const [name, value] of apply) el.setAttribute(name, value);
-if (ignored.length) {
-  const note = /** @type {HTMLElement} */ (document.getElementById("url-problems"));
-  note.textContent = ignoredKeysMessage(ignored);
-  note.hidden = false;
-}
+applyQuery(el, /** @type {HTMLElement} */ (document.getElementById("url-problems")), location.search);
 
 const root = document.documentElement;
 let posted = -1;

@@ -4,17 +4,10 @@
 // through the element's own checks (it reports a bad one inside itself); any
 // other key is shown on the page and never applied, so a link cannot set an
 // event handler or a style.
-import { attributesFromQuery, ignoredKeysMessage } from "./washing-machine-sim.js";
+import { applyQuery } from "./washing-machine-sim.js";
 
 const el = /** @type {HTMLElement} */ (document.getElementById("sim"));
-const { apply, ignored } = attributesFromQuery(location.search);
-for (const [name, value] of apply) el.setAttribute(name, value);
-
-if (ignored.length) {
-  const note = /** @type {HTMLElement} */ (document.getElementById("url-problems"));
-  note.textContent = ignoredKeysMessage(ignored);
-  note.hidden = false;
-}
+applyQuery(el, /** @type {HTMLElement} */ (document.getElementById("url-problems")), location.search);
 
 el.addEventListener("wms-change", (e) => {
   const { preset, params, timeScale, magnification } = /** @type {CustomEvent} */ (e).detail;

@@ -36,8 +36,8 @@ import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 
-/** For the standalone page: which query keys may set which attributes, and how to say which it ignored. */
-export const { attributesFromQuery, ignoredKeysMessage } = attrs;
+/** For the pages: which query keys may set which attributes, and how to say which it ignored. */
+export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
 
 const { ATTR_TO_KEY, PARAM_KEYS, ALL_PANELS } = attrs;
 const SLIDER_NAMES = FIELDS.map((f) => f.key);

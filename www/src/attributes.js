@@ -84,6 +84,20 @@ export function ignoredKeysMessage(ignored) {
   return `This link contains ${ignored.length === 1 ? "a setting" : "settings"} the widget does not have, ignored: ${shown.join(", ")}.`;
 }
 
+/**
+ * What the pages do with their query string: set the attributes it may set on
+ * `el`, and show the sentence about the keys it may not in `note`.
+ * @param {HTMLElement} el @param {HTMLElement} note @param {string} search
+ */
+export function applyQuery(el, note, search) {
+  const { apply, ignored } = attributesFromQuery(search);
+  for (const [name, value] of apply) el.setAttribute(name, value);
+  if (ignored.length) {
+    note.textContent = ignoredKeysMessage(ignored);
+    note.hidden = false;
+  }
+}
+
 // ---- reading values: each returns { value } or { problem } ------------------
 
 /** @param {string | null} raw */
