@@ -44,6 +44,19 @@ export class Sampling {
     // Frame-end estimates Z̃ (t, Re, Im) for the growth rate λ: see above.
     this.history = new Float64Array(3 * HISTORY);
     this.historyN = 0;
+    // The state at the end of the last advance (or measurement), read once.
+    this.end = { t: 0, w: 0, y: 0, v: 0, theta: 0 };
+  }
+
+  /** Reads the simulation's state once into `this.end`. */
+  read(sim) {
+    const e = this.end;
+    e.t = sim.time;
+    e.w = sim.drumSpeedNow;
+    e.y = sim.displacement;
+    e.v = sim.velocity;
+    e.theta = sim.drumAngle;
+    return e;
   }
 
   /** A new grid for time scale `s` (simulated s per wall s) from simulated time `now`; the samples are cleared. */
@@ -82,9 +95,10 @@ export class Sampling {
       this.index += n;
       if (sim.time >= until) break;
     }
-    this.remember(sim);
-    if (trail) this.traceNow(sim, trail);
-    return sim.drumAngle - theta0;
+    const end = this.read(sim);
+    this.remember(end);
+    if (trail) this.traceNow(end, trail);
+    return end.theta - theta0;
   }
 
   consume(sim, memory, n) {
@@ -95,17 +109,14 @@ export class Sampling {
   }
 
   /** Keeps the frame-end estimate Z̃ = (Δy − iΔẏ/θ̇) e^{−iθ}; a jump back in time (reset) forgets the rest. */
-  remember(sim) {
-    const w = sim.drumSpeedNow;
-    const t = sim.time;
+  remember({ t, w, y: u, v: dv, theta }) {
     const h = this.history;
     const last = ((this.historyN - 1) % HISTORY) * 3;
     if (this.historyN && !(t > h[last])) this.historyN = t === h[last] ? this.historyN - 1 : 0;
     if (!(w > 0)) return;
-    const u = sim.displacement;
-    const v = -sim.velocity / w;
-    const c = Math.cos(sim.drumAngle);
-    const s = Math.sin(sim.drumAngle);
+    const v = -dv / w;
+    const c = Math.cos(theta);
+    const s = Math.sin(theta);
     const o = (this.historyN % HISTORY) * 3;
     h[o] = t;
     h[o + 1] = u * c + v * s;
@@ -114,8 +125,7 @@ export class Sampling {
   }
 
   /** λ = d(ln Z)/dt over about the last half period, [a, b] in 1/s; [0, 0] until there is one. */
-  growth(sim) {
-    const w = sim.drumSpeedNow;
+  growth(w) {
     const n = Math.min(this.historyN, HISTORY);
     if (!(w > 0) || n < 2) return [0, 0];
     const h = this.history;
@@ -147,12 +157,15 @@ export class Sampling {
    * @param {number} wn the natural frequency ω_n, rad/s
    */
   amplitudeNow(sim, wn) {
-    const w = sim.drumSpeedNow;
+    return this.amplitudeOf(this.read(sim), wn);
+  }
+
+  /** `amplitudeNow` of a state already read. */
+  amplitudeOf({ w, y, v }, wn) {
     if (!(w >= MEASURED_FROM * wn && w > 0)) return NaN;
-    const [a, b] = this.growth(sim);
-    const y = sim.displacement;
+    const [a, b] = this.growth(w);
     const wb = w + b > 0.5 * w ? w + b : w; // a phase drift beyond half of θ̇ is not this motion's: ignore it
-    return Math.hypot(y, (sim.velocity - a * y) / wb);
+    return Math.hypot(y, (v - a * y) / wb);
   }
 
   /**
@@ -161,11 +174,10 @@ export class Sampling {
    * simulated time; in between the latest point moves with the motion, so it
    * is always the ring drawn at the present speed.
    */
-  traceNow(sim, trail) {
-    const speed = sim.drumSpeedNow;
+  traceNow(end, trail) {
+    const { t, w: speed } = end;
     if (!(Math.abs(speed - trail.drumSpeed) > 1e-9)) return;
-    const t = sim.time;
-    const x = this.amplitudeNow(sim, trail.naturalFrequency);
+    const x = this.amplitudeOf(end, trail.naturalFrequency);
     if (!Number.isFinite(x)) return;
     const fresh = t - this.lastTrail >= this.window / 100;
     if (fresh) this.lastTrail = t;
