@@ -35,6 +35,7 @@ import { fmt, amplitude } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
+import { download, responseCsv } from "./src/csv.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -496,6 +497,7 @@ export class WashingMachineSim extends HTMLElement {
   paramsChanged() {
     const d = (this.derived = this.sim.derived());
     const p = (this.current = this.sim.params());
+    this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     // What the measured-amplitude trace needs while the speed changes.
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
     this.setCurve(this.response, p, d);
@@ -822,13 +824,14 @@ export class WashingMachineSim extends HTMLElement {
     return { frames: this.frameCount, median: n ? v[n >> 1] : NaN, p95: n ? v[Math.floor(n * 0.95)] : NaN };
   }
 
+  /** The whole run since the last reset, with its parameters (see src/csv.js). */
   downloadCsv() {
-    const blob = new Blob([this.samples.csv()], { type: "text/csv" });
-    const a = document.createElement("a");
-    a.href = URL.createObjectURL(blob);
-    a.download = "washing-machine-dy.csv";
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    download(this.sampling.record.csv(), "washing-machine-run.csv");
+  }
+
+  /** The frequency-response curve over the response plot's range of r (see src/csv.js). */
+  downloadResponseCsv() {
+    download(responseCsv(this.sim, this.sim.params(), this.derived, this.response.rMax ?? 3), "washing-machine-response.csv");
   }
 
   /**

@@ -168,7 +168,10 @@ test("the chart's data downloads as CSV", async ({ page }) => {
   await page.waitForTimeout(500);
   const [download] = await Promise.all([page.waitForEvent("download"), widget(page).locator('[data-act="csv"]').click()]);
   const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
-  const lines = text.trim().split("\n");
+  // A commented header lists every parameter with its unit, then the columns.
+  expect(text).toMatch(/^# damping,800,N·s\/m$/m);
+  expect(text).toMatch(/^# drumSpeed,[0-9.e+-]+,rad\/s$/m);
+  const lines = text.trim().split("\n").filter((l) => !l.startsWith("#"));
   expect(lines[0]).toBe("t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m");
   expect(lines.length).toBeGreaterThan(20);
   const times = lines.slice(1).map((l) => Number(l.split(",")[0]));

@@ -26,16 +26,25 @@
 // theory curve before resonance.
 
 import { SampleBuffer } from "./chart.js";
+import { RunRecord } from "./csv.js";
 
 const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
 const FASTEST_DRUM = 180; // rad/s, the drum-speed slider's end
 const MEASURED_FROM = 0.25; // r below which no amplitude is measured: see amplitudeNow
+const SAMPLES_PER_WINDOW = 1200; // at most, for the default window (5 wall-clock seconds)
+const MOST_SAMPLES = 6000; // at most, for a longer fixed window (the `window` attribute)
+/** The `window` attribute's range, s of simulated time. */
+export const WINDOW = { min: 0.005, max: 60 };
 const HISTORY = 512; // frame-end states kept for the growth rate (half a period at 60 frames/s down to θ̇ ≈ 0.4 rad/s)
 
 export class Sampling {
   constructor() {
-    this.samples = new SampleBuffer();
+    this.samples = new SampleBuffer(MOST_SAMPLES + 1200); // a window and some frames more
+    /** Every sample since the last reset, for the CSV (see csv.js). */
+    this.record = new RunRecord();
+    /** A window fixed by the page, s of simulated time, or null (5 wall-clock seconds' worth). */
+    this.fixedWindow = /** @type {number | null} */ (null);
     this.step = 0.005; // s of simulated time between samples
     this.window = CHART_WALL_SECONDS; // s of simulated time the chart shows
     this.index = 0; // the next sample is at index · step
@@ -59,21 +68,45 @@ export class Sampling {
     return e;
   }
 
-  /** A new grid for time scale `s` (simulated s per wall s) from simulated time `now`; the samples are cleared. */
+  /**
+   * A new grid for time scale `s` (simulated s per wall s) from simulated
+   * time `now`; the chart's samples are cleared (the run's record goes on).
+   */
   setTimeScale(s, now) {
     // About 24 samples per cycle of the fastest drum the sliders reach, at
-    // most 1200 per window; slow motion needs far fewer.
-    const n = Math.round(Math.min(1200, Math.max(300, (24 * CHART_WALL_SECONDS * s * FASTEST_DRUM) / (2 * Math.PI))));
-    const step = (CHART_WALL_SECONDS * s) / n;
+    // most 1200 per window of 5 wall-clock seconds; slow motion needs far
+    // fewer. A longer fixed window keeps that density, up to 6000 samples.
+    const span = this.fixedWindow ?? CHART_WALL_SECONDS * s;
+    const most = Math.min(MOST_SAMPLES, SAMPLES_PER_WINDOW * Math.max(1, span / (CHART_WALL_SECONDS * s)));
+    const n = Math.round(Math.min(most, Math.max(300, (24 * span * FASTEST_DRUM) / (2 * Math.PI))));
+    const step = span / n;
     if (!(step > 0 && Number.isFinite(now / step))) throw new Error(`time scale ${s} gives no usable sample interval`);
     this.timeScale = s;
-    this.window = CHART_WALL_SECONDS * s;
+    this.window = span;
     this.step = step;
     this.index = Math.ceil(now / step);
     this.samples.clear();
   }
 
+  /**
+   * Fixes the chart's window to `w` s of simulated time (null: back to 5
+   * wall-clock seconds' worth at the time scale), from simulated time `now`.
+   * @param {number | null} w
+   */
+  setWindow(w, now) {
+    const was = this.fixedWindow;
+    this.fixedWindow = w;
+    try {
+      this.setTimeScale(this.timeScale, now);
+    } catch (err) {
+      this.fixedWindow = was;
+      throw err;
+    }
+  }
+
+  /** A new run (a reset): the trace, the growth history and the run's record start afresh. */
   clearTrail() {
+    this.record.restart();
     this.lastTrail = -Infinity;
     this.historyN = 0;
   }
@@ -105,6 +138,7 @@ export class Sampling {
     const rec = new Float64Array(memory.buffer, sim.sampleRecords(), n * RECORD);
     for (let o = 0; o < rec.length; o += RECORD) {
       this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
+      this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
     }
   }
 

@@ -1,0 +1,204 @@
+// The two CSV downloads: the whole run, and the frequency-response curve.
+//
+// The chart keeps only its window; the run record keeps every chart sample
+// since the last reset, up to MAX_ROWS rows: 153 600, which is 10 min 40 s of
+// simulated time at the densest chart sampling (1200 samples per 5 s window,
+// at time scale 1) and longer in slow motion. Past the limit the oldest block
+// of CHUNK rows is dropped (its storage reused, so a long run allocates
+// nothing more) and the header says where the rows start. Rows are stored as
+// the simulation recorded them, f64, and written in the shortest form that
+// reads back to the same number.
+//
+// Each file starts with `#` comment lines (pandas: `read_csv(f, comment="#")`;
+// numpy's loadtxt skips them by default): what the columns are, every
+// parameter with its value and unit, and each parameter change made mid-run
+// with the time it was made at.
+
+/** Units of the simulation's parameters (API names), as its range messages state them. */
+export const UNITS = new Map([
+  ["washerMass", "kg"],
+  ["drumMass", "kg"],
+  ["clothesMass", "kg"],
+  ["drumInertia", "kg·m²"],
+  ["eccentricity", "m"],
+  ["stiffness", "N/m"],
+  ["damping", "N·s/m"],
+  ["drumSpeed", "rad/s"],
+  ["gravity", "m/s²"],
+  ["freeLength", "m"],
+  ["spinUpTime", "s"],
+  ["initialDisplacement", "m"],
+  ["initialVelocity", "m/s"],
+]);
+
+const COLUMNS = ["t_s", "dy_m", "floor_force_N", "forcing_N", "drum_speed_rad_s", "steady_amplitude_m"];
+const WIDTH = COLUMNS.length;
+const CHUNK = 3072;
+export const MAX_ROWS = 50 * CHUNK;
+
+/** A number as CSV reads it back: shortest round trip; infinities as `inf`, which pandas and numpy read. */
+const num = (v) => (Number.isFinite(v) ? String(v) : Number.isNaN(v) ? "nan" : v > 0 ? "inf" : "-inf");
+
+/** `# key,value,unit` for each parameter in `params` (any key the unit table lacks is listed without one). */
+function paramLines(params, prefix = "# ") {
+  return Object.keys(params).map((k) => `${prefix}${k},${num(params[k])},${UNITS.get(k) ?? ""}`);
+}
+
+export class RunRecord {
+  constructor() {
+    /** @type {Float64Array[]} */ this.chunks = [];
+    this.rows = 0; // rows held
+    this.dropped = 0; // rows dropped from the start
+    this.lastT = -Infinity;
+    /** Parameters at the start of the run, then each mid-run change: [t, changed keys → values]. */
+    this.initial = /** @type {Record<string, number> | null} */ (null);
+    /** @type {[number, Record<string, number>][]} */ this.changes = [];
+    this.latest = /** @type {Record<string, number> | null} */ (null);
+  }
+
+  clear() {
+    this.rows = 0;
+    this.dropped = 0;
+    this.lastT = -Infinity;
+    this.initial = null;
+    this.changes.length = 0;
+    this.latest = null;
+  }
+
+  /**
+   * One sample. The same time again (a new sampling grid that also has the
+   * present instant) is the same row, kept once; an earlier time is a new
+   * run, which starts a new record.
+   */
+  push(t, dy, floor, forcing, speed, theory) {
+    if (t === this.lastT) return;
+    if (!(t > this.lastT)) this.restart();
+    this.lastT = t;
+    const k = this.rows % CHUNK;
+    if (k === 0) this.grow();
+    const c = this.chunks[Math.floor(this.rows / CHUNK)];
+    const o = k * WIDTH;
+    c[o] = t;
+    c[o + 1] = dy;
+    c[o + 2] = floor;
+    c[o + 3] = forcing;
+    c[o + 4] = speed;
+    c[o + 5] = theory;
+    this.rows++;
+  }
+
+  /** A reset: the rows go, and the parameters now are the new run's start. */
+  restart() {
+    const p = this.latest;
+    this.clear();
+    this.initial = p;
+    this.latest = p;
+  }
+
+  /** Room for CHUNK more rows: a new chunk, or past the limit the oldest one, reused. */
+  grow() {
+    const full = Math.floor(this.rows / CHUNK);
+    if (this.rows >= MAX_ROWS) {
+      const oldest = /** @type {Float64Array} */ (this.chunks.shift());
+      this.chunks.push(oldest);
+      this.rows -= CHUNK;
+      this.dropped += CHUNK;
+    } else if (this.chunks.length <= full) {
+      this.chunks.push(new Float64Array(CHUNK * WIDTH));
+    }
+  }
+
+  /**
+   * The parameters now (a copy is kept). Called on every change: the first
+   * call of a run gives its starting values, later ones are listed as
+   * changes at time `t`, by the keys whose values differ.
+   * @param {number} t @param {Record<string, number>} params
+   */
+  noteParams(t, params) {
+    const prev = this.latest;
+    this.latest = { ...params };
+    if (!this.initial || this.rows === 0) {
+      this.initial = this.latest;
+      this.changes.length = 0;
+      return;
+    }
+    /** @type {Record<string, number>} */
+    const diff = {};
+    for (const k of Object.keys(params)) if (!prev || !Object.is(prev[k], params[k])) diff[k] = params[k];
+    if (Object.keys(diff).length) this.changes.push([t, diff]);
+  }
+
+  /** The k-th held row's column `c`. */
+  value(k, c) {
+    return this.chunks[Math.floor(k / CHUNK)][(k % CHUNK) * WIDTH + c];
+  }
+
+  /** The whole record as CSV text, with its commented header. */
+  csv() {
+    const first = this.rows ? this.value(0, 0) : NaN;
+    const last = this.rows ? this.value(this.rows - 1, 0) : NaN;
+    const lines = [
+      "# washing-machine-sim: the run since its last reset, one row per chart sample, SI units",
+      "# columns: time t (s), displacement from static equilibrium Δy (m), floor force F_floor (N),",
+      "#   unbalance forcing m_c e (θ̇² sin θ − θ̈ cos θ) (N), drum speed θ̇ (rad/s), steady amplitude X at θ̇ (m)",
+      this.rows
+        ? `# ${this.rows} rows, t = ${num(first)} to ${num(last)} s` +
+          (this.dropped ? ` (the first ${this.dropped} rows were dropped: the record keeps the latest ${MAX_ROWS})` : "")
+        : "# no samples yet",
+      "# parameters at the start of the run (name,value,unit):",
+      ...paramLines(this.initial ?? {}),
+    ];
+    for (const [t, diff] of this.changes) lines.push(`# changed at t = ${num(t)} s:`, ...paramLines(diff));
+    lines.push(COLUMNS.join(","));
+    for (let k = 0; k < this.rows; k++) {
+      const c = this.chunks[Math.floor(k / CHUNK)];
+      const o = (k % CHUNK) * WIDTH;
+      lines.push(`${num(c[o])},${num(c[o + 1])},${num(c[o + 2])},${num(c[o + 3])},${num(c[o + 4])},${num(c[o + 5])}`);
+    }
+    return lines.join("\n") + "\n";
+  }
+}
+
+/**
+ * The frequency-response curve as CSV: r from 0 to `rMax` in `n` steps (r = 1
+ * among them), with ω, the steady amplitude X and phase lag φ the simulation
+ * computes, and from them the floor-force amplitude F_T = X √(k² + (cω)²) and
+ * the transmissibility TR = F_T / F0, F0 = m_c e ω² (where F0 = 0, TR is its
+ * closed form √(1 + (2ζr)²) / √((1 − r²)² + (2ζr)²), 1 at r = 0).
+ * @param {{ steadyAmplitudeAt(w: number): number, phaseAt(w: number): number }} sim
+ * @param {Record<string, number>} p parameters @param {{ naturalFrequency: number, dampingRatio: number }} d derived
+ */
+export function responseCsv(sim, p, d, rMax = 3, n = 600) {
+  const wn = d.naturalFrequency;
+  const lines = [
+    "# washing-machine-sim: steady response to the unbalance against frequency ratio r = ω/ω_n, SI units",
+    `# ω_n = ${num(wn)} rad/s, ζ = ${num(d.dampingRatio)}; X is the steady amplitude of Δy, φ its phase lag behind the forcing,`,
+    "# F_T the amplitude of the force the feet pass to the floor (about its static part), TR = F_T / (m_c e ω²)",
+    "# parameters (name,value,unit):",
+    ...paramLines(p),
+    "r,omega_rad_s,amplitude_m,phase_deg,floor_force_amplitude_N,transmissibility",
+  ];
+  const rs = Array.from({ length: n + 1 }, (_, i) => (rMax * i) / n);
+  if (rMax > 1 && !rs.includes(1)) rs.splice(rs.findIndex((r) => r > 1), 0, 1);
+  const z = d.dampingRatio;
+  for (const r of rs) {
+    const w = r * wn;
+    const x = sim.steadyAmplitudeAt(w);
+    const phi = (sim.phaseAt(w) * 180) / Math.PI;
+    const ft = x * Math.hypot(p.stiffness, p.damping * w);
+    const f0 = p.clothesMass * p.eccentricity * w * w;
+    // Without an unbalance (m_c e = 0, or r = 0) TR is its closed form's value.
+    const tr = f0 > 0 ? ft / f0 : Math.hypot(1, 2 * z * r) / Math.hypot(1 - r * r, 2 * z * r);
+    lines.push(`${num(r)},${num(w)},${num(x)},${num(phi)},${num(ft)},${num(tr)}`);
+  }
+  return lines.join("\n") + "\n";
+}
+
+/** Offers `text` as a file download named `name`. */
+export function download(text, name) {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(new Blob([text], { type: "text/csv" }));
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
