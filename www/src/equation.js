@@ -52,11 +52,12 @@ export class EquationPanel {
     this.button = h("button", { type: "button", class: "eq-toggle", "aria-pressed": "false" }, "Show the numbers");
     this.body = h("div", { class: "eq-body" });
     this.el = h("div", { class: "equation", role: "group", "aria-label": "The equation of motion and its solution" }, this.button, this.body);
-    this.last = /** @type {[Record<string, number>, Record<string, number>] | null} */ (null);
+    /** The values last typeset, to re-typeset on toggle. @type {{ p: Record<string, number>, d: Record<string, number> } | null} */
+    this.last = null;
     this.button.addEventListener("click", () => {
       this.numbers = !this.numbers;
       this.button.setAttribute("aria-pressed", String(this.numbers));
-      if (this.last) this.update(...this.last);
+      if (this.last) this.update(this.last.p, this.last.d);
     });
   }
 
@@ -66,7 +67,7 @@ export class EquationPanel {
    * @param {Record<string, number>} p @param {Record<string, number>} d
    */
   update(p, d) {
-    this.last = [p, d];
+    this.last = { p, d };
     const n = this.numbers;
     const mT = d.totalMass;
     const mce = p.clothesMass * p.eccentricity;

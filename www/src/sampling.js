@@ -27,6 +27,7 @@
 
 import { SampleBuffer } from "./chart.js";
 import { RunRecord } from "./csv.js";
+import { PeakTracker, phaseLag } from "./measure.js";
 
 const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
@@ -43,6 +44,8 @@ export class Sampling {
     this.samples = new SampleBuffer(MOST_SAMPLES + 1200); // a window and some frames more
     /** Every sample since the last reset, for the CSV (see csv.js). */
     this.record = new RunRecord();
+    /** The peaks of Δy, for the logarithmic decrement (see measure.js). */
+    this.peaks = new PeakTracker();
     /** A window fixed by the page, s of simulated time, or null (5 wall-clock seconds' worth). */
     this.fixedWindow = /** @type {number | null} */ (null);
     this.step = 0.005; // s of simulated time between samples
@@ -107,6 +110,7 @@ export class Sampling {
   /** A new run (a reset): the trace, the growth history and the run's record start afresh. */
   clearTrail() {
     this.record.restart();
+    this.peaks.clear();
     this.lastTrail = -Infinity;
     this.historyN = 0;
   }
@@ -139,6 +143,7 @@ export class Sampling {
     for (let o = 0; o < rec.length; o += RECORD) {
       this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
       this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
+      this.peaks.push(rec[o], rec[o + 1]);
     }
   }
 
@@ -192,6 +197,12 @@ export class Sampling {
    */
   amplitudeNow(sim, wn) {
     return this.amplitudeOf(this.read(sim), wn);
+  }
+
+  /** The phase lag of Δy behind the forcing measured from the state at the end of the last advance, rad (see measure.js). */
+  phaseNow() {
+    const { y, v, theta, w } = this.end;
+    return phaseLag(y, v, theta, w);
   }
 
   /** `amplitudeNow` of a state already read. */
