@@ -1,0 +1,243 @@
+// What students and textbook authors do with the widget, once, in every
+// engine: load the pages, play and pause, drag a slider, type a value, pick a
+// preset, use the textbook page's figures, read it at phone width and in a
+// dark theme, frame the embed page, and follow a hostile link. The runner
+// fails each test on any page error (console error or warning, uncaught
+// exception, unhandled rejection, failed load) in the engine it ran in.
+import assert from "node:assert/strict";
+import { PRESETS } from "../../www/src/presets.js";
+import { Key } from "selenium-webdriver";
+import { test, sleep } from "./harness.mjs";
+
+const simTime = (page, i = 0) => page.widget((el) => el.sim.time, i);
+const text = async (el) => (await el.getText()).trim();
+
+/** The shown play button of widget `i` (the transport's or, without controls, the mini bar's). */
+async function play(page, i = 0) {
+  const el = await page.widget((el) => [...el.shadowRoot.querySelectorAll('[data-act="play"]')].find((b) => b.getClientRects().length > 0), i);
+  assert.ok(el, `widget ${i} shows a play button`);
+  return el;
+}
+
+/** Mean relative luminance (0 black … 1 white) of the screenshot inside `rect` (CSS px). */
+function luminance(shot, rect, dpr) {
+  let sum = 0, n = 0;
+  for (let y = Math.round(rect.top * dpr); y < Math.min(shot.height, (rect.top + rect.height) * dpr); y += 2)
+    for (let x = Math.round(rect.left * dpr); x < Math.min(shot.width, (rect.left + rect.width) * dpr); x += 2) {
+      const i = (y * shot.width + x) * 4;
+      sum += (0.2126 * shot.rgba[i] + 0.7152 * shot.rgba[i + 1] + 0.0722 * shot.rgba[i + 2]) / 255;
+      n++;
+    }
+  return sum / n;
+}
+
+for (const path of ["/index.html", "/textbook.html", "/embed.html?autoplay", "/csp/textbook.html"]) {
+  test(`${path} loads with no page error, every canvas drawn, scrolled to the end`, async (page) => {
+    await page.goto(path);
+    await page.ready();
+    await page.eval(() => scrollTo(0, document.scrollingElement.scrollHeight));
+    await sleep(1500);
+    const blank = await page.eval(() =>
+      [...document.querySelectorAll("washing-machine-sim")].flatMap((el, i) =>
+        [...el.shadowRoot.querySelectorAll("canvas")]
+          .filter((c) => c.getClientRects().length > 0)
+          .filter((c) => {
+            const px = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+            for (let k = 3; k < px.length; k += 4) if (px[k] !== 0) return false;
+            return true;
+          })
+          .map((c) => `widget ${i}: ${c.getAttribute("aria-label")}`),
+      ),
+    );
+    assert.deepEqual(blank, [], "canvases with nothing drawn");
+  });
+}
+
+test("Play and Pause stop and resume simulated time", async (page) => {
+  await page.goto("/index.html?preset=resonance");
+  await page.ready();
+  await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0.05, { what: "time to advance while playing" });
+  const button = await play(page);
+  assert.equal(await text(button), "Pause");
+  await button.click();
+  assert.equal(await text(button), "Play");
+  const t = await simTime(page);
+  await sleep(400);
+  assert.equal(await simTime(page), t, "time stands still while paused");
+  await button.click();
+  assert.equal(await text(button), "Pause");
+  await page.until((t) => document.querySelector("washing-machine-sim").sim.time > t, { args: [t], what: "time to advance again" });
+});
+
+test("dragging the drum-speed slider and typing a damping value set the model and its readouts", async (page) => {
+  await page.goto("/index.html?preset=below");
+  await page.ready();
+  await (await play(page)).click(); // pause: the readouts then change only through the controls
+  const before = await page.widget((el) => ({ speed: el.sim.params().drumSpeed, r: el.shadowRoot.querySelector('[data-out="r"]').textContent }));
+  const slider = await page.part('.field[data-key="drumSpeed"] input[type="range"]');
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", slider);
+  const { width } = await slider.getRect();
+  // Press on the thumb's side of the track, drag a third of the track to the right, release.
+  await page.actions().move({ origin: slider, x: Math.round(-width / 2 + 8), y: 0 }).press().move({ origin: slider, x: Math.round(-width / 6), y: 0, duration: 200 }).release().perform();
+  const after = await page.widget((el) => ({ speed: el.sim.params().drumSpeed, r: el.shadowRoot.querySelector('[data-out="r"]').textContent, range: el.shadowRoot.querySelector('.field[data-key="drumSpeed"] input[type="range"]').value }));
+  assert.ok(after.speed > before.speed * 1.2, `the drag raised the drum speed (${before.speed} → ${after.speed} rad/s)`);
+  assert.notEqual(after.r, before.r, "the frequency-ratio readout followed");
+
+  const box = await page.part('.field[data-key="damping"] .num input');
+  await box.clear();
+  await box.sendKeys("300", Key.ENTER);
+  const typed = await page.widget((el) => ({ c: el.sim.params().damping, zeta: el.shadowRoot.querySelector('[data-out="zeta"]').textContent, d: el.sim.derived().dampingRatio }));
+  assert.equal(typed.c, 300);
+  assert.match(typed.zeta, /\d/);
+  assert.ok(Math.abs(Number(typed.zeta.replace(/[^\d.]/g, "")) - typed.d) <= 0.01 * typed.d + 0.0005, `ζ readout ${typed.zeta} for ζ = ${typed.d}`);
+});
+
+test("choosing a preset from the menu loads it", async (page) => {
+  await page.goto("/index.html");
+  await page.ready();
+  await (await play(page)).click();
+  for (const name of ["beats", "hop", "spinup"]) {
+    await (await page.part('[data-act="preset"]')).click();
+    await (await page.part(`[data-act="preset"] option[value="${name}"]`)).click();
+    await page.until((name) => document.querySelector("washing-machine-sim").preset === name, { args: [name], what: `preset ${name}` });
+    const got = await page.widget((el) => ({ note: el.shadowRoot.querySelector("[data-note]").textContent, params: el.sim.params() }));
+    assert.equal(got.note, PRESETS[name].note);
+    for (const [k, v] of Object.entries(PRESETS[name].params)) assert.equal(got.params[k], v, `${name}: ${k}`);
+  }
+});
+
+test("the textbook page's three figures run, pause and take input independently", async (page) => {
+  await page.goto("/textbook.html");
+  await page.ready();
+  assert.equal(await page.eval(() => document.querySelectorAll("washing-machine-sim").length), 3);
+  // Figure 9.7: autoplay, mini bar only.
+  const mini = await play(page, 0);
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", mini);
+  await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0, { what: "figure 9.7 to run" });
+  assert.equal(await text(mini), "Pause");
+  await mini.click();
+  assert.equal(await text(mini), "Play");
+  const t0 = await simTime(page, 0);
+  // Figure 9.9: paused until Play; its damping box is one of the two sliders it keeps.
+  const params0 = JSON.stringify(await page.widget((el) => el.sim.params(), 0));
+  const third = await play(page, 2);
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", third);
+  assert.equal(await simTime(page, 2), 0);
+  await third.click();
+  await page.until(() => document.querySelectorAll("washing-machine-sim")[2].sim.time > 0.1, { what: "figure 9.9 to run after Play" });
+  const damping = await page.part('.field[data-key="damping"] .num input', 2);
+  await damping.clear();
+  await damping.sendKeys("150", Key.ENTER);
+  assert.equal(await page.widget((el) => el.sim.params().damping, 2), 150);
+  assert.equal(await page.widget((el) => getComputedStyle(el.shadowRoot.querySelector('.field[data-key="stiffness"]')).display, 2), "none");
+  assert.equal(JSON.stringify(await page.widget((el) => el.sim.params(), 0)), params0, "figure 9.7 kept its parameters");
+  assert.equal(await simTime(page, 0), t0, "figure 9.7 stayed paused");
+  // Figure 9.8 (chart and response, autoplay) drew its spin-up.
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", await page.eval(() => document.querySelectorAll("washing-machine-sim")[1]));
+  await page.until(() => document.querySelectorAll("washing-machine-sim")[1].sim.time > 0, { what: "figure 9.8 to run" });
+});
+
+for (const path of ["/index.html", "/textbook.html"]) {
+  test(`${path} at phone width (a 390 px frame): stacked panels, nothing wider than the screen`, async (page) => {
+    await page.goto(`/__engines/phone.html?src=${encodeURIComponent(path)}`);
+    await page.frame(await page.eval(() => document.getElementById("phone")));
+    await page.ready();
+    const m = await page.eval(() => {
+      // The layout width: 390 px less a classic scrollbar where the engine draws one (Firefox).
+      const vw = document.documentElement.clientWidth;
+      const wide = [];
+      for (const el of document.querySelectorAll("washing-machine-sim"))
+        for (const p of el.shadowRoot.querySelectorAll(".panel")) {
+          const r = p.getBoundingClientRect();
+          if (r.width && (r.left < -0.5 || r.right > vw + 0.5)) wide.push(`${p.className}: ${r.left.toFixed(0)}–${r.right.toFixed(0)}`);
+        }
+      // Stacked: no two panels of a widget side by side.
+      const side = [];
+      for (const el of document.querySelectorAll("washing-machine-sim")) {
+        const shown = [...el.shadowRoot.querySelectorAll(".panel")].map((p) => [p.className, p.getBoundingClientRect()]).filter(([, r]) => r.width > 0 && r.height > 0);
+        for (const [a, ra] of shown) for (const [b, rb] of shown) if (a < b && ra.top < rb.bottom - 1 && rb.top < ra.bottom - 1) side.push(`${a} beside ${b}`);
+      }
+      return { vw, iw: innerWidth, scroll: document.scrollingElement.scrollWidth, wide, side };
+    });
+    assert.equal(m.iw, 390);
+    assert.ok(m.scroll <= m.vw, `the page scrolls sideways: ${m.scroll} px wide`);
+    assert.deepEqual(m.wide, [], "panels sticking out of the 390 px screen");
+    assert.deepEqual(m.side, [], "panels side by side at phone width");
+  });
+}
+
+test("a host page's dark theme turns the widget dark, and back", async (page) => {
+  await page.goto("/index.html?preset=resonance");
+  await page.ready();
+  const rect = await page.eval(() => {
+    const r = document.querySelector("washing-machine-sim").shadowRoot.querySelector(".scene").getBoundingClientRect();
+    return { left: r.left, top: r.top, width: r.width, height: r.height, dpr: devicePixelRatio };
+  });
+  const light = luminance(await page.screenshot(), rect, rect.dpr);
+  await page.eval(() => document.documentElement.setAttribute("data-theme", "dark"));
+  await page.until(() => document.querySelector("washing-machine-sim").theme === "dark", { what: "the widget to follow the host's theme" });
+  await sleep(300);
+  const dark = luminance(await page.screenshot(), rect, rect.dpr);
+  await page.eval(() => document.documentElement.setAttribute("data-theme", "light"));
+  await page.until(() => document.querySelector("washing-machine-sim").theme === "light", { what: "the widget to turn light again" });
+  assert.ok(light > 0.6, `the light scene is light (mean luminance ${light.toFixed(2)})`);
+  assert.ok(dark < 0.35, `the dark scene is dark (mean luminance ${dark.toFixed(2)})`);
+});
+
+test("embed.html in an LMS's frame tells its height and runs", async (page) => {
+  await page.goto("/__engines/host.html");
+  await page.frame(await page.eval(() => document.getElementById("figure")));
+  await page.ready();
+  await page.top();
+  // The height settles once the widget has its layout; then the frame is exactly as tall as its document.
+  let h = 0;
+  for (let i = 0; i < 40; i++) {
+    await sleep(250);
+    const now = await page.eval(() => (Math.abs(document.getElementById("figure").getBoundingClientRect().height - window.lastHeight) < 1 ? window.lastHeight : 0));
+    if (now && now === h) break;
+    h = now;
+  }
+  assert.ok(h > 300, `the frame took the posted height (${h} px)`);
+  await page.frame(await page.eval(() => document.getElementById("figure")));
+  const inner = await page.eval(() => ({ doc: document.documentElement.getBoundingClientRect().height, scroll: document.scrollingElement.scrollHeight, vh: innerHeight }));
+  assert.ok(Math.abs(inner.doc - h) <= 1, `posted ${h} px for a document ${inner.doc} px tall`);
+  assert.ok(inner.scroll <= inner.vh + 1, `the frame needs no scrollbar (${inner.scroll} px of content in ${inner.vh} px)`);
+  await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0.05, { what: "the framed widget to play" });
+});
+
+test("a hostile link is refused with a visible message, and nothing it carries runs", async (page) => {
+  await page.goto(`/index.html?onmouseover=alert(1)&ONCLICK=alert(2)&preset=${encodeURIComponent("<img src=x onerror=alert(3)>")}&stiffness=-3`);
+  await page.ready();
+  const notice = await page.driver.findElement({ id: "url-problems" });
+  assert.ok(await notice.isDisplayed(), "the page shows what it ignored");
+  const said = await notice.getText();
+  for (const k of ["onmouseover", "ONCLICK"]) assert.ok(said.includes(`"${k}"`), `the notice names "${k}": ${said}`);
+  const error = await page.part(".error");
+  assert.ok(await error.isDisplayed(), "the widget shows its problems");
+  const problems = await error.getText();
+  assert.ok(problems.includes('unknown preset "<img src=x onerror=alert(3)>"'), problems);
+  assert.ok(problems.includes('Stiffness k: "-3" is out of range'), problems);
+  // Hover and click on the widget: an alert would stop the next command with "unexpected alert open".
+  const host = await page.eval(() => document.querySelector("washing-machine-sim"));
+  await page.actions().move({ origin: host }).click().perform();
+  await sleep(300);
+  const after = await page.widget((el) => ({ attrs: el.getAttributeNames(), imgs: el.shadowRoot.querySelectorAll("img").length, t: el.sim.time }));
+  assert.deepEqual(after.attrs.filter((n) => n.startsWith("on") || n === "style"), []);
+  assert.equal(after.imgs, 0);
+  assert.ok(after.t > 0, "the widget still runs");
+});
+
+test("hostile attributes are refused in their own widget, which says so; the others run", async (page) => {
+  await page.goto("/__engines/attributes.html");
+  await page.ready();
+  const shown = [];
+  for (let i = 0; i < 3; i++) {
+    const error = await page.part(".error", i);
+    shown.push((await error.isDisplayed()) ? await error.getText() : "");
+  }
+  assert.ok(shown[0].includes('unknown preset "__proto__"'), shown[0]);
+  assert.ok(shown[1].includes('time-scale="1e-322" must be from 0.001 to 1'), shown[1]);
+  assert.ok(shown[2].includes('Stiffness k: "-3" is out of range'), shown[2]);
+  const t0 = await page.eval(() => [...document.querySelectorAll("washing-machine-sim")].map((el) => el.sim.time));
+  await page.until((t0) => [...document.querySelectorAll("washing-machine-sim")].every((el, i) => el.sim.time > t0[i]), { args: [t0], what: "all three widgets to keep running" });
+});
