@@ -25,6 +25,7 @@ import { StripChart } from "./src/chart.js";
 import { Sampling } from "./src/sampling.js";
 import { writeReadouts, growthRate } from "./src/readouts.js";
 import { ResponsePlot } from "./src/response.js";
+import { AXIS_ATTRIBUTES, applyAxis, keepGhost } from "./src/axes.js";
 import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
 import * as attrs from "./src/attributes.js";
 import { FIELDS, RPM, RPM_LABEL, fromSlider, toSlider } from "./src/fields.js";
@@ -128,6 +129,9 @@ export class WashingMachineSim extends HTMLElement {
     this.samples = this.sampling.samples;
     this.chart = new StripChart();
     this.response = new ResponsePlot();
+    this.ghost = false; // the ghost attribute: keep the previous run faintly after a change
+    /** The scene's label boxes in the last frame (CSS px), for tests. */
+    this.sceneBoxes = [];
     this.lastReadout = 0;
     this.dTheta = 0;
     this.derived = null;
@@ -369,6 +373,7 @@ export class WashingMachineSim extends HTMLElement {
   viewAttribute(name) {
     const raw = this.getAttribute(name);
     this.problems.delete(name);
+    if (AXIS_ATTRIBUTES.includes(name)) return this.axesAttribute(name);
     if (name === "panels") {
       const r = raw === null ? { value: ALL_PANELS } : attrs.readList("panels", raw, ALL_PANELS);
       this.note(name, r.problem);
@@ -396,6 +401,13 @@ export class WashingMachineSim extends HTMLElement {
       this.syncView();
       this.draw();
     }
+  }
+
+  /** y-range, force-range, r-range (fixed axes) and ghost: see src/axes.js. */
+  axesAttribute(name) {
+    this.note(name, applyAxis(this, name, this.getAttribute(name)));
+    if (name === "r-range" && this.current) this.setCurve(this.response, this.current, this.derived);
+    this.draw();
   }
 
   showPanels(panels) {
@@ -500,6 +512,7 @@ export class WashingMachineSim extends HTMLElement {
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     // What the measured-amplitude trace needs while the speed changes.
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
+    keepGhost(this);
     this.setCurve(this.response, p, d);
     this.syncInputs(p, d);
     this.readouts(true);
@@ -750,7 +763,7 @@ export class WashingMachineSim extends HTMLElement {
     const speed = sim.drumSpeedNow;
     const d = this.derived;
     if (this.shown.scene) {
-      drawScene(this.sceneSurface, c, {
+      this.sceneBoxes = drawScene(this.sceneSurface, c, {
         dy: sim.displacement,
         magnification: this.magnification,
         theta: sim.drumAngle,
@@ -759,6 +772,8 @@ export class WashingMachineSim extends HTMLElement {
         floorForce: sim.floorForce,
         time: sim.time,
         timeScale: this.timeScale,
+        sag: (d.totalMass * p.gravity) / p.stiffness,
+        equilibrium: d.equilibrium,
       });
     }
     if (this.shown.chart) {

@@ -42,7 +42,7 @@ export const TIME_SCALE = { min: 1e-3, max: 1 };
 export const MAGNIFICATION = { min: 1, max: 1000 };
 
 /** Attributes that only change how the widget looks; they never restart the run. */
-export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme"];
+export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "y-range", "force-range", "r-range", "ghost"];
 /** Every attribute the element reads (its observedAttributes). */
 export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys()];
 const KNOWN = new Set(ELEMENT_ATTRIBUTES);

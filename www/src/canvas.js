@@ -1,41 +1,133 @@
 // Canvas plumbing shared by the three views: HiDPI backing stores that follow
 // the element's CSS size, the theme's colours, and "nice" axis ticks.
 
-/** A canvas whose backing store tracks its CSS size × devicePixelRatio. */
+/**
+ * A canvas whose backing store tracks its CSS size × devicePixelRatio.
+ *
+ * The ResizeObserver callback only reads the new size (in device pixels where
+ * the engine reports them, else CSS px × devicePixelRatio); the backing store
+ * is resized and redrawn in the next animation frame. Resizing inside the
+ * callback would land in the same frame as a container-query layout switch
+ * and could leave the canvas sized for the old box (WebKit then also reports
+ * "ResizeObserver loop completed with undelivered notifications").
+ */
 export class Surface {
   /** @param {HTMLCanvasElement} canvas @param {() => void} onResize */
   constructor(canvas, onResize) {
     this.canvas = canvas;
     this.ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext("2d"));
-    this.width = 0;
+    this.width = 0; // CSS px
     this.height = 0;
-    this.observer = new ResizeObserver(() => this.fit() && onResize());
+    this.scale = 1; // device px per CSS px (x; y is the same within rounding)
+    this.scaleY = 1;
+    /** The box the observer last reported: CSS and device px. */
+    this.box = /** @type {{w: number, h: number, bw: number, bh: number} | null} */ (null);
+    this.raf = 0;
+    this.onResize = onResize;
+    this.observer = new ResizeObserver((entries) => {
+      this.box = measure(entries[entries.length - 1]);
+      if (!this.raf) this.raf = requestAnimationFrame(() => this.applyBox());
+    });
   }
   start() {
-    this.observer.observe(this.canvas);
+    // Observing the device-pixel box also reports a change of devicePixelRatio (zoom, another screen).
+    try {
+      this.observer.observe(this.canvas, { box: "device-pixel-content-box" });
+    } catch {
+      this.observer.observe(this.canvas);
+    }
     this.fit();
   }
   stop() {
     this.observer.disconnect();
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
   }
-  /** Resizes the backing store if needed; true if it changed. */
-  fit() {
-    const dpr = Math.min(window.devicePixelRatio || 1, 3);
-    const w = this.canvas.clientWidth;
-    const h = this.canvas.clientHeight;
-    const bw = Math.max(1, Math.round(w * dpr));
-    const bh = Math.max(1, Math.round(h * dpr));
-    if (bw === this.canvas.width && bh === this.canvas.height && w === this.width) return false;
+  applyBox() {
+    this.raf = 0;
+    if (this.fit(this.box)) this.onResize();
+  }
+  /**
+   * Resizes the backing store to `box` (or, without one, to the layout's
+   * present size); true if it changed.
+   */
+  fit(box = null) {
+    if (!box) {
+      const dpr = Math.min(window.devicePixelRatio || 1, 3);
+      const w = this.canvas.clientWidth;
+      const h = this.canvas.clientHeight;
+      box = { w, h, bw: Math.round(w * dpr), bh: Math.round(h * dpr) };
+    }
+    const bw = Math.max(1, box.bw);
+    const bh = Math.max(1, box.bh);
+    if (bw === this.canvas.width && bh === this.canvas.height && box.w === this.width && box.h === this.height) return false;
     this.canvas.width = bw;
     this.canvas.height = bh;
-    this.width = w;
-    this.height = h;
-    this.ctx.setTransform(bw / Math.max(w, 1), 0, 0, bh / Math.max(h, 1), 0, 0);
+    this.width = box.w;
+    this.height = box.h;
+    this.scale = bw / Math.max(box.w, 1e-9);
+    this.scaleY = bh / Math.max(box.h, 1e-9);
+    this.reset();
     return true;
+  }
+  /** The CSS-px transform. */
+  reset() {
+    this.ctx.setTransform(this.scale, 0, 0, this.scaleY, 0, 0);
   }
   /** Clears to transparent in CSS-pixel coordinates. */
   clear() {
     this.ctx.clearRect(0, 0, this.width, this.height);
+  }
+}
+
+/** A ResizeObserver entry's content box, CSS px, and device px (the ratio capped at 3). */
+function measure(e) {
+  const css = e.contentBoxSize?.[0];
+  const w = css ? css.inlineSize : e.contentRect.width;
+  const h = css ? css.blockSize : e.contentRect.height;
+  const dev = e.devicePixelContentBoxSize?.[0];
+  const dpr = Math.min(window.devicePixelRatio || 1, 3);
+  // The device-pixel size settles how CSS px × ratio rounds; where it
+  // disagrees by more than that (an emulated ratio), CSS px × ratio wins.
+  const near = (d, v) => d !== undefined && Math.abs(d - v) <= 1;
+  const bw = near(dev?.inlineSize, w * dpr) ? dev.inlineSize : Math.round(w * dpr);
+  const bh = near(dev?.blockSize, h * dpr) ? dev.blockSize : Math.round(h * dpr);
+  return { w, h, bw, bh };
+}
+
+/**
+ * An offscreen picture with a surface's backing size, redrawn only when its
+ * key (what it depends on: size, theme, scales…) changes.
+ */
+export class Layer {
+  constructor() {
+    this.canvas = document.createElement("canvas");
+    this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext("2d"));
+    this.key = "";
+  }
+  /**
+   * True if the layer must be redrawn for surface `s` and `key`; it is then
+   * cleared and set to the surface's CSS-px transform.
+   * @param {Surface} s @param {string} key
+   */
+  stale(s, key) {
+    const k = `${s.canvas.width}x${s.canvas.height}:${s.width}x${s.height}:${key}`;
+    if (k === this.key) return false;
+    this.key = k;
+    if (this.canvas.width !== s.canvas.width || this.canvas.height !== s.canvas.height) {
+      this.canvas.width = s.canvas.width;
+      this.canvas.height = s.canvas.height;
+    }
+    this.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    this.ctx.setTransform(s.scale, 0, 0, s.scaleY, 0, 0);
+    return true;
+  }
+  /** Copies the layer onto the surface (whole backing store, pixel for pixel). @param {Surface} s */
+  drawTo(s) {
+    s.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    s.ctx.drawImage(this.canvas, 0, 0);
+    s.reset();
   }
 }
 

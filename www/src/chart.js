@@ -3,8 +3,23 @@
 // simulated times by the element (it steps the simulation exactly to each
 // sample time), so the trace does not depend on the display's frame rate.
 // Memory is a fixed ring buffer.
+//
+// Drawing is layered, so a frame costs little more than the new columns:
+//  - a static layer (axes, horizontal grid, labels, legend, the weight line,
+//    a ghost of the previous run) redrawn only when the size, theme, scales
+//    or options change;
+//  - a plot layer in device pixels holding what scrolls (traces and the
+//    vertical grid), one column per device pixel, anchored to absolute
+//    simulated time: each frame it is shifted left by whole columns (a blit)
+//    and only the columns that came in, and the last few whose look depends
+//    on them, are painted again;
+//  - the time tick labels and tags, stamped from cached bitmaps.
+// Each column of a trace is the band from its lowest to its highest sample
+// (joined to its neighbours), widened by the line's half width across the
+// slope, so steep stretches keep their thickness instead of thinning.
 
-import { ticks, tickLabel } from "./canvas.js";
+import { ticks, tickLabel, Layer } from "./canvas.js";
+import { textSize, drawLabel, stampLabel, labelWidth } from "./label.js";
 
 export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory"];
 
@@ -66,10 +81,11 @@ class AutoScale {
     this.min = min;
     this.value = min;
   }
+  /** The scale for data reaching `need`: in steps of 2^¼, so a growing trace rescales (and repaints) now and then, not every frame. */
   fit(need) {
     if (!(need < Infinity)) return this.value; // an infinite or NaN sample never sets the scale
     const target = Math.max(need * 1.15, this.min);
-    if (target > this.value || target < this.value * 0.5) this.value = target;
+    if (target > this.value || target < this.value * 0.5) this.value = Math.max(this.min, 2 ** (Math.ceil(Math.log2(target) * 4 - 1e-9) / 4));
     return this.value;
   }
   reset() {
@@ -77,15 +93,61 @@ class AutoScale {
   }
 }
 
+/** @typedef {{x: number, y: number, w: number, h: number}} Rect */
+/** @typedef {{text: string, x: number, y: number, w: number, h: number}} Box */
+
 export class StripChart {
   constructor() {
     this.dyScale = new AutoScale(1e-4);
     this.forceScale = new AutoScale(1);
     this.envelopeShown = false; // whether the last frame drew the ±X envelope
+    /** Fixed axes (from attributes): Δy in mm, floor force in N, or null for automatic. */
+    this.fixed = { dy: /** @type {[number, number] | null} */ (null), force: /** @type {[number, number] | null} */ (null) };
+    /** The previous run's last window, drawn faintly (see keepGhost), or null. */
+    this.fixedAboutWeight = false; // a one-number force-range: ± about the weight
+    this.ghost = /** @type {{t: Float64Array, dy: Float64Array, floor: Float64Array, t0: number, window: number} | null} */ (null);
+    this.static = new Layer();
+    this.plot = new Layer();
+    /** Absolute columns drawn in the plot layer: first shown, last painted; -1 when none. */
+    this.shownFrom = 0;
+    this.painted = -1;
+    this.plotKey = "";
+    this.frameKey = "";
+    /** Label boxes of the last static drawing and frame (CSS px), for tests. @type {Box[]} */
+    this.boxes = [];
+    /** @type {Box[]} */ this.frameBoxes = [];
+    this.stats = { full: 0, partial: 0, skipped: 0 };
   }
   reset() {
     this.dyScale.reset();
     this.forceScale.reset();
+    this.painted = -1;
+  }
+
+  /**
+   * Keeps (or with `on` false drops) the buffer's last window as a ghost.
+   * @param {boolean} on @param {SampleBuffer} [buf] @param {number} [now] @param {number} [window]
+   */
+  keepGhost(on, buf = undefined, now = 0, window = 1) {
+    if (!buf) {
+      this.ghost = null;
+      return;
+    }
+    if (!on || buf.length < 2) {
+      this.ghost = null;
+      return;
+    }
+    const t0 = Math.max(now, window) - window;
+    const first = buf.firstAfter(t0);
+    const n = buf.length - first;
+    const g = { t: new Float64Array(n), dy: new Float64Array(n), floor: new Float64Array(n), t0, window };
+    for (let k = 0; k < n; k++) {
+      const i = buf.at(first + k);
+      g.t[k] = buf.data.t[i];
+      g.dy[k] = buf.data.dy[i];
+      g.floor[k] = buf.data.floor[i];
+    }
+    this.ghost = g;
   }
 
   /**
@@ -95,19 +157,19 @@ export class StripChart {
    * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean}} o
    */
   draw(s, c, buf, o) {
-    const { ctx, width: w, height: h } = s;
-    s.clear();
-    const padL = 52;
-    const padR = 16;
-    const gap = 26;
-    const topH = (h - 22 - gap) * 0.62;
-    const botH = h - 22 - gap - topH;
-    const pane1 = { x: padL, y: 18, w: w - padL - padR, h: topH - 12 };
-    const pane2 = { x: padL, y: 6 + topH + gap, w: w - padL - padR, h: botH };
-    const t1 = Math.max(o.now, o.window);
-    const t0 = t1 - o.window;
-    const first = buf.firstAfter(t0);
+    const { width: w, height: h } = s;
+    if (!(w > 0 && h > 0)) return;
+    const size = textSize(w);
     const d = buf.data;
+    // Columns: one per device pixel, numbered from t = 0.
+    const L = this.layout(s, size);
+    const W = L.dev1.w;
+    if (!(W > 0)) return;
+    const colDt = o.window / W;
+    const last = Math.max(0, Math.floor(o.now / colDt + 1e-9));
+    const from = Math.max(0, last - (W - 1));
+    const t0 = from * colDt;
+    const first = buf.firstAfter(t0 - colDt);
 
     // Ranges over the visible samples.
     let dyMax = 0;
@@ -120,54 +182,229 @@ export class StripChart {
       const finite = Number.isFinite(d.theory[i]);
       bounded ||= finite;
       const x = finite ? d.theory[i] : 0;
-      theoryMax = Math.max(theoryMax, x);
-      dyMax = Math.max(dyMax, Math.abs(d.dy[i]), o.envelope ? x : 0);
-      fMax = Math.max(fMax, Math.abs(d.floor[i] - o.weight));
-      forcingMax = Math.max(forcingMax, Math.abs(d.forcing[i]));
+      if (x > theoryMax) theoryMax = x;
+      const a = Math.abs(d.dy[i]);
+      if (a > dyMax) dyMax = a;
+      const f = Math.abs(d.floor[i] - o.weight);
+      if (f > fMax) fMax = f;
+      const g = Math.abs(d.forcing[i]);
+      if (g > forcingMax) forcingMax = g;
     }
+    if (o.envelope) dyMax = Math.max(dyMax, theoryMax);
+    const ghost = this.ghost;
+    if (ghost) for (let k = 0; k < ghost.t.length; k++) dyMax = Math.max(dyMax, Math.abs(ghost.dy[k]));
     const dyS = this.dyScale.fit(dyMax);
     const fS = this.forceScale.fit(Math.max(fMax, o.weight * 0.05));
-    const xOf = (t) => pane1.x + ((t - t0) / o.window) * pane1.w;
-
-    ctx.font = "11px system-ui, sans-serif";
-    axes(ctx, c, pane1, t0, t1, -dyS * 1000, dyS * 1000, "Δy (mm)");
-    axes(ctx, c, pane2, t0, t1, (o.weight - fS), (o.weight + fS), "F_floor (N)");
-    ctx.fillStyle = c.muted;
-    ctx.textAlign = "right";
-    ctx.fillText("t (s)", pane2.x - 6, pane2.y + pane2.h + 12);
-
-    const yDy = (v) => pane1.y + pane1.h / 2 - (v / dyS) * (pane1.h / 2);
-    const yF = (v) => pane2.y + pane2.h / 2 - ((v - o.weight) / fS) * (pane2.h / 2);
-
-    ctx.save();
-    clip(ctx, pane1);
-    // At undamped resonance there is no steady envelope (X = ∞: Δy grows ∝ t),
-    // so none is drawn there and the Δy axis follows the motion alone.
+    const [dyLo, dyHi] = this.fixed.dy ?? [-dyS * 1000, dyS * 1000]; // mm
+    const ff = this.fixed.force;
+    const [fLo, fHi] = ff ? (this.fixedAboutWeight ? [o.weight + ff[0], o.weight + ff[1]] : ff) : [o.weight - fS, o.weight + fS];
     this.envelopeShown = o.envelope && bounded;
-    if (this.envelopeShown) {
-      ctx.setLineDash([4, 3]);
-      ctx.strokeStyle = c.ok;
-      ctx.lineWidth = 1.5;
-      for (const sign of [1, -1]) trace(ctx, buf, first, xOf, (i) => yDy(sign * d.theory[i]));
-      ctx.setLineDash([]);
-    }
-    if (o.forcing && forcingMax > 0) {
-      // Shape and phase of the forcing, its peak scaled to the largest steady
-      // amplitude X in view, so it neither dwarfs Δy nor hides under it.
-      const scale = (theoryMax > 0 ? theoryMax : dyS) / forcingMax;
-      ctx.fillStyle = c["accent-2"];
-      band(ctx, buf, first, xOf, (i) => yDy(d.forcing[i] * scale), pane1.x, Math.ceil(pane1.w), 1.2);
-    }
-    ctx.fillStyle = c.accent;
-    band(ctx, buf, first, xOf, (i) => yDy(d.dy[i]), pane1.x, Math.ceil(pane1.w), 1.8);
-    ctx.restore();
+    const forcingScale = forcingMax > 0 ? (theoryMax > 0 ? theoryMax : dyS) / forcingMax : 0;
+    // The forcing's scale follows X; quantized so that it changes (and forces a full repaint) rarely.
+    const fq = forcingScale > 0 ? 2 ** (Math.round(Math.log2(forcingScale) * 4) / 4) : 0;
 
+    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && fq > 0},${fq},${o.window},${c.fg},${c.accent}`;
+    const staticKey = `${scales}:${o.weight}:${size}:${!!this.fixed.dy},${!!this.fixed.force}:${ghost ? ghost.t.length + ":" + ghost.t0 : ""}`;
+    const staticChanged = this.static.stale(s, staticKey);
+    if (staticChanged) {
+      const pad = this.padKey;
+      this.drawStatic(this.static.ctx, c, L, size, { t0, dyLo, dyHi, fLo, fHi, weight: o.weight, forcing: o.forcing && fq > 0 });
+      // The tick labels asked for another left margin: lay out again now (once), not at some later frame.
+      if (this.padKey !== pad && !this.relayout) {
+        this.relayout = true;
+        this.static.key = "";
+        try {
+          this.draw(s, c, buf, o);
+        } finally {
+          this.relayout = false;
+        }
+        return;
+      }
+    }
+
+    const plotKey = `${scales}:${s.canvas.width}x${s.canvas.height}:${W}:${L.dev1.x},${L.dev1.y},${L.dev2.y},${L.dev2.h}`;
+    const frameKey = `${staticKey}|${plotKey}|${from}|${last}|${buf.length}|${buf.length ? d.t[buf.at(buf.length - 1)] : 0}`;
+    if (frameKey === this.frameKey && !staticChanged) {
+      this.stats.skipped++;
+      return;
+    }
+    this.frameKey = frameKey;
+
+    // The plot layer: shift, then paint the columns that came in.
+    const ctx = this.plot.ctx;
+    const P = {
+      buf, d, colDt, from, last, W, L, c, s,
+      yDy: (v) => L.dev1.y + ((dyHi - v * 1000) / (dyHi - dyLo)) * L.dev1.h,
+      yF: (v) => L.dev2.y + ((fHi - v) / (fHi - fLo)) * L.dev2.h,
+      forcing: o.forcing && fq > 0 ? fq : 0,
+      envelope: this.envelopeShown,
+    };
+    this.plot.stale(s, "plot");
+    if (plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from < this.shownFrom || last - this.painted > W) {
+      this.plotKey = plotKey;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, this.plot.canvas.width, this.plot.canvas.height);
+      this.paint(ctx, P, from, last);
+      this.stats.full++;
+    } else {
+      const shift = from - this.shownFrom;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      if (shift > 0) {
+        for (const p of [L.dev1, L.dev2]) {
+          ctx.save();
+          ctx.beginPath();
+          ctx.rect(p.x, p.y, p.w, p.h);
+          ctx.clip();
+          ctx.globalCompositeOperation = "copy";
+          ctx.drawImage(this.plot.canvas, p.x + shift, p.y, p.w - shift, p.h, p.x, p.y, p.w - shift, p.h);
+          ctx.restore();
+        }
+      }
+      const a = Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale)); // columns whose look depends on the last one painted, which may have gained samples
+      this.paint(ctx, P, a, last);
+      this.stats.partial++;
+    }
+    this.shownFrom = from;
+    this.painted = last;
+
+    // Composite: static, plot, then what moves with time on top.
+    const m = s.ctx;
+    m.setTransform(1, 0, 0, 1, 0, 0);
+    if (staticChanged || !this.composited) {
+      m.clearRect(0, 0, s.canvas.width, s.canvas.height);
+      m.drawImage(this.static.canvas, 0, 0);
+      this.composited = true;
+    }
+    for (const r of [L.dev1, L.dev2, L.devTicks1, L.devTicks2]) {
+      m.clearRect(r.x, r.y, r.w, r.h);
+      m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+    }
+    for (const r of [L.dev1, L.dev2]) m.drawImage(this.plot.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+    s.reset();
+    this.frameBoxes = [];
+    const boxes = this.frameBoxes;
+    // Time ticks under both panes; none where the axis title "t (s)" sits.
+    const scale = s.scale;
+    for (const [pane, row] of [[L.pane1, L.ticks1], [L.pane2, L.ticks2]]) {
+      for (const v of ticks(t0, t0 + o.window, 5)) {
+        const x = (L.dev1.x + Math.floor(v / colDt + 1e-9) - from + 0.5) / scale;
+        const text = tickLabel(v);
+        const half = labelWidth(m, text, size) / 2;
+        if (x - half < pane.x - 2 || x + half > pane.x + pane.w + 4) continue;
+        if (row === L.ticks2 && x + half > L.tTitle.x - 6) continue;
+        boxes.push({ text, ...stampLabel(m, text, x, row.base, scale, { size, align: "center", color: c.muted }) });
+      }
+    }
+    m.fillStyle = c.muted;
+    if (L.dev2.h > 0) {
+      const tag = (text, x, y, align, color) => {
+        const wt = labelWidth(m, text, size);
+        const x0 = align === "right" ? x - wt : x;
+        m.fillStyle = c.panel;
+        m.globalAlpha = 0.85;
+        m.fillRect(x0 - 2, y - size * 0.95, wt + 4, size * 1.25);
+        m.globalAlpha = 1;
+        boxes.push({ text, ...stampLabel(m, text, x, y, scale, { size, align, color }) });
+      };
+      const yW = P.yF(o.weight) / s.scaleY;
+      if (yW > L.pane2.y + size && yW < L.pane2.y + L.pane2.h) tag(`weight ${Math.round(o.weight)} N`, L.pane2.x + 4, yW - 3, "left", c.muted);
+      const zeroY = P.yF(0) / s.scaleY;
+      if (zeroY <= L.pane2.y + L.pane2.h && zeroY >= L.pane2.y + size) {
+        tag("0: lift-off", L.pane2.x + L.pane2.w - 4, Math.min(zeroY + size * 1.05, L.pane2.y + L.pane2.h - 2), "right", c.warn);
+      }
+    }
+  }
+
+  /** Pane geometry in CSS px (whole pixels) and in device px. */
+  layout(s, size) {
+    const key = `${s.width}x${s.height}:${s.scale}:${size}:${this.padKey ?? ""}`;
+    if (this.geom?.key === key) return this.geom;
+    const { width: w, height: h } = s;
+    const ctx = s.ctx;
+    // Room for the rotated axis title and the widest tick label.
+    const tickW = this.tickWidth ?? labelWidth(ctx, "-0000", size);
+    const padL = Math.ceil(size * 1.4 + tickW + 8);
+    const padR = Math.ceil(size * 0.6 + 4);
+    const top = Math.ceil(size * 1.7);
+    const row = Math.ceil(size * 1.45);
+    const avail = Math.max(20, h - top - 2 * row - 6);
+    const h1 = Math.round(avail * 0.6);
+    const pane1 = { x: padL, y: top, w: Math.max(10, Math.floor(w - padL - padR)), h: h1 };
+    const pane2 = { x: padL, y: top + h1 + row + 6, w: pane1.w, h: avail - h1 };
+    const dev = (p) => {
+      const x = Math.round(p.x * s.scale);
+      const y = Math.round(p.y * s.scaleY);
+      return { x, y, w: Math.round((p.x + p.w) * s.scale) - x, h: Math.round((p.y + p.h) * s.scaleY) - y };
+    };
+    const ticks1 = { x: pane1.x - size * 2, y: pane1.y + pane1.h + 1, w: pane1.w + size * 2 + padR, h: row, base: pane1.y + pane1.h + size * 1.15 };
+    const ticks2 = { x: pane2.x - size * 2, y: pane2.y + pane2.h + 1, w: pane2.w + size * 2 + padR, h: row, base: pane2.y + pane2.h + size * 1.15 };
+    const titleW = labelWidth(ctx, "t (s)", size);
+    const tTitle = { x: pane2.x + pane2.w - titleW, y: ticks2.base };
+    this.geom = { key, pane1, pane2, ticks1, ticks2, tTitle, dev1: dev(pane1), dev2: dev(pane2), devTicks1: dev(ticks1), devTicks2: dev(ticks2) };
+    return this.geom;
+  }
+
+  /** Axes, grid lines along the value axis, titles, legend, weight line, ghost. */
+  drawStatic(ctx, c, L, size, o) {
+    const { pane1, pane2 } = L;
+    this.boxes = [];
+    const boxes = this.boxes;
+    const label = (text, x, y, align, color) => {
+      ctx.fillStyle = color;
+      const b = drawLabel(ctx, text, x, y, { size, align });
+      boxes.push({ text, ...b });
+      return b;
+    };
+    const yAxis = (p, lo, hi, title, titleBox) => {
+      ctx.strokeStyle = c.grid;
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      let widest = 0;
+      for (const v of ticks(lo, hi, 4)) {
+        const y = p.y + p.h - ((v - lo) / (hi - lo)) * p.h;
+        ctx.moveTo(p.x, y);
+        ctx.lineTo(p.x + p.w, y);
+        const b = label(tickLabel(v), p.x - 5, Math.min(Math.max(y + size * 0.35, p.y + size * 0.7), p.y + p.h + size * 0.35), "right", c.muted);
+        widest = Math.max(widest, b.w);
+      }
+      ctx.stroke();
+      ctx.strokeStyle = c.muted;
+      ctx.strokeRect(p.x, p.y, p.w, p.h);
+      // The title, rotated, left of the tick labels.
+      ctx.save();
+      ctx.translate(size * 1.0, p.y + p.h / 2);
+      ctx.rotate(-Math.PI / 2);
+      ctx.fillStyle = c.muted;
+      const b = drawLabel(ctx, title, 0, 0, { size, align: "center" });
+      ctx.restore();
+      // Its box on the canvas (rotated a quarter turn).
+      boxes.push({ text: title, x: size * 1.0 - size * 0.95, y: p.y + p.h / 2 - b.w / 2, w: b.h, h: b.w, ...titleBox });
+      return widest;
+    };
+    const widest = Math.max(
+      yAxis(pane1, o.dyLo, o.dyHi, this.fixed.dy ? "Δy (mm, fixed)" : "Δy (mm)"),
+      yAxis(pane2, o.fLo, o.fHi, this.fixed.force ? "F_floor (N, fixed)" : "F_floor (N)"),
+    );
+    // If the tick labels need more room than the layout gave them, lay out again next frame.
+    const need = Math.ceil(widest);
+    if (this.tickWidth === undefined || need > this.tickWidth || need < this.tickWidth - size * 2) {
+      this.tickWidth = need;
+      this.padKey = need;
+    }
+    label("t (s)", L.tTitle.x, L.tTitle.y, "left", c.muted);
+
+    // Weight line and lift-off shading in the force pane.
+    const yF = (v) => pane2.y + ((o.fHi - v) / (o.fHi - o.fLo)) * pane2.h;
     ctx.save();
-    clip(ctx, pane2);
+    ctx.beginPath();
+    ctx.rect(pane2.x, pane2.y, pane2.w, pane2.h);
+    ctx.clip();
     ctx.strokeStyle = c.muted;
     ctx.setLineDash([5, 4]);
-    ctx.lineWidth = 1;
-    hline(ctx, pane2, yF(o.weight));
+    ctx.beginPath();
+    ctx.moveTo(pane2.x, yF(o.weight));
+    ctx.lineTo(pane2.x + pane2.w, yF(o.weight));
+    ctx.stroke();
     ctx.setLineDash([]);
     const zeroY = yF(0);
     if (zeroY <= pane2.y + pane2.h) {
@@ -176,170 +413,217 @@ export class StripChart {
       ctx.fillRect(pane2.x, zeroY, pane2.w, pane2.y + pane2.h - zeroY);
       ctx.globalAlpha = 1;
       ctx.strokeStyle = c.warn;
-      hline(ctx, pane2, zeroY);
+      ctx.beginPath();
+      ctx.moveTo(pane2.x, zeroY);
+      ctx.lineTo(pane2.x + pane2.w, zeroY);
+      ctx.stroke();
     }
-    ctx.fillStyle = c.fg;
-    band(ctx, buf, first, xOf, (i) => yF(d.floor[i]), pane2.x, Math.ceil(pane2.w), 1.5);
     ctx.restore();
 
-    // Legends.
-    ctx.textAlign = "right";
-    ctx.font = "11px system-ui, sans-serif";
-    let lx = pane1.x + pane1.w - 4;
-    const legend = (label, color) => {
-      ctx.fillStyle = color;
-      ctx.fillText(label, lx, pane1.y - 5);
-      lx -= ctx.measureText(label).width + 12;
+    // The ghost: the previous run's last window, faint, at its place in the window.
+    const g = this.ghost;
+    if (g) {
+      ctx.save();
+      ctx.globalAlpha = 0.4;
+      ctx.lineWidth = 1.2;
+      ctx.lineJoin = "round";
+      ctx.setLineDash([3, 2]);
+      for (const [p, ys, color] of [
+        [pane1, (k) => pane1.y + ((o.dyHi - g.dy[k] * 1000) / (o.dyHi - o.dyLo)) * pane1.h, c.accent],
+        [pane2, (k) => yF(g.floor[k]), c.fg],
+      ]) {
+        ctx.save();
+        ctx.beginPath();
+        ctx.rect(p.x, p.y, p.w, p.h);
+        ctx.clip();
+        ctx.strokeStyle = color;
+        ctx.beginPath();
+        let col = NaN;
+        for (let k = 0; k < g.t.length; k++) {
+          const x = p.x + ((g.t[k] - g.t0) / g.window) * p.w;
+          if (Math.floor(x * 2) === col) continue; // a vertex per half pixel is plenty
+          col = Math.floor(x * 2);
+          if (k === 0) ctx.moveTo(x, ys(k));
+          else ctx.lineTo(x, ys(k));
+        }
+        ctx.stroke();
+        ctx.restore();
+      }
+      ctx.restore();
+    }
+
+    // Legend above the top pane, right-aligned, in the order drawn.
+    let lx = pane1.x + pane1.w - 2;
+    const ly = pane1.y - size * 0.55;
+    const legend = (text, color) => {
+      const b = label(text, lx, ly, "right", color);
+      lx = b.x - size * 0.9;
     };
     legend("Δy", c.accent);
     if (this.envelopeShown) legend("±X steady", c.ok);
     if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
-    ctx.fillStyle = c.muted;
-    tag(ctx, c, `weight ${Math.round(o.weight)} N`, pane2.x + 4, yF(o.weight) - 3, "left");
-    if (zeroY <= pane2.y + pane2.h && zeroY >= pane2.y + 10) {
-      ctx.fillStyle = c.warn;
-      tag(ctx, c, "0: lift-off", pane2.x + pane2.w - 4, Math.min(zeroY + 12, pane2.y + pane2.h - 2), "right");
-    }
-    ctx.textAlign = "left";
+    if (g) legend("previous run", c.muted);
+    if (this.fixed.dy || this.fixed.force) legend("▮ off scale", c.warn);
   }
-}
 
-function clip(ctx, p) {
-  ctx.beginPath();
-  ctx.rect(p.x, p.y, p.w, p.h);
-  ctx.clip();
-}
-
-function hline(ctx, p, y) {
-  ctx.beginPath();
-  ctx.moveTo(p.x, y);
-  ctx.lineTo(p.x + p.w, y);
-  ctx.stroke();
+  /**
+   * Paints absolute columns [a, b] of the plot layer (device px, identity
+   * transform): clears them, then the vertical grid and the traces.
+   */
+  paint(ctx, P, a, b) {
+    const { L, c, from, colDt, buf, d } = P;
+    if (b < a) return;
+    const s = P.s;
+    for (const p of [L.dev1, L.dev2]) ctx.clearRect(p.x + a - from, p.y, b - a + 1, p.h);
+    // Vertical grid at the time ticks.
+    ctx.fillStyle = c.grid;
+    const gw = Math.max(1, Math.round(s.scale));
+    const step = ticks(0, P.W * colDt, 5);
+    const dt = step.length > 1 ? step[1] - step[0] : P.W * colDt;
+    for (let v = Math.ceil((a * colDt) / dt - 1e-9) * dt; v <= (b + 1) * colDt; v += dt) {
+      const col = Math.floor(v / colDt + 1e-9);
+      if (col < a || col > b || col === from) continue;
+      for (const p of [L.dev1, L.dev2]) ctx.fillRect(p.x + col - from, p.y, gw, p.h);
+    }
+    const k0 = Math.max(0, buf.firstAfter((a - 6) * colDt) - 1);
+    const k1 = Math.min(buf.length, buf.firstAfter((b + 4) * colDt) + 1);
+    const clip = (p) => {
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(p.x + a - from, p.y, b - a + 1, p.h);
+      ctx.clip();
+    };
+    const sc = s.scale;
+    clip(L.dev1);
+    if (P.envelope) {
+      ctx.fillStyle = c.ok;
+      const dash = Math.max(1, Math.round(7 * sc));
+      for (const sign of [1, -1]) {
+        band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(sign * d.theory[i]), 1.5 * sc, (col) => col % dash < dash * 0.57);
+      }
+    }
+    if (P.forcing) {
+      ctx.fillStyle = c["accent-2"];
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.forcing[i] * P.forcing), 1.2 * sc, null);
+    }
+    ctx.fillStyle = c.accent;
+    const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
+    ctx.restore();
+    clip(L.dev2);
+    ctx.fillStyle = c.fg;
+    const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
+    ctx.restore();
+    // Where a fixed axis cuts the data off: a mark along the pane's edge.
+    if (over1 || over2) {
+      ctx.fillStyle = c.warn;
+      const m = Math.max(2, Math.round(3 * sc));
+      for (const [p, over] of [[L.dev1, over1], [L.dev2, over2]]) {
+        if (!over) continue;
+        for (let col = a; col <= b; col++) {
+          const f = over[col - a];
+          if (f & 1) ctx.fillRect(p.x + col - from, p.y, 1, m);
+          if (f & 2) ctx.fillRect(p.x + col - from, p.y + p.h - m, 1, m);
+        }
+      }
+    }
+  }
 }
 
 /** Scratch columns for `band`, grown once to the widest chart. */
 let colTop = new Float64Array(0);
 let colBottom = new Float64Array(0);
+let overFlags = new Uint8Array(0);
 
 /**
- * Draws a signal as a filled band of vertical thickness `width`: per pixel
- * column, from the lowest to the highest sample in it (and the previous
- * column's last sample, so steep stretches stay joined). Where the trace is
- * sparse this is a line; where a column holds many cycles it is the solid band
- * those cycles make. One polygon fill costs far less to rasterize than
- * stroking thousands of tiny segments, which is what held twelve widgets
- * below 60 frames per second.
+ * Fills a signal's band over absolute columns [a, b] of pane `p` (device
+ * px). Per column: the range of the trace within it (its samples, and the
+ * trace's value where it crosses the column's edges, interpolated), widened
+ * by half the line's `width` across its slope (h·√(1 + s²) up and down, s
+ * the column's rise), so steep and flat stretches look equally thick. The
+ * band's edges join the column centres, one vertex per pixel column. One
+ * polygon fill costs far less than stroking thousands of tiny segments.
+ * `on(col)` false leaves a column out (a dash). Returns per-column flags
+ * (1: data above the pane, 2: below), or null if there are none.
  */
-function band(ctx, buf, first, xOf, yOf, x0, columns, width) {
-  if (colTop.length < columns + 1) {
-    colTop = new Float64Array(columns + 1);
-    colBottom = new Float64Array(columns + 1);
-  }
-  colTop.fill(Infinity, 0, columns + 1);
-  colBottom.fill(-Infinity, 0, columns + 1);
-  const t = buf.data.t;
-  let prev = NaN;
-  let prevCol = -1;
-  for (let k = first; k < buf.length; k++) {
-    const i = buf.at(k);
-    const c = Math.min(columns, Math.max(0, Math.floor(xOf(t[i]) - x0)));
-    const y = yOf(i);
-    if (c !== prevCol && !Number.isNaN(prev)) {
-      // Join to the previous sample across any skipped columns.
-      for (let j = prevCol + 1; j <= c; j++) {
-        colTop[j] = Math.min(colTop[j], prev, y);
-        colBottom[j] = Math.max(colBottom[j], prev, y);
-      }
-    }
-    if (y < colTop[c]) colTop[c] = y;
-    if (y > colBottom[c]) colBottom[c] = y;
-    prev = y;
-    prevCol = c;
-  }
+function band(ctx, buf, t, k0, k1, colDt, from, p, a, b, yOf, width, on) {
   const half = width / 2;
-  ctx.beginPath();
-  let started = false;
-  let lastCol = -1;
-  for (let c = 0; c <= columns; c++) {
-    if (colTop[c] === Infinity) continue;
-    if (!started) ctx.moveTo(x0 + c, colTop[c] - half);
-    else ctx.lineTo(x0 + c, colTop[c] - half);
-    started = true;
-    lastCol = c;
+  const R = Math.ceil(half); // columns within the line's half width
+  const lo = a - 1 - R; // raw columns lo … b + 1 + R
+  const n = b + 2 + R - lo;
+  if (colTop.length < n) {
+    colTop = new Float64Array(n * 2);
+    colBottom = new Float64Array(n * 2);
+    overFlags = new Uint8Array(n * 2);
   }
-  if (!started) return;
-  ctx.lineTo(x0 + lastCol + 1, colTop[lastCol] - half);
-  ctx.lineTo(x0 + lastCol + 1, colBottom[lastCol] + half);
-  for (let c = lastCol; c >= 0; c--) {
-    if (colTop[c] === Infinity) continue;
-    ctx.lineTo(x0 + c, colBottom[c] + half);
-  }
-  ctx.closePath();
-  ctx.fill();
-}
-
-/** A dashed or smooth curve: one point per pixel column. */
-function trace(ctx, buf, first, xOf, yOf) {
-  ctx.beginPath();
-  const t = buf.data.t;
-  let col = NaN;
-  for (let k = first; k < buf.length; k++) {
+  colTop.fill(Infinity, 0, n);
+  colBottom.fill(-Infinity, 0, n);
+  const put = (j, y) => {
+    if (j < 0 || j >= n) return;
+    if (y < colTop[j]) colTop[j] = y;
+    if (y > colBottom[j]) colBottom[j] = y;
+  };
+  let px = NaN;
+  let py = NaN;
+  for (let k = k0; k < k1; k++) {
     const i = buf.at(k);
-    const x = xOf(t[i]);
-    const c = Math.floor(x);
-    if (c === col) continue;
     const y = yOf(i);
     if (!Number.isFinite(y)) {
-      col = NaN; // a gap (X = ∞): the path starts again after it
+      px = NaN; // a gap (X = ∞)
       continue;
     }
-    if (Number.isNaN(col)) ctx.moveTo(x, y);
-    else ctx.lineTo(x, y);
-    col = c;
+    const x = t[i] / colDt - lo + 1e-9;
+    if (!Number.isNaN(px)) {
+      // Where the trace crosses column edges between the two samples.
+      const e1 = Math.min(Math.floor(x), n);
+      for (let e = Math.max(Math.floor(px) + 1, 0); e <= e1; e++) {
+        const yb = py + ((y - py) * (e - px)) / (x - px);
+        put(e - 1, yb);
+        put(e, yb);
+      }
+    }
+    put(Math.floor(x), y);
+    px = x;
+    py = y;
   }
-  ctx.stroke();
-}
-
-/** A label with the panel's colour behind it, so traces never strike it out. */
-function tag(ctx, c, text, x, y, align) {
-  ctx.textAlign = align;
-  const w = ctx.measureText(text).width;
-  const x0 = align === "right" ? x - w : x;
-  const fill = ctx.fillStyle;
-  ctx.fillStyle = c.panel;
-  ctx.globalAlpha = 0.85;
-  ctx.fillRect(x0 - 2, y - 10, w + 4, 13);
-  ctx.globalAlpha = 1;
-  ctx.fillStyle = fill;
-  ctx.fillText(text, x, y);
-}
-
-function axes(ctx, c, p, t0, t1, lo, hi, label) {
-  ctx.strokeStyle = c.grid;
-  ctx.fillStyle = c.muted;
-  ctx.lineWidth = 1;
-  ctx.textAlign = "right";
+  let over = null;
+  const top = p.y;
+  const bottom = p.y + p.h;
+  for (let col = a; col <= b; col++) {
+    const j = col - lo;
+    if (colTop[j] !== Infinity && (colTop[j] < top || colBottom[j] > bottom)) {
+      over ??= overFlags.fill(0, 0, b - a + 1);
+      over[col - a] = (colTop[j] < top ? 1 : 0) | (colBottom[j] > bottom ? 2 : 0);
+    }
+  }
+  // Pieces of consecutive columns with data (and, dashed, switched on).
   ctx.beginPath();
-  for (const v of ticks(lo, hi, 4)) {
-    const y = p.y + p.h - ((v - lo) / (hi - lo)) * p.h;
-    ctx.moveTo(p.x, y);
-    ctx.lineTo(p.x + p.w, y);
-    ctx.fillText(tickLabel(v), p.x - 4, y + 4);
+  const x0 = p.x - from + lo + 0.5; // device x of raw column 0's centre
+  const edge = (j, upper) => {
+    const rise = colBottom[j] - colTop[j];
+    const hv = half * Math.sqrt(1 + rise * rise);
+    // Never beyond the trace within a half width, plus the half width (no horns at the peaks).
+    let reach = upper ? colTop[j] : colBottom[j];
+    for (let r = -R; r <= R; r++) {
+      const q = j + r;
+      if (q < 0 || q >= n || colTop[q] === Infinity) continue;
+      reach = upper ? Math.min(reach, colTop[q]) : Math.max(reach, colBottom[q]);
+    }
+    return upper ? Math.max(colTop[j] - hv, reach - half, top - 2) : Math.min(colBottom[j] + hv, reach + half, bottom + 2);
+  };
+  const ok = (j) => colTop[j] !== Infinity && (!on || on(lo + j));
+  for (let j = a - lo - 1; j < n - R; j++) {
+    if (!ok(j)) continue;
+    let e = j;
+    while (e + 1 < n - R && ok(e + 1)) e++;
+    ctx.moveTo(x0 + j - 0.5, edge(j, true));
+    for (let q = j; q <= e; q++) ctx.lineTo(x0 + q, edge(q, true));
+    ctx.lineTo(x0 + e + 0.5, edge(e, true));
+    ctx.lineTo(x0 + e + 0.5, edge(e, false));
+    for (let q = e; q >= j; q--) ctx.lineTo(x0 + q, edge(q, false));
+    ctx.lineTo(x0 + j - 0.5, edge(j, false));
+    ctx.closePath();
+    j = e;
   }
-  ctx.textAlign = "center";
-  for (const v of ticks(t0, t1, 5)) {
-    const x = p.x + ((v - t0) / (t1 - t0)) * p.w;
-    ctx.moveTo(x, p.y);
-    ctx.lineTo(x, p.y + p.h);
-    ctx.fillText(tickLabel(v), x, p.y + p.h + 12);
-  }
-  ctx.stroke();
-  ctx.strokeStyle = c.muted;
-  ctx.strokeRect(p.x, p.y, p.w, p.h);
-  ctx.save();
-  ctx.translate(11, p.y + p.h / 2);
-  ctx.rotate(-Math.PI / 2);
-  ctx.textAlign = "center";
-  ctx.fillText(label, 0, 0);
-  ctx.restore();
+  ctx.fill();
+  return over;
 }

@@ -4,34 +4,55 @@
 // from the simulation (steadyAmplitudeAt), the live point and the trace of the
 // measured amplitude from the motion.
 
-import { ticks, tickLabel } from "./canvas.js";
+import { ticks, tickLabel, Layer } from "./canvas.js";
+import { textSize, drawLabel, labelWidth } from "./label.js";
 
 export class ResponsePlot {
   constructor() {
     /** @type {Float64Array} */ this.r = new Float64Array(0);
     /** @type {Float64Array} */ this.x = new Float64Array(0);
+    this.rMin = 0;
     this.rMax = 3.5;
+    /** A fixed r axis [lo, hi] from the r-range attribute, or null. @type {[number, number] | null} */
+    this.rRange = null;
+    /** The previous run's curve, drawn faintly, or null. @type {{r: Float64Array, x: Float64Array} | null} */
+    this.ghost = null;
+    /** Label boxes of the static layer (CSS px), for tests. @type {{text: string, x: number, y: number, w: number, h: number}[]} */
+    this.boxes = [];
     this.unit = 1; // m_c e / m_T, m
     this.trail = { r: new Float64Array(1200), x: new Float64Array(1200), n: 0 };
     // Axes, grid and curve change only with the parameters, the size or the
     // theme, so they are drawn once into this layer and copied each frame.
-    this.layer = document.createElement("canvas");
-    this.layerKey = "";
+    this.layer = new Layer();
     this.lastFrame = "";
     this.version = 0;
   }
 
-  /** @param {(omega: number) => number} amplitudeAt @param {number} wn @param {number} rMax @param {number} unit */
-  setCurve(amplitudeAt, wn, rMax, unit, points = 240) {
-    this.rMax = rMax;
+  /**
+   * The theory curve X(r) over [0, rMax] (or the fixed `rRange`): 600 even
+   * steps, and 200 more within ±0.25 of r = 1, so a sharp peak keeps its top.
+   * @param {(omega: number) => number} amplitudeAt @param {number} wn @param {number} rMax @param {number} unit
+   */
+  setCurve(amplitudeAt, wn, rMax, unit, points = 600) {
+    const [lo, hi] = this.rRange ?? [0, rMax];
+    this.rMin = lo;
+    this.rMax = hi;
     this.unit = unit;
-    this.r = new Float64Array(points + 1);
-    this.x = new Float64Array(points + 1);
-    for (let i = 0; i <= points; i++) {
-      const r = (i / points) * rMax;
-      this.r[i] = r;
-      this.x[i] = amplitudeAt(r * wn);
+    const rs = [];
+    for (let i = 0; i <= points; i++) rs.push(lo + (i / points) * (hi - lo));
+    for (let i = 0; i <= 200; i++) {
+      const r = 0.75 + i / 400;
+      if (r > lo && r < hi) rs.push(r);
     }
+    rs.sort((a, b) => a - b);
+    this.r = Float64Array.from(rs);
+    this.x = this.r.map((r) => amplitudeAt(r * wn));
+    this.version++;
+  }
+
+  /** Keeps (or with `on` false drops) the present curve as the ghost of the previous run. */
+  keepGhost(on) {
+    this.ghost = on && this.r.length ? { r: this.r, x: this.x } : null;
     this.version++;
   }
 
@@ -58,30 +79,26 @@ export class ResponsePlot {
    */
   draw(s, c, o) {
     const { ctx, width: w, height: h } = s;
-    const layer = this.layer;
-    const key = `${s.canvas.width}x${s.canvas.height}:${w}:${this.version}:${c.fg}`;
-    if (key !== this.layerKey) {
-      this.layerKey = key;
-      layer.width = s.canvas.width;
-      layer.height = s.canvas.height;
-      const lctx = /** @type {CanvasRenderingContext2D} */ (layer.getContext("2d"));
-      lctx.setTransform(layer.width / Math.max(w, 1), 0, 0, layer.height / Math.max(h, 1), 0, 0);
-      this.geometry = this.drawStatic(lctx, w, h, c);
+    if (!(w > 0 && h > 0)) return;
+    const size = textSize(w);
+    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.accent}:${size}`)) {
+      this.geometry = this.drawStatic(this.layer.ctx, w, h, c, size);
       this.lastFrame = "";
     }
     // Skip the redraw when nothing would move by half a pixel (steady running).
-    const { X: gx, Y: gy } = this.geometry;
+    const { X, Y, p, yMax } = this.geometry;
     const q = (v) => (Number.isFinite(v) ? Math.round(v * 2) : -1);
-    const frame = `${q(gx(o.rNow))},${q(gy(o.xNow))},${q(gy(o.measured))},${q(gx(o.rTarget))},${this.trail.n},${key}`;
+    const frame = `${q(X(o.rNow))},${q(Y(o.xNow))},${q(Y(o.measured))},${q(X(o.rTarget))},${this.trail.n},${this.layer.key}`;
     if (frame === this.lastFrame) return;
     this.lastFrame = frame;
     s.clear();
-    ctx.drawImage(layer, 0, 0, w, h);
-    const { X, Y, p, yMax } = this.geometry;
+    this.layer.drawTo(s);
     ctx.save();
     ctx.beginPath();
     ctx.rect(p.x, p.y, p.w, p.h);
     ctx.clip();
+    ctx.lineJoin = "round";
+    ctx.lineCap = "round";
     const t = this.trail;
     if (t.n > 1) {
       ctx.strokeStyle = c.accent;
@@ -91,111 +108,200 @@ export class ResponsePlot {
       for (let i = 1; i < t.n; i++) ctx.lineTo(X(t.r[i]), Y(t.x[i]));
       ctx.stroke();
     }
-    if (Math.abs(o.rTarget - o.rNow) > 1e-6) {
+    ctx.restore();
+    // The markers are not clipped to the plot: the top margin leaves room
+    // for a ring at the top of the scale.
+    ctx.lineWidth = 1.5;
+    if (Math.abs(o.rTarget - o.rNow) > 1e-6 && o.rTarget >= this.rMin && o.rTarget <= this.rMax) {
       ctx.strokeStyle = c.muted;
       ctx.beginPath();
-      ctx.arc(X(o.rTarget), p.y + p.h - 4, 4, 0, 2 * Math.PI);
+      ctx.arc(X(o.rTarget), p.y + p.h - 5, 4, 0, 2 * Math.PI);
       ctx.stroke();
     }
-    ctx.fillStyle = c.ok;
-    ctx.strokeStyle = c.bg;
-    ctx.lineWidth = 2;
-    ctx.beginPath();
-    ctx.arc(X(o.rNow), Y(Number.isFinite(o.xNow) ? o.xNow : yMax * 2), 5.5, 0, 2 * Math.PI);
-    ctx.fill();
-    ctx.stroke();
-    // The measured amplitude as a ring on top, so it shows even where it
-    // coincides with the theory point (the steady state).
-    if (Number.isFinite(o.measured)) {
-      ctx.strokeStyle = c.accent;
-      ctx.lineWidth = 2.5;
+    if (o.rNow >= this.rMin && o.rNow <= this.rMax) {
+      // The live operating point on the curve: a dot with a thin dark rim
+      // (no background-coloured rim, which cut a gap into the curve).
+      const yNow = Y(Number.isFinite(o.xNow) ? o.xNow : yMax * 2);
+      ctx.fillStyle = c.ok;
+      ctx.strokeStyle = c.fg;
+      ctx.lineWidth = 1;
       ctx.beginPath();
-      ctx.arc(X(o.rNow), Y(o.measured), 8, 0, 2 * Math.PI);
+      ctx.arc(X(o.rNow), yNow, 5, 0, 2 * Math.PI);
+      ctx.fill();
       ctx.stroke();
+      // The measured amplitude as a ring on top, so it shows even where it
+      // coincides with the theory point (the steady state).
+      if (Number.isFinite(o.measured)) {
+        ctx.strokeStyle = c.accent;
+        ctx.lineWidth = 2.5;
+        ctx.beginPath();
+        ctx.arc(X(o.rNow), Y(o.measured), 8, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
     }
-    ctx.restore();
   }
 
-  /** Axes, grid, the theory curve and the legend; returns the mapping. */
-  drawStatic(ctx, w, h, c) {
-    ctx.clearRect(0, 0, w, h);
-    const p = { x: 52, y: 22, w: w - 52 - 44, h: h - 22 - 30 };
+  /** Axes, grid, the theory curve (and its ghost) and the legend; returns the mapping. */
+  drawStatic(ctx, w, h, c, size) {
+    this.boxes = [];
+    const boxes = this.boxes;
+    const label = (text, x, y, align, color) => {
+      ctx.fillStyle = color;
+      const b = drawLabel(ctx, text, x, y, { size, align });
+      boxes.push({ text, ...b });
+      return b;
+    };
     let peak = 0;
     for (const v of this.x) if (Number.isFinite(v)) peak = Math.max(peak, v);
     const cap = 25 * this.unit;
     const yMax = Math.max(Math.min(peak, cap) * 1.1, this.unit * 1.5, 1e-9);
-    const X = (r) => p.x + (r / this.rMax) * p.w;
+    const leftTicks = ticks(0, yMax * 1000, 4);
+    const rightTicks = ticks(0, yMax / this.unit, 4);
+    const tw = (v) => labelWidth(ctx, tickLabel(v), size);
+    const padL = Math.ceil(size * 1.4 + Math.max(...leftTicks.map(tw)) + 8);
+    const padR = Math.ceil(size * 1.4 + Math.max(...rightTicks.map(tw)) + 10);
+
+    // The legend, in as many right-aligned rows as the width needs.
+    const items = [
+      ["line", "theory X(r)", c.ok],
+      ["dot", "now, theory", c.ok],
+      ["ring", "measured (trace and now)", c.accent],
+      ["small", "target speed", c.muted],
+    ];
+    if (this.ghost) items.push(["ghost", "previous run", c.muted]);
+    const sw = size * 1.5; // swatch width
+    const gapX = size * 0.9;
+    const avail = w - 8;
+    /** @type {{kind: string, text: string, color: string, w: number}[][]} */
+    const rows = [[]];
+    let rowW = 0;
+    for (const [kind, text, color] of items) {
+      const iw = sw + 4 + labelWidth(ctx, text, size);
+      if (rows.at(-1).length && rowW + gapX + iw > avail) {
+        rows.push([]);
+        rowW = 0;
+      }
+      rowW += (rows.at(-1).length ? gapX : 0) + iw;
+      rows.at(-1).push({ kind, text, color, w: iw });
+    }
+    const lineH = size * 1.35;
+    const top = Math.ceil(rows.length * lineH + size * 0.6 + 6);
+    const bottom = Math.ceil(size * 2.9);
+    const p = { x: padL, y: top, w: Math.max(10, w - padL - padR), h: Math.max(10, h - top - bottom) };
+    const X = (r) => p.x + ((r - this.rMin) / (this.rMax - this.rMin)) * p.w;
     const Y = (v) => p.y + p.h - (Math.min(v, yMax * 1.02) / yMax) * p.h;
 
-    ctx.font = "11px system-ui, sans-serif";
     ctx.lineWidth = 1;
     ctx.strokeStyle = c.grid;
-    ctx.fillStyle = c.muted;
-    ctx.textAlign = "right";
-    for (const v of ticks(0, yMax * 1000, 4)) {
+    for (const v of leftTicks) {
       const y = Y(v / 1000);
       hline(ctx, p, y);
-      ctx.fillText(tickLabel(v), p.x - 4, y + 4);
+      label(tickLabel(v), p.x - 5, y + size * 0.35, "right", c.muted);
     }
-    ctx.textAlign = "left";
-    for (const v of ticks(0, yMax / this.unit, 4)) ctx.fillText(tickLabel(v), p.x + p.w + 4, Y(v * this.unit) + 4);
-    ctx.textAlign = "center";
+    for (const v of rightTicks) label(tickLabel(v), p.x + p.w + 5, Y(v * this.unit) + size * 0.35, "left", c.muted);
     ctx.beginPath();
-    for (const v of ticks(0, this.rMax, 6)) {
+    for (const v of ticks(this.rMin, this.rMax, 6)) {
       const x = X(v);
       ctx.moveTo(x, p.y);
       ctx.lineTo(x, p.y + p.h);
-      ctx.fillText(tickLabel(v), x, p.y + p.h + 12);
+      label(tickLabel(v), x, p.y + p.h + size * 1.15, "center", c.muted);
     }
     ctx.stroke();
-    ctx.fillText("frequency ratio r = θ̇ / ω_n", p.x + p.w / 2, h - 3);
+    label("frequency ratio r = θ̇ / ω_n", p.x + p.w / 2, h - size * 0.35, "center", c.muted);
     ctx.strokeStyle = c.muted;
     ctx.strokeRect(p.x, p.y, p.w, p.h);
-    ctx.save();
-    ctx.translate(11, p.y + p.h / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.fillText("X (mm)", 0, 0);
-    ctx.restore();
-    ctx.save();
-    ctx.translate(w - 6, p.y + p.h / 2);
-    ctx.rotate(Math.PI / 2);
-    ctx.fillText("X m_T / (m_c e)", 0, 0);
-    ctx.restore();
+    const vertical = (text, x, turn) => {
+      ctx.save();
+      ctx.translate(x, p.y + p.h / 2);
+      ctx.rotate(turn);
+      ctx.fillStyle = c.muted;
+      const b = drawLabel(ctx, text, 0, size * 0.35, { size, align: "center" });
+      ctx.restore();
+      boxes.push({ text, x: x - b.h / 2, y: p.y + p.h / 2 - b.w / 2, w: b.h, h: b.w });
+    };
+    vertical("X (mm)", size * 0.75, -Math.PI / 2);
+    vertical("X m_T / (m_c e)", w - size * 0.75, Math.PI / 2);
 
     ctx.save();
     ctx.beginPath();
     ctx.rect(p.x, p.y, p.w, p.h);
     ctx.clip();
-    // r = 1 and the high-speed asymptote X = m_c e / m_T.
+    // r = 1 and the high-speed limit X = m_c e / m_T (1 on the right axis).
     ctx.setLineDash([4, 4]);
     ctx.strokeStyle = c.muted;
     ctx.beginPath();
-    ctx.moveTo(X(1), p.y);
-    ctx.lineTo(X(1), p.y + p.h);
+    if (1 > this.rMin && 1 < this.rMax) {
+      ctx.moveTo(X(1), p.y);
+      ctx.lineTo(X(1), p.y + p.h);
+    }
     ctx.moveTo(p.x, Y(this.unit));
     ctx.lineTo(p.x + p.w, Y(this.unit));
     ctx.stroke();
     ctx.setLineDash([]);
+    ctx.lineJoin = "round";
+    ctx.lineCap = "round";
+    const curve = (rs, xs) => {
+      ctx.beginPath();
+      for (let i = 0; i < rs.length; i++) {
+        const y = Y(Number.isFinite(xs[i]) ? xs[i] : yMax * 2);
+        if (i === 0) ctx.moveTo(X(rs[i]), y);
+        else ctx.lineTo(X(rs[i]), y);
+      }
+      ctx.stroke();
+    };
+    if (this.ghost) {
+      ctx.strokeStyle = c.muted;
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([5, 4]);
+      curve(this.ghost.r, this.ghost.x);
+      ctx.setLineDash([]);
+    }
     ctx.strokeStyle = c.ok;
     ctx.lineWidth = 2;
-    ctx.beginPath();
-    for (let i = 0; i < this.r.length; i++) {
-      const y = Y(Number.isFinite(this.x[i]) ? this.x[i] : yMax * 2);
-      if (i === 0) ctx.moveTo(X(this.r[i]), y);
-      else ctx.lineTo(X(this.r[i]), y);
-    }
-    ctx.stroke();
+    curve(this.r, this.x);
     ctx.restore();
+    // What the dashed lines are, on them.
+    // (below the curve, which peaks at r = 1 and tends to the limit from above).
+    if (1 > this.rMin && 1 < this.rMax) label("r = 1", X(1) + 4, p.y + p.h - 5, "left", c.muted);
+    const yUnit = Y(this.unit);
+    if (yUnit + size * 1.3 < p.y + p.h) label("X → m_c e / m_T", p.x + p.w - 4, yUnit + size * 1.15, "right", c.muted);
 
-    // Legend above the plot, where no trace can cover it.
-    ctx.textAlign = "right";
-    let lx = p.x + p.w;
-    for (const [text, color] of [["○ target speed", c.muted], ["◯ measured", c.accent], ["● theory X(r)", c.ok]]) {
-      ctx.fillStyle = color;
-      ctx.fillText(text, lx, p.y - 7);
-      lx -= ctx.measureText(text).width + 12;
-    }
-    ctx.textAlign = "left";
+    // Legend rows, each item a swatch of what is drawn and its name.
+    rows.forEach((row, ri) => {
+      const rw = row.reduce((a, it) => a + it.w, 0) + gapX * (row.length - 1);
+      let x = Math.max(4, p.x + p.w - rw);
+      const y = 4 + (ri + 0.5) * lineH;
+      for (const it of row) {
+        ctx.strokeStyle = it.color;
+        ctx.fillStyle = it.color;
+        ctx.lineWidth = it.kind === "ring" ? 2 : 1.5;
+        ctx.beginPath();
+        const mx = x + sw / 2;
+        if (it.kind === "line" || it.kind === "ghost") {
+          ctx.lineWidth = it.kind === "line" ? 2 : 1.5;
+          if (it.kind === "ghost") ctx.setLineDash([4, 3]);
+          ctx.moveTo(x, y);
+          ctx.lineTo(x + sw, y);
+          ctx.stroke();
+          ctx.setLineDash([]);
+        } else if (it.kind === "dot") {
+          ctx.arc(mx, y, 5, 0, 2 * Math.PI);
+          ctx.fill();
+          ctx.strokeStyle = c.fg;
+          ctx.lineWidth = 1;
+          ctx.stroke();
+        } else if (it.kind === "ring") {
+          ctx.arc(mx, y, size * 0.42, 0, 2 * Math.PI);
+          ctx.stroke();
+        } else {
+          ctx.arc(mx, y, 4, 0, 2 * Math.PI);
+          ctx.stroke();
+        }
+        const b = label(it.text, x + sw + 4, y + size * 0.35, "left", it.color);
+        boxes.push({ text: `swatch:${it.text}`, x, y: y - size * 0.5, w: sw, h: size });
+        x = b.x + b.w + gapX;
+      }
+    });
     return { X, Y, p, yMax };
   }
 }

@@ -1,22 +1,32 @@
 // The machine on its feet, drawn from named signals only (Δy, θ, e, F_floor):
 // floor, a spring foot and a dashpot foot, the housing moved by the magnified
 // Δy, the drum turning at the simulated angle with the clothes lump at e, and
-// the static-equilibrium line. When the drum turns too far between frames to
+// the static-equilibrium line with the free length above it (the static sag
+// m_T g / k, magnified like Δy). When the drum turns too far between frames to
 // be seen (a 60 Hz display aliases anything above ~20 rad/s), the lump's path
 // since the last frame is drawn as a blur instead of a wagon-wheel illusion.
 
 const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
+import { Layer } from "./canvas.js";
+import { textSize, drawLabel } from "./label.js";
+import { fmt } from "./numbers.js";
+
+const layer = new WeakMap(); // surface → its static layer (floor, lines, captions)
+
 /**
  * @param {import("./canvas.js").Surface} s
  * @param {Record<string, string>} c colours
  * @param {{dy: number, magnification: number, theta: number, dTheta: number, eccentricity: number,
- *   floorForce: number, time: number, timeScale: number}} st
+ *   floorForce: number, time: number, timeScale: number, sag: number, equilibrium: number}} st
+ *   sag m_T g / k and equilibrium y_eq = y0 − sag, m
+ * @returns {{text: string, x: number, y: number, w: number, h: number}[]} label boxes, CSS px
  */
 export function drawScene(s, c, st) {
   const { ctx, width: w, height: h } = s;
-  s.clear();
+  if (!(w > 0 && h > 0)) return [];
+  const size = textSize(w);
   const floorY = h * 0.9;
   const feetRest = h * 0.13;
   const bodyH = h * 0.6;
@@ -31,39 +41,80 @@ export function drawScene(s, c, st) {
   const top = bottom - bodyH;
   const left = cx - bodyW / 2;
   const hop = st.floorForce < 0;
-
-  // Floor with hatching.
-  ctx.strokeStyle = c.fg;
-  ctx.lineWidth = 2;
-  line(ctx, 0, floorY, w, floorY);
-  ctx.lineWidth = 1;
-  ctx.strokeStyle = c.grid;
-  ctx.beginPath();
-  for (let x = -10; x < w; x += 12) {
-    ctx.moveTo(x + 10, floorY + 1);
-    ctx.lineTo(x, floorY + 11);
-  }
-  ctx.stroke();
-
-  // Equilibrium marker: where the housing's bottom rests when Δy = 0.
   const eqY = floorY - feetRest;
-  ctx.setLineDash([5, 4]);
-  ctx.strokeStyle = c.muted;
-  line(ctx, 8, eqY, w - 8, eqY);
-  ctx.setLineDash([]);
-  ctx.fillStyle = c.muted;
-  ctx.font = "11px system-ui, sans-serif";
-  ctx.textAlign = "left";
-  ctx.fillText("equilibrium", 8, eqY - 4);
-
-  // Feet: a spring on the left, a dashpot on the right.
   const footL = left + bodyW * 0.2;
   const footR = left + bodyW * 0.8;
+  // The static sag at the same magnification as Δy: where the housing's
+  // bottom would be on unloaded springs (free length y0).
+  let sagPx = Math.max(0, st.sag) * st.magnification * pxPerM;
+  const sagLimit = h * 0.2;
+  const sagClipped = sagPx > sagLimit;
+  if (sagClipped) sagPx = sagLimit;
+  const freeY = eqY - sagPx;
+
+  /** @type {{text: string, x: number, y: number, w: number, h: number}[]} */
+  const boxes = [];
+  const label = (g, text, x, y, align, color, weight = "") => {
+    g.fillStyle = color;
+    const b = drawLabel(g, text, x, y, { size, align, weight });
+    boxes.push({ text, ...b });
+    return b;
+  };
+
+  // Static: floor, the equilibrium and free-length lines, the fixed captions.
+  let L = layer.get(s);
+  if (!L) layer.set(s, (L = new Layer()));
+  const key = `${c.fg}:${c.muted}:${size}:${st.magnification}:${st.timeScale}:${Math.round(sagPx * 4)}:${fmt(st.sag * 1000, 2)}:${fmt(st.equilibrium * 1000, 3)}`;
+  if (L.stale(s, key)) {
+    const g = L.ctx;
+    L.boxes = [];
+    const sl = (text, x, y, align, color) => {
+      g.fillStyle = color;
+      L.boxes.push({ text, ...drawLabel(g, text, x, y, { size, align }) });
+    };
+    g.strokeStyle = c.fg;
+    g.lineWidth = 2;
+    line(g, 0, floorY, w, floorY);
+    g.lineWidth = 1;
+    g.strokeStyle = c.grid;
+    g.beginPath();
+    for (let x = -10; x < w; x += 12) {
+      g.moveTo(x + 10, floorY + 1);
+      g.lineTo(x, floorY + 11);
+    }
+    g.stroke();
+    // Equilibrium: where the housing's bottom rests when Δy = 0, y_eq above the floor.
+    g.setLineDash([5, 4]);
+    g.strokeStyle = c.muted;
+    line(g, 8, eqY, w - 8, eqY);
+    // Free length: a short dashed mark over the spring foot, with the sag between.
+    if (sagPx > 2) {
+      g.setLineDash([2, 3]);
+      line(g, footL - 16, freeY, footL + 16, freeY);
+      g.setLineDash([]);
+      const bx = footL - 22;
+      line(g, bx, freeY, bx, eqY);
+      line(g, bx - 3, freeY, bx + 3, freeY);
+      line(g, bx - 3, eqY, bx + 3, eqY);
+      if (h >= 220) sl("sag", bx - 5, freeY - 3, "right", c.muted);
+    }
+    g.setLineDash([]);
+    sl("equilibrium", 8, eqY - 4, "left", c.muted);
+    sl(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, size * 2.6, "left", c.muted);
+    // Below the floor, where a small scene has no room for it.
+    if (h >= 220) sl(`y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}`, 8, h - 5, "left", c.muted);
+    sl(`motion magnified ×${st.magnification}`, w - 8, size * 1.3, "right", c.muted);
+  }
+  s.clear();
+  L.drawTo(s);
+  boxes.push(...L.boxes);
+
+  // Feet: a spring on the left, a dashpot on the right.
   ctx.strokeStyle = hop ? c.warn : c["machine-edge"];
   ctx.lineWidth = 2;
+  ctx.lineJoin = "round";
   spring(ctx, footL, floorY, bottom, Math.min(12, bodyW * 0.08));
   dashpot(ctx, footR, floorY, bottom, Math.min(11, bodyW * 0.075), feetRest);
-
   // Housing.
   ctx.fillStyle = c.machine;
   ctx.strokeStyle = c["machine-edge"];
@@ -143,27 +194,14 @@ export function drawScene(s, c, st) {
     ctx.lineTo(ax + 4, bottom + dir * 6);
     ctx.fill();
   }
-  ctx.fillStyle = c.accent;
-  ctx.font = "12px system-ui, sans-serif";
-  ctx.fillText("Δy", ax + 6, (eqY + bottom) / 2 + 4);
+  // The Δy label beside the arrow, on the housing's side of the dashed line, never on it.
+  label(ctx, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
 
-  // Captions.
-  ctx.fillStyle = c.fg;
-  ctx.font = "12px system-ui, sans-serif";
-  ctx.textAlign = "left";
-  ctx.fillText(`t = ${st.time.toFixed(2)} s`, 8, 16);
-  ctx.fillStyle = c.muted;
-  ctx.fillText(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, 31);
-  ctx.textAlign = "right";
-  ctx.fillText(`motion magnified ×${st.magnification}`, w - 8, 16);
-  if (clipped) ctx.fillText("(clipped)", w - 8, 31);
-  if (hop) {
-    ctx.fillStyle = c.warn;
-    ctx.textAlign = "center";
-    ctx.font = "600 12px system-ui, sans-serif";
-    ctx.fillText("F_floor < 0: the machine would hop", w / 2, h - 4);
-  }
-  ctx.textAlign = "left";
+  // Captions that change.
+  label(ctx, `t = ${st.time.toFixed(2)} s`, 8, size * 1.3, "left", c.fg);
+  if (clipped) label(ctx, "(clipped)", w - 8, size * 2.6, "right", c.muted);
+  if (hop) label(ctx, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
+  return boxes;
 }
 
 function line(ctx, x0, y0, x1, y1) {
