@@ -95,9 +95,9 @@ other_browsers() {
   local want=()
   find_firefox >/dev/null || want+=(firefox-esr)
   find_webkitdriver >/dev/null || want+=(webkit2gtk-driver)
-  have_display || want+=(xvfb)
+  have_display || want+=(xvfb xauth)
   if [ ${#want[@]} -gt 0 ] && ! apt_install "${want[@]}"; then
-    say "cannot install ${want[*]} here (needs root and apt): the tests in those engines will be skipped; install Firefox and WebKitGTK's WebKitWebDriver (Debian: firefox-esr webkit2gtk-driver xvfb) to run them."
+    say "cannot install ${want[*]} here (needs root and apt): the tests in those engines will be skipped; install Firefox and WebKitGTK's WebKitWebDriver (Debian: firefox-esr webkit2gtk-driver xvfb xauth) to run them."
   fi
   if find_firefox >/dev/null && ! find_geckodriver >/dev/null; then
     cargo_tool geckodriver "$GECKODRIVER_VERSION" "$(geckodriver_bin)" geckodriver --locked

@@ -52,6 +52,8 @@ say "node --test (the generated bindings as JS sees them)"
 node --test tests/js/
 say "Playwright: the built pages in headless Chromium"
 CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test
+say "the cross-engine suite (tests/engines/) in Chromium, Firefox and WebKitGTK through WebDriver"
+bash scripts/test-engines.sh
 
 WMS_STEP=jupyter
 say "notebooks: pytest on python/, the widget in headless JupyterLab, the Jupyter Book example"

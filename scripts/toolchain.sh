@@ -108,7 +108,8 @@ find_webkitdriver() {
   return 1
 }
 
-have_display() { [ -n "${DISPLAY:-}" ] || command -v xvfb-run >/dev/null 2>&1; }
+# xvfb-run also needs xauth, which Debian's xvfb only recommends.
+have_display() { [ -n "${DISPLAY:-}" ] || { command -v xvfb-run >/dev/null 2>&1 && command -v xauth >/dev/null 2>&1; }; }
 
 # Runs a command with a display: as is when there is one, else under Xvfb.
 with_display() {

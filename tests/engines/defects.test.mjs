@@ -6,9 +6,13 @@ import { test, sleep } from "./harness.mjs";
 // with a canvas whose backing store missed its box's final size.
 const LOADS = Number(process.env.WMS_ENGINE_LOADS ?? 50);
 test(`${LOADS} page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio`, async (page) => {
+  // Both pages, at a desktop width and at WebKitGTK's default window width,
+  // where the defect was seen (the scene's box 443 px wide).
   const paths = ["/index.html", "/textbook.html"];
+  const widths = (process.env.WMS_ENGINE_WIDTHS ?? "1024,1280").split(",").map(Number);
   for (let n = 0; n < LOADS; n++) {
     const path = paths[n % paths.length];
+    if (n % paths.length === 0) await page.size(widths[(n / paths.length) % widths.length], 730);
     await page.goto(path);
     await page.ready();
     // Two frames after the first: the layout and every resize callback have settled.
