@@ -23,16 +23,18 @@ import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
 import { StripChart } from "./src/chart.js";
 import { Sampling } from "./src/sampling.js";
-import { writeReadouts, growthRate } from "./src/readouts.js";
+import { writeReadouts, growthRate, HopFlag, minFloorOver, floorAmplitudeAt } from "./src/readouts.js";
+import { Announcer, RunWatch } from "./src/live.js";
+import { Describer } from "./src/describe.js";
 import { ResponsePlot } from "./src/response.js";
 import { AXIS_ATTRIBUTES, applyAxis, keepGhost } from "./src/axes.js";
 import { PRESETS, DEFAULT_PRESET, presetNamed } from "./src/presets.js";
 import * as attrs from "./src/attributes.js";
-import { FIELDS, RPM, RPM_LABEL, fromSlider, toSlider } from "./src/fields.js";
-import { widgetDom, showProblems, TIME_SCALES } from "./src/markup.js";
+import { FIELDS, RPM, RPM_LABEL, DEFAULT_SLIDERS, fromSlider, toSlider, labelWithUnit } from "./src/fields.js";
+import { widgetDom, showProblems, setHeadingLevel, TIME_SCALES } from "./src/markup.js";
 import { styleSheets } from "./src/styles.js";
-import { h } from "./src/dom.js";
-import { fmt, amplitude } from "./src/numbers.js";
+import { h, rich, plain, setText } from "./src/dom.js";
+import { fmt, amplitude, mm } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
@@ -140,7 +142,8 @@ export class WashingMachineSim extends HTMLElement {
     this.frameCosts = new Float64Array(240);
     this.frameCount = 0;
     this.firstFrameAt = NaN;
-    this.hopAnnounced = false;
+    this.hopFlag = new HopFlag();
+    this.watch = new RunWatch();
     this.shown = { scene: true, chart: true, response: true };
     /** Attribute name → what is wrong with its value. @type {Map<string, string>} */
     this.problems = new Map();
@@ -178,6 +181,7 @@ export class WashingMachineSim extends HTMLElement {
     for (const s of this.surfaces) s.stop();
     unwatchTheme(this);
     unwatchPrint(this);
+    this.announcer?.stop();
   }
 
   /** A preset restarts; a parameter applies mid-run; a view attribute only redraws. */
@@ -249,6 +253,9 @@ export class WashingMachineSim extends HTMLElement {
     this.chartSurface = surface("chart");
     this.responseSurface = surface("response");
     this.colors = null; // read by themeChanged once the sheets are adopted
+    this.announcer = new Announcer($("[data-live]"));
+    this.describer = new Describer($);
+    this.problemText = "";
     this.wire();
   }
 
@@ -266,10 +273,7 @@ export class WashingMachineSim extends HTMLElement {
       else if (act === "spinup") this.spinUp();
       else if (act === "csv") this.downloadCsv();
     });
-    on($('[data-act="preset"]'), "change", (e) => {
-      this.applyPreset(value(e), {});
-      this.changed(`Preset: ${PRESETS[this.preset].label}.`);
-    });
+    this.wirePresetMenu(on);
     on($('[data-act="mag"]'), "input", (e) => {
       this.magnification = Math.round(10 ** Number(value(e)));
       this.syncView();
@@ -293,6 +297,46 @@ export class WashingMachineSim extends HTMLElement {
     }
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
     on(rpm, "change", () => this.typed("drumSpeed", rpm, RPM_LABEL, 1 / RPM));
+  }
+
+  /**
+   * The preset menu loads a preset when the choice is committed, not while
+   * the student arrows through it: Chromium (and others) fire `change` on
+   * every arrow key of a closed <select>, and each load restarts the run. A
+   * change that follows a key which only moves the selection (arrows,
+   * Home/End, Page keys, type-ahead) waits for Enter or for the menu to lose
+   * focus; Escape puts the loaded preset back. A mouse or touch choice, or
+   * one made in the open list, applies at once.
+   */
+  wirePresetMenu(on) {
+    const menu = /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]'));
+    let browsing = false; // the last key only moved the selection
+    let pending = false; // a change is waiting for Enter or blur
+    const commit = () => {
+      pending = false;
+      if (menu.value === this.preset || !presetNamed(menu.value)) return;
+      this.applyPreset(menu.value, {});
+      this.changed(`Preset: ${PRESETS[this.preset].label}.`);
+    };
+    menu.addEventListener("pointerdown", () => (browsing = false));
+    on(menu, "keydown", (e) => {
+      const k = /** @type {KeyboardEvent} */ (e);
+      if (k.key === "Enter") {
+        browsing = false;
+        commit();
+      } else if (k.key === "Escape" && pending) {
+        pending = false;
+        menu.value = this.preset;
+      } else {
+        // Alt+arrow, space and F4 open the list, whose keys the page does not see.
+        browsing = !k.altKey && (/^(Arrow(Up|Down|Left|Right)|Home|End|Page(Up|Down))$/.test(k.key) || (k.key.length === 1 && k.key !== " "));
+      }
+    });
+    on(menu, "change", () => {
+      if (browsing) pending = menu.value !== this.preset;
+      else commit();
+    });
+    on(menu, "blur", () => pending && commit());
   }
 
   // ---- configuration ----------------------------------------------------------
@@ -379,7 +423,7 @@ export class WashingMachineSim extends HTMLElement {
       this.note(name, r.problem);
       this.showPanels(r.value);
     } else if (name === "sliders") {
-      const r = raw === null ? { value: SLIDER_NAMES } : attrs.readList("sliders", raw, SLIDER_NAMES);
+      const r = raw === null ? { value: DEFAULT_SLIDERS } : attrs.readList("sliders", raw, SLIDER_NAMES);
       this.note(name, r.problem);
       for (const el of this.root.querySelectorAll(".field")) {
         /** @type {HTMLElement} */ (el).hidden = !r.value.includes(el.getAttribute("data-key") ?? "");
@@ -394,6 +438,15 @@ export class WashingMachineSim extends HTMLElement {
       this.note(name, r.problem);
       this.themeSetting = r.value.length === 1 ? r.value[0] : "auto";
       this.themeChanged();
+    } else if (name === "heading-level") {
+      const r = raw === null ? { value: 3 } : attrs.readWhole(name, raw, attrs.HEADING_LEVEL);
+      this.note(name, r.problem);
+      setHeadingLevel(this.root, r.value ?? 3);
+    } else if (name === "controls") {
+      const r = raw === null ? { value: attrs.CONTROL_PARTS } : attrs.readList("controls", raw, attrs.CONTROL_PARTS);
+      this.note(name, r.problem);
+      this.parts = r.value;
+      this.showParts();
     } else if (name === "magnification") {
       const r = raw === null ? { value: presetNamed(this.preset).view.magnification } : attrs.readRange(name, raw, attrs.MAGNIFICATION);
       this.note(name, r.problem);
@@ -417,9 +470,31 @@ export class WashingMachineSim extends HTMLElement {
     // Without the controls panel a compact bar keeps play/pause, reset and the
     // key numbers, so no figure is stuck or silent.
     this.$('[data-panel="mini"]').hidden = panels.includes("controls");
-    this.$(".wms").classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
+    const wms = this.$(".wms");
+    wms.classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
     this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response") };
+    // The layout by how many figures there are (so one figure fills a wide container), and whether sliders go with them.
+    wms.setAttribute("data-figs", String(["scene", "chart", "response"].filter((p) => panels.includes(p)).length));
+    wms.classList.toggle("has-scene", this.shown.scene);
+    wms.classList.toggle("with-controls", panels.includes("controls"));
+    this.showParts();
     this.draw();
+  }
+
+  /**
+   * The parts of the controls the author kept (`controls`), and the view
+   * controls of figures that are shown (no chart: no overlays, no CSV; no
+   * scene: no magnification). A controls panel left empty is hidden.
+   */
+  showParts() {
+    const parts = this.parts ?? attrs.CONTROL_PARTS;
+    for (const el of this.root.querySelectorAll("[data-part]")) /** @type {HTMLElement} */ (el).hidden = !parts.includes(el.getAttribute("data-part") ?? "");
+    for (const el of this.root.querySelectorAll("[data-needs]")) /** @type {HTMLElement} */ (el).hidden = !this.shown?.[el.getAttribute("data-needs") ?? ""];
+    const panelsShown = this.getAttribute("panels") === null ? ALL_PANELS : attrs.readList("panels", this.getAttribute("panels") ?? "", ALL_PANELS).value;
+    const transport = this.$(".transport");
+    const controls = this.$(".controls");
+    transport.hidden = !panelsShown.includes("controls") || !["preset", "transport", "readouts"].some((p) => parts.includes(p));
+    controls.hidden = !panelsShown.includes("controls") || !["sliders", "view"].some((p) => parts.includes(p));
   }
 
   /** Records (or, with no text, clears) what is wrong with one attribute. */
@@ -428,8 +503,11 @@ export class WashingMachineSim extends HTMLElement {
     else this.problems.delete(name);
   }
 
+  /** Fills the problem box; new text is said in the live region (the box itself is not live: one region per widget). */
   showProblems() {
-    showProblems(this.$("[data-problems]"), this.halted, [...this.problems.values()]);
+    const text = showProblems(this.$("[data-problems]"), this.halted, [...this.problems.values()]);
+    if (text && text !== this.problemText) this.announce(text);
+    this.problemText = text;
   }
 
   /**
@@ -467,24 +545,33 @@ export class WashingMachineSim extends HTMLElement {
     this.magnification = p.view.magnification;
     /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = this.preset;
     this.modified = false;
-    this.$("[data-note]").textContent = p.note;
+    this.$("[data-note]").replaceChildren(...rich(p.note));
+    this.showSpinUpTime(false);
     this.restart();
   }
 
   /** A number box's text, parsed as written, times `scale` (1/RPM for the rpm box). */
   typed(key, input, label, scale) {
-    const r = attrs.readParam(key, input.value, label);
+    const shown = scale === 1 ? labelWithUnit(key) : label;
+    const r = attrs.readParam(key, input.value, shown);
     if (r.problem) return this.inputProblem(key, input, r.problem);
     const v = r.value * scale;
-    this.setParam(key, v, input, input.value, label, scale === 1 ? "" : ` (that is ${fmt(v)} rad/s)`);
+    this.setParam(key, v, input, input.value, shown, scale === 1 ? "" : ` (that is ${fmt(v)} rad/s)`);
   }
 
+  /** A number box's refusal, under the box (the label in notation, what was typed as text) and in the live region. */
   inputProblem(key, input, text) {
     input.setAttribute("aria-invalid", "true");
-    this.$(`#${this.id_}-${key}-m`).textContent = text;
+    const label = [labelWithUnit(key), RPM_LABEL].find((l) => text.startsWith(l));
+    const msg = this.$(`#${this.id_}-${key}-m`);
+    if (label) msg.replaceChildren(...rich(label), text.slice(label.length));
+    else msg.textContent = text;
+    this.announce(plain(text));
   }
 
-  setParam(key, value, input, raw = String(value), label = undefined, aside = "") {
+  setParam(key, value, input, raw = String(value), label = labelWithUnit(key), aside = "") {
+    const before = this.derived?.equilibrium;
+    const dy = this.sim.displacement;
     try {
       this.sim.setParams({ [key]: value });
     } catch (err) {
@@ -492,17 +579,35 @@ export class WashingMachineSim extends HTMLElement {
     }
     input.removeAttribute("aria-invalid");
     this.$(`#${this.id_}-${key}-m`).textContent = "";
+    if (key === "spinUpTime") this.showSpinUpTime(false);
     this.paramsChanged();
     this.markModified();
     const d = this.derived;
-    this.changed(`${attrs.PARAM_LABELS.get(key)} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${amplitude(d.steadyAmplitude, growthRate(d, d.frequencyRatio * d.naturalFrequency))}.`);
+    let jump = "";
+    // Δy is measured from the static equilibrium; a new k, mass, g or free length moves it, and Δy jumps while the housing does not.
+    if (before !== undefined && Math.abs(d.equilibrium - before) > 1e-7) {
+      const moved = `Δy jumped by ${mm(this.sim.displacement - dy)}: the equilibrium y_eq moved from ${mm(before)} to ${mm(d.equilibrium)} above the floor; the housing itself did not move.`;
+      this.$("[data-note]").replaceChildren(...rich(moved));
+      this.modified = true;
+      jump = ` ${plain(moved)}`;
+    }
+    this.changed(
+      `${plain(attrs.PARAM_LABELS.get(key) ?? key)} ${fmt(value, 4)}: r = ${fmt(d.frequencyRatio)}, steady amplitude ${amplitude(d.steadyAmplitude, growthRate(d, d.frequencyRatio * d.naturalFrequency))}.${jump}`,
+    );
   }
 
   /** The preset's note no longer describes what is on screen: say so. */
   markModified() {
     if (this.modified) return;
     this.modified = true;
-    this.$("[data-note]").textContent = `Changed from “${PRESETS[this.preset].label}”: ${PRESETS[this.preset].note}`;
+    this.$("[data-note]").replaceChildren(...rich(`Changed from “${PRESETS[this.preset].label}”: ${PRESETS[this.preset].note}`));
+  }
+
+  /** The spin-up time Spin up from rest set (shown beside the buttons until T_s is changed or a preset loaded). @param {boolean} on */
+  showSpinUpTime(on) {
+    const el = this.$('[data-out="ts"]');
+    el.hidden = !on;
+    if (on) el.replaceChildren(...rich(`T_s set to ${fmt(this.sim.params().spinUpTime)} s: speed changes now ramp over it.`));
   }
 
   /** After any parameter change: derived values, response curve, controls. */
@@ -514,6 +619,7 @@ export class WashingMachineSim extends HTMLElement {
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
     keepGhost(this);
     this.setCurve(this.response, p, d);
+    this.describer.setCurve(this.sim, d.naturalFrequency, d.dampingRatio, Math.max(3, Math.ceil(d.frequencyRatio * 1.15 * 2) / 2));
     this.syncInputs(p, d);
     this.readouts(true);
     this.draw();
@@ -530,7 +636,8 @@ export class WashingMachineSim extends HTMLElement {
     this.response.clearTrail();
     this.sampling.clearTrail();
     this.dTheta = 0;
-    this.hopAnnounced = false;
+    this.hopFlag.reset();
+    this.watch.reset();
     this.setTimeScale(this.timeScale, false); // clears the chart and re-anchors sampling at t = 0
     this.paramsChanged();
   }
@@ -554,19 +661,20 @@ export class WashingMachineSim extends HTMLElement {
       num.removeAttribute("aria-invalid");
       range.value = String(toSlider(f, v));
       range.setAttribute("aria-valuetext", `${fmt(v, 4)} ${f.unit}`);
-      this.$(`#${this.id_}-${f.key}-m`).textContent = "";
+      if (f.key === "damping") setText(this.$(`#${this.id_}-zeta`), `ζ = ${fmt(d.dampingRatio)}`);
+      const msg = this.$(`#${this.id_}-${f.key}-m`);
+      if (msg.firstChild) msg.replaceChildren();
     }
     const rpm = /** @type {HTMLInputElement} */ (this.$(`#${this.id_}-rpm`));
     rpm.removeAttribute("aria-invalid");
     if (this.root.activeElement !== rpm) rpm.value = String(Math.round(p.drumSpeed * RPM));
-    this.$(`#${this.id_}-zeta`).textContent = `ζ = ${fmt(d.dampingRatio)}`;
   }
 
   syncView() {
     const mag = /** @type {HTMLInputElement} */ (this.$('[data-act="mag"]'));
     mag.value = String(Math.log10(this.magnification));
     mag.setAttribute("aria-valuetext", `×${fmt(this.magnification)}`);
-    this.$('[data-out="mag"]').textContent = fmt(this.magnification);
+    setText(this.$('[data-out="mag"]'), fmt(this.magnification));
     // A scale off the menu shows in its one spare option, so syncing never adds options.
     const ts = /** @type {HTMLSelectElement} */ (this.$('[data-act="timescale"]'));
     const custom = /** @type {HTMLOptionElement} */ (ts.querySelector("[data-custom]"));
@@ -583,10 +691,8 @@ export class WashingMachineSim extends HTMLElement {
     this.playing = on;
     if (on) this.unhalt();
     this.resumeAfterHalt = false;
-    for (const b of this.root.querySelectorAll('[data-act="play"]')) {
-      b.textContent = on ? "Pause" : "Play";
-      b.setAttribute("aria-pressed", String(on));
-    }
+    // The name stays "Play"; pressed means playing (CSS draws ▶ or ❚❚).
+    for (const b of this.root.querySelectorAll('[data-act="play"]')) b.setAttribute("aria-pressed", String(on));
     this.showProblems();
     this.updateRunning();
   }
@@ -601,16 +707,18 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   spinUp() {
-    if (!(this.sim.params().spinUpTime > 0)) this.sim.setParams({ spinUpTime: 12 });
+    const set = !(this.sim.params().spinUpTime > 0);
+    if (set) this.sim.setParams({ spinUpTime: 12 });
     // A spin-up is about the chart and the response curve: show it in real time.
     this.timeScale = 1;
     this.sim.setParams({ initialDisplacement: 0, initialVelocity: 0 });
     this.restart();
     this.markModified();
+    if (set) this.showSpinUpTime(true);
     this.setPlaying(true);
     this.changed(
-      `Spin-up from rest to ${fmt(this.sim.params().drumSpeed * RPM)} rpm over ${fmt(this.sim.params().spinUpTime)} s, in real time. ` +
-        "Speed changes now ramp over the spin-up time; set it to 0 for instant changes.",
+      `Spin-up from rest to ${fmt(this.sim.params().drumSpeed * RPM)} rpm over ${fmt(this.sim.params().spinUpTime)} s, in real time.` +
+        (set ? " The spin-up time T s is now 12 s, so later speed changes ramp over it too; set it to 0 for instant changes." : ""),
     );
   }
 
@@ -804,20 +912,29 @@ export class WashingMachineSim extends HTMLElement {
     const now = performance.now();
     if (!force && now - this.lastReadout < 250) return;
     this.lastReadout = now;
-    const hop = writeReadouts(this.$, this.sim, this.derived, this.measured());
-    if (hop && !this.hopAnnounced) {
-      this.hopAnnounced = true;
-      this.announce("The floor force went below zero: the machine would hop, so the model's no-lift-off assumption fails.");
-    }
+    const sim = this.sim;
+    const p = this.current;
+    const d = this.derived;
+    const speed = sim.drumSpeedNow;
+    const measured = this.measured();
+    const weight = d.totalMass * p.gravity;
+    const ft = floorAmplitudeAt(sim, p, speed);
+    const twoPeriods = speed > 0 ? (4 * Math.PI) / speed : this.sampling.window;
+    const hop = this.hopFlag.update(ft, weight, minFloorOver(this.samples, Math.min(twoPeriods, this.sampling.window)), now);
+    writeReadouts(this.$, sim, d, p, measured, hop);
+    const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
+    if (said.length) this.announce(said.join(" "));
+    this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);
   }
 
+  /** Says `text` in the widget's one live region (rate-limited there). */
   announce(text) {
-    this.$("[data-live]").textContent = text;
+    this.announcer.say(text);
   }
 
   /** A user-made change: tell screen readers and the page (for URL state). */
   changed(text) {
-    this.announce(text);
+    this.announcer.say(text, true);
     const preset = presetParams(this.preset);
     const p = this.sim.params();
     /** @type {Record<string, number>} */

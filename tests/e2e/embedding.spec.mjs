@@ -118,7 +118,7 @@ test.describe("8. host API: setParams, params, play, pause, reset", () => {
     await page.waitForTimeout(300);
     expect(await t()).toBe(parked);
     await w.evaluate((el) => el.play());
-    await expect(w.locator('[data-act="play"]:visible')).toHaveText("Pause");
+    await expect(w.locator('[data-act="play"]:visible')).toHaveAttribute("aria-pressed", "true");
     await expect.poll(t).toBeGreaterThan(parked);
     await w.evaluate((el) => {
       el.pause();
@@ -205,7 +205,8 @@ ${RESIZE_SNIPPET}`,
     expect(await w.evaluate((el) => [el.preset, el.params().damping, el.timeScale, el.getAttribute("onclick")])).toEqual(["above", 150, 0.5, null]);
     await expect(w.locator('[data-panel="response"]')).toBeHidden();
     await expect(page.locator("#url-problems")).toContainText('"onclick"');
-    await expect(page.locator("h1")).toHaveCount(0); // the widget alone
+    // The widget alone: the page's one heading is for screen readers only (axe's page-has-heading-one), not shown.
+    expect(await page.locator("main > h1").evaluate((e) => e.getBoundingClientRect().height)).toBeLessThanOrEqual(1);
     expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe("rgba(0, 0, 0, 0)");
   });
 });

@@ -259,16 +259,16 @@ test.describe("5. numbers are parsed as a user writes them", () => {
     for (const raw of ["lots", "0x10", "1_000", "Infinity"]) {
       await box.fill(raw);
       await box.press("Enter");
-      await expect(msg).toHaveText(`Damping c: "${raw}" is not a number`);
+      await expect(msg).toHaveText(`Damping c (N·s/m): "${raw}" is not a number`);
       await expect(box).toHaveAttribute("aria-invalid", "true");
       expect(await w.evaluate((el) => el.sim.params().damping)).toBe(damping0);
     }
     await box.fill("");
     await box.press("Enter");
-    await expect(msg).toHaveText('Damping c: "" is empty: type a number');
+    await expect(msg).toHaveText('Damping c (N·s/m): "" is empty: type a number');
     await box.fill("-5");
     await box.press("Enter");
-    await expect(msg).toContainText('Damping c: "-5" is out of range');
+    await expect(msg).toContainText('Damping c (N·s/m): "-5" is out of range');
     await box.fill("2.5e2");
     await box.press("Enter");
     await expect(msg).toHaveText("");

@@ -70,7 +70,9 @@ test("each preset loads", async ({ page }) => {
   await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
   for (const [name, preset] of Object.entries(PRESETS)) {
     await w.locator('[data-act="preset"]').selectOption(name);
-    await expect(w.locator("[data-note]")).toHaveText(preset.note);
+    // Subscripts are markup (m<sub>c</sub>), so the text reads "mc".
+    await expect(w.locator("[data-note]")).toHaveText(preset.note.replace(/_/g, ""));
+    expect(await w.locator("[data-note] sub").count()).toBe((preset.note.match(/_/g) ?? []).length);
     const p = await w.evaluate((el) => ({ params: el.sim.params(), d: el.sim.derived(), t: el.sim.time }));
     expect(p.t).toBeLessThan(0.2);
     for (const [k, v] of Object.entries(preset.params)) expect(p.params[k]).toBe(v);
@@ -111,13 +113,16 @@ test("the whole widget works from the keyboard alone", async ({ page }) => {
   expect(f?.act).toBe("play");
   expect(f.outline).not.toBe("none");
   await page.keyboard.press("Space");
-  await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
+  await expect(w.locator('[data-act="play"]:visible')).toHaveAttribute("aria-pressed", "false");
   const t = await simTime(w);
   await page.keyboard.press("Tab"); // step
   await page.keyboard.press("Enter");
   expect(await simTime(w)).toBeGreaterThan(t);
   for (let i = 0; i < 10 && (await focused())?.act !== "preset"; i++) await page.keyboard.press("Tab");
+  // Arrowing only moves the choice (issue 9); Enter loads it.
   await page.keyboard.press("ArrowDown");
+  expect(await w.evaluate((el) => el.preset)).toBe("resonance");
+  await page.keyboard.press("Enter");
   await expect.poll(() => w.evaluate((el) => el.preset)).not.toBe("resonance");
   for (let i = 0; i < 10 && !(await focused())?.id.endsWith("drumSpeed-n"); i++) await page.keyboard.press("Tab");
   await page.keyboard.press("Control+A");
@@ -226,9 +231,11 @@ test("a figure without the controls panel can still be paused, reset and read", 
   const w = widget(page, 0); // panels="scene chart", autoplay
   const pause = w.locator('.mini [data-act="play"]');
   await expect(pause).toBeVisible();
-  await expect(pause).toHaveText("Pause");
-  await pause.click();
+  // A toggle named "Play" whichever it does (issue 9): pressed while playing.
+  await expect(pause).toHaveAttribute("aria-pressed", "true");
   await expect(pause).toHaveText("Play");
+  await pause.click();
+  await expect(pause).toHaveAttribute("aria-pressed", "false");
   await expect(w.locator('[data-out="summary"]')).toContainText("r = ");
   await w.locator('.mini [data-act="reset"]').click();
   expect(await simTime(w)).toBe(0);

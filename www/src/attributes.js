@@ -40,9 +40,13 @@ export const ALL_PANELS = ["scene", "chart", "response", "controls"];
  */
 export const TIME_SCALE = { min: 1e-3, max: 1 };
 export const MAGNIFICATION = { min: 1, max: 1000 };
+/** The level of the panels' headings (h3 by default), so a widget fits the page's outline. */
+export const HEADING_LEVEL = { min: 1, max: 6 };
+/** The parts of the controls an author can keep (the `controls` attribute; all by default). */
+export const CONTROL_PARTS = ["preset", "transport", "view", "sliders", "readouts"];
 
 /** Attributes that only change how the widget looks; they never restart the run. */
-export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "y-range", "force-range", "r-range", "ghost"];
+export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "heading-level", "controls", "y-range", "force-range", "r-range", "ghost"];
 /** Every attribute the element reads (its observedAttributes). */
 export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys()];
 const KNOWN = new Set(ELEMENT_ATTRIBUTES);
@@ -113,6 +117,13 @@ export function readRange(name, raw, { min, max }, unit = "") {
   if (!n.ok) return { problem: `${name}=${quote(raw)} ${n.why}` };
   if (!(n.value >= min && n.value <= max)) return { problem: `${name}=${quote(raw)} must be from ${fmt(min)} to ${fmt(max)}${unit}` };
   return { value: n.value };
+}
+
+/** A whole number within [min, max]. @param {string} name @param {string} raw */
+export function readWhole(name, raw, range) {
+  const r = readRange(name, raw, range);
+  if (r.problem || Number.isInteger(r.value)) return r;
+  return { problem: `${name}=${quote(raw)} must be a whole number from ${fmt(range.min)} to ${fmt(range.max)}` };
 }
 
 /**

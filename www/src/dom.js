@@ -31,3 +31,54 @@ function append(parent, children) {
     else parent.appendChild(typeof c === "object" ? c : document.createTextNode(String(c)));
   }
 }
+
+const MATHML = "http://www.w3.org/1998/Math/MathML";
+
+/**
+ * Notation as markup: "m_T", "F_floor", "F_{0}" get a real <sub>; a letter
+ * followed by U+0307 ("θ̇") becomes MathML's <mover> with a dot accent,
+ * which every engine draws (WebKit drops the combining mark in HTML text).
+ * Everything else stays text. Only for the widget's own labels: a value
+ * someone typed is never passed through here.
+ * @param {string} text @returns {Node[]}
+ */
+export function rich(text) {
+  const out = [];
+  const re = /_\{([^}]*)\}|_([\p{L}\p{N}]+)|(\p{L})\u0307/gu;
+  let last = 0;
+  for (const m of text.matchAll(re)) {
+    if (m.index > last) out.push(document.createTextNode(text.slice(last, m.index)));
+    if (m[3]) out.push(dotted(m[3]));
+    else out.push(h("sub", {}, m[1] ?? m[2]));
+    last = m.index + m[0].length;
+  }
+  if (last < text.length) out.push(document.createTextNode(text.slice(last)));
+  return out;
+}
+
+/** "θ̇" as MathML: <math><mover accent><mi>θ</mi><mo>˙</mo></mover></math>. @param {string} base */
+function dotted(base) {
+  const el = (tag, ...kids) => {
+    const e = document.createElementNS(MATHML, tag);
+    e.append(...kids);
+    return e;
+  };
+  const mover = el("mover", el("mi", base), el("mo", "˙"));
+  mover.setAttribute("accent", "true");
+  const math = el("math", mover);
+  math.setAttribute("class", "dot");
+  return math;
+}
+
+/** A label as a screen reader should hear it in an attribute or a live message: "m_T" → "m T", "θ̇" stays. @param {string} text */
+export function plain(text) {
+  return text.replace(/_\{([^}]*)\}|_([\p{L}\p{N}]+)/gu, (_, a, b) => ` ${a ?? b}`);
+}
+
+/** Sets an element's text by its one text node's `.data` (no node replaced: WebKit scrolls the page on a replaced one). @param {Element} el @param {string} text */
+export function setText(el, text) {
+  const node = el.firstChild;
+  if (node && node.nodeType === 3 && !node.nextSibling) {
+    if (/** @type {Text} */ (node).data !== text) /** @type {Text} */ (node).data = text;
+  } else el.textContent = text;
+}

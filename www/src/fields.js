@@ -4,12 +4,15 @@
 // accept anything the API does, written as a decimal or scientific number.
 
 import { PARAM_LABELS } from "./attributes.js";
-import { h } from "./dom.js";
+import { h, rich, plain } from "./dom.js";
 
 export const SLIDER_STEPS = 1000;
 export const RPM = 60 / (2 * Math.PI);
 
-/** @typedef {{key: string, label: string, unit: string, min?: number, max?: number, step?: number, log?: {lo: number, hi: number, zero?: boolean}}} Field */
+/**
+ * `optional` sliders are left out unless the `sliders` attribute names them.
+ * @typedef {{key: string, label: string, unit: string, min?: number, max?: number, step?: number, log?: {lo: number, hi: number, zero?: boolean}, optional?: boolean}} Field
+ */
 
 /** @type {Field[]} */
 export const FIELDS = [
@@ -21,7 +24,19 @@ export const FIELDS = [
   { key: "washerMass", unit: "kg", min: 10, max: 150, step: 1 },
   { key: "drumMass", unit: "kg", min: 2, max: 50, step: 0.5 },
   { key: "spinUpTime", unit: "s", min: 0, max: 30, step: 0.5 },
+  { key: "gravity", unit: "m/s²", min: 0, max: 25, step: 0.01, optional: true },
+  { key: "freeLength", unit: "m", min: 0.05, max: 1.5, step: 0.01, optional: true },
 ].map((f) => ({ ...f, label: PARAM_LABELS.get(f.key) ?? f.key }));
+
+/** The sliders shown when the `sliders` attribute does not choose. */
+export const DEFAULT_SLIDERS = FIELDS.filter((f) => !f.optional).map((f) => f.key);
+
+/** A field's label with its unit, as messages name it: "Damping c (N·s/m)". @param {string} key */
+export function labelWithUnit(key) {
+  const f = FIELDS.find((g) => g.key === key);
+  const label = PARAM_LABELS.get(key) ?? key;
+  return f ? `${label} (${f.unit})` : label;
+}
 
 /** The label of the rpm box beside the drum speed. */
 export const RPM_LABEL = "Drum speed (rpm)";
@@ -49,7 +64,7 @@ export function fieldDom(f, id) {
   return h(
     "div",
     { class: "field", "data-key": f.key },
-    h("label", { for: `${id}-${f.key}-n` }, f.label),
+    h("label", { for: `${id}-${f.key}-n` }, rich(f.label)),
     h(
       "span",
       { class: "num" },
@@ -62,10 +77,12 @@ export function fieldDom(f, id) {
       min: f.log ? 0 : f.min,
       max: f.log ? SLIDER_STEPS : f.max,
       step: f.log ? 1 : f.step,
-      "aria-label": `${f.label} slider${f.log ? " (logarithmic)" : ""}`,
+      "aria-label": `${plain(f.label)} slider${f.log ? " (logarithmic)" : ""}`,
       id: `${id}-${f.key}-r`,
     }),
-    f.key === "damping" && h("span", { class: "extra", id: `${id}-zeta` }),
-    h("span", { class: "msg", id: `${id}-${f.key}-m`, role: "status" }),
+    // ζ in one text node, updated through its .data (see setText in dom.js).
+    f.key === "damping" && h("span", { class: "extra", id: `${id}-zeta` }, "ζ ="),
+    // Not a live region itself: the widget's one live region repeats what is written here.
+    h("span", { class: "msg", id: `${id}-${f.key}-m` }),
   );
 }

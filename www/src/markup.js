@@ -2,78 +2,106 @@
 // controls, built as elements (src/dom.js), never parsed from HTML. Only
 // constants and the element's own id go in here; anything a page author or a
 // link supplies is set later as text.
+//
+// Screen readers: each canvas is an image with a name and a description of
+// what it shows now (describe.js keeps it current), each data panel has a
+// visually hidden table, and the widget has one live region ([data-live]).
+// Parts an author can hide (the `controls` attribute) carry data-part.
 
 import { PRESETS } from "./presets.js";
 import { FIELDS, fieldDom } from "./fields.js";
-import { h } from "./dom.js";
+import { h, rich } from "./dom.js";
 
 /** The time-scale menu; any other accepted scale gets the one extra option marked data-custom. */
 export const TIME_SCALES = [1, 0.5, 0.25, 0.1, 0.05, 0.02];
 
+/** The readout list: key, term (with notation), in display order. */
+export const READOUTS = [
+  ["wn", "natural frequency ω_n"],
+  ["zeta", "damping ratio ζ"],
+  ["speed", "drum speed now θ̇"],
+  ["r", "frequency ratio r"],
+  ["mt", "total mass m_T"],
+  ["f0", "forcing F_0 = m_c e θ̇²"],
+  ["x", "steady amplitude X"],
+  ["xm", "amplitude measured"],
+  ["phase", "phase lag φ"],
+  ["floor", "floor force F_floor now"],
+  ["ft", "floor-force amplitude F_T"],
+  ["sag", "static sag m_T g / k"],
+  ["yeq", "equilibrium y_eq"],
+];
+
 /** The whole widget, built as DOM. @param {string} id a prefix unique to this widget */
 export function widgetDom(id) {
-  const canvas = (label) => h("canvas", { role: "img", "aria-label": label });
-  const button = (act, text, extra = {}) => h("button", { "data-act": act, ...extra }, text);
+  const canvas = (panel, label) =>
+    [h("canvas", { role: "img", "aria-label": label, "aria-describedby": `${id}-${panel}-d` }), h("p", { class: "sr", id: `${id}-${panel}-d`, "data-describe": panel })];
+  const button = (act, text, extra = {}) => h("button", { type: "button", "data-act": act, ...extra }, text);
+  // A toggle: its name stays "Play"; aria-pressed (and the icon drawn by CSS) says whether it is playing.
   const play = () => button("play", "Play", { class: "primary", "aria-pressed": "false" });
-  const readout = (term, key) => h("div", {}, h("dt", {}, term), h("dd", { "data-out": key }));
-  const check = (act, text) => h("label", {}, h("input", { type: "checkbox", "data-act": act }), ` ${text}`);
+  const readout = ([key, term]) => h("div", { "data-readout": key }, h("dt", {}, rich(term)), h("dd", { "data-out": key }));
+  const check = (act, text) => h("label", { "data-needs": "chart" }, h("input", { type: "checkbox", "data-act": act }), ` ${text}`);
+  const heading = (text) => h("h3", { class: "heading" }, rich(text));
   return h(
     "div",
     { class: "wms", part: "widget" },
-    h("div", { class: "error", "data-problems": true, role: "alert", hidden: true }),
-    h("div", { class: "panel scene", "data-panel": "scene" }, canvas("Animated washing machine on its feet")),
+    h("div", { class: "error", "data-problems": true, hidden: true }),
     h(
       "div",
-      { class: "panel chart", "data-panel": "chart" },
-      h("h3", {}, "Displacement Δy(t) and floor force"),
-      canvas("Strip chart of displacement and floor force against time"),
+      { class: "figs" },
+      h("div", { class: "panel scene", "data-panel": "scene" }, canvas("scene", "Animated washing machine on its feet")),
+      h(
+        "div",
+        { class: "panel chart", "data-panel": "chart" },
+        heading("Displacement Δy(t) and floor force"),
+        canvas("chart", "Strip chart of displacement and floor force against time"),
+        h("div", { class: "sr", "data-table": "samples" }),
+      ),
     ),
     h(
       "div",
       { class: "panel response", "data-panel": "response" },
-      h("h3", {}, "Frequency response"),
-      canvas("Steady amplitude against frequency ratio"),
+      heading("Frequency response"),
+      canvas("response", "Steady amplitude against frequency ratio"),
       h(
         "p",
         { class: "caption" },
         "Green: the steady amplitude theory predicts for each speed; blue: the amplitude measured from the motion (traced while the speed changes); ring: the target speed.",
       ),
+      h("div", { class: "sr", "data-table": "response" }),
     ),
     h("div", { class: "panel mini bar", "data-panel": "mini" }, play(), button("reset", "Reset"), h("span", { class: "summary", "data-out": "summary" })),
     h(
       "div",
       { class: "panel transport", "data-panel": "controls" },
-      h("div", { class: "bar" }, play(), button("step", "Step", { "aria-label": "Single step" }), button("reset", "Reset"), button("spinup", "Spin up from rest")),
       h(
         "div",
-        { class: "bar" },
+        { class: "bar", "data-part": "transport" },
+        play(),
+        button("step", "Step", { "aria-label": "Single step" }),
+        button("reset", "Reset"),
+        button("spinup", "Spin up from rest"),
+        h("span", { class: "ts", "data-out": "ts", hidden: true }),
+      ),
+      h(
+        "div",
+        { class: "bar", "data-part": "preset" },
         h("label", { for: `${id}-preset` }, "Preset"),
         h("select", { id: `${id}-preset`, "data-act": "preset" }, Object.entries(PRESETS).map(([k, p]) => h("option", { value: k }, p.label))),
       ),
       h("p", { class: "note", "data-note": true }),
-      h(
-        "dl",
-        { class: "readouts" },
-        readout("natural frequency ω_n", "wn"),
-        readout("damping ratio ζ", "zeta"),
-        readout("drum speed now θ̇", "speed"),
-        readout("frequency ratio r", "r"),
-        readout("steady amplitude X", "x"),
-        readout("amplitude measured", "xm"),
-        readout("phase lag φ", "phase"),
-        readout("floor force F_floor", "floor"),
-      ),
+      h("dl", { class: "readouts", "data-part": "readouts" }, READOUTS.map(readout)),
     ),
     h(
       "div",
       { class: "panel controls", "data-panel": "controls" },
-      h("div", { class: "sliders" }, FIELDS.map((f) => fieldDom(f, id))),
+      h("div", { class: "sliders", "data-part": "sliders" }, FIELDS.map((f) => fieldDom(f, id))),
       h(
         "div",
-        { class: "view" },
+        { class: "view", "data-part": "view" },
         h(
           "label",
-          {},
+          { "data-needs": "scene" },
           "Motion ×",
           h("input", { type: "range", min: 0, max: 2.3, step: 0.01, "data-act": "mag", "aria-label": "Motion magnification" }),
           h("output", { "data-out": "mag" }),
@@ -91,7 +119,7 @@ export function widgetDom(id) {
         ),
         check("forcing", "forcing overlay"),
         check("envelope", "±X envelope"),
-        button("csv", "Download CSV"),
+        button("csv", "Download CSV", { "data-needs": "chart" }),
       ),
     ),
     h("p", { class: "sr", "aria-live": "polite", "data-live": true }),
@@ -99,9 +127,23 @@ export function widgetDom(id) {
 }
 
 /**
+ * Gives the panels' headings level `n` (1–6): each <hN> is replaced by one
+ * of the new level with the same content.
+ * @param {ParentNode} root @param {number} n
+ */
+export function setHeadingLevel(root, n) {
+  for (const old of root.querySelectorAll(".heading")) {
+    if (old.tagName === `H${n}`) continue;
+    const el = h(`h${n}`, { class: "heading" });
+    el.append(...old.childNodes);
+    old.replaceWith(el);
+  }
+}
+
+/**
  * Fills the widget's problem box: why it stopped, if it did, and what is
  * wrong with its attributes; as text, never as markup (values come from
- * pages and links).
+ * pages and links). Returns the box's text, for the live region.
  * @param {HTMLElement} box @param {string} halted @param {string[]} lines
  */
 export function showProblems(box, halted, lines) {
@@ -114,4 +156,5 @@ export function showProblems(box, halted, lines) {
     box.append(el("p", "Check this widget's attributes:"), list);
   }
   box.hidden = !box.childElementCount;
+  return box.textContent ?? "";
 }

@@ -1,41 +1,96 @@
-// The widget's numbers as text: ω_n, ζ, θ̇, r, X (theory and measured), φ
-// and F_floor, in the readout list and the compact bar's summary. Every value
-// goes through numbers.js, so none prints with 17 digits, and X = ∞ at
-// undamped resonance reads as growth in proportion to t, at its rate.
+// The widget's numbers as text: ω_n, ζ, θ̇, r, m_T, F_0, X (theory and
+// measured), φ, F_floor now and its steady amplitude F_T, the static sag
+// m_T g / k and y_eq, in the readout list and the compact bar's summary.
+// Every value goes through numbers.js, so none prints with 17 digits, and
+// X = ∞ at undamped resonance reads as growth in proportion to t, at its rate.
+//
+// "hops!" is a stable flag (HopFlag), not the sign of F_floor at the instant
+// of a refresh, which flickered once a cycle: it is on while the steady
+// floor-force amplitude at the drum speed now exceeds the weight, or while the
+// floor force went below zero within the last two drum periods (a transient),
+// and it goes off only after neither has held for OFF_DELAY of wall time.
 
 import { fmt, amplitude, mm, whole } from "./numbers.js";
 import { RPM } from "./fields.js";
+import { setText } from "./dom.js";
+
+const OFF_DELAY = 1000; // ms
+
+export class HopFlag {
+  constructor() {
+    this.on = false;
+    this.lastSeen = -Infinity;
+  }
+  reset() {
+    this.on = false;
+    this.lastSeen = -Infinity;
+  }
+  /**
+   * @param {number} floorAmplitude steady F_T at the drum speed now, N
+   * @param {number} weight m_T g, N
+   * @param {number} minFloor the least floor force over the last two drum periods, N
+   * @param {number} now wall clock, ms
+   */
+  update(floorAmplitude, weight, minFloor, now) {
+    // An infinite steady amplitude (undamped resonance) has not happened yet: the growing motion's own floor force decides.
+    if ((Number.isFinite(floorAmplitude) && floorAmplitude > weight) || minFloor < 0) this.lastSeen = now;
+    this.on = now - this.lastSeen < OFF_DELAY;
+    return this.on;
+  }
+}
+
+/** The least floor force in the buffer over the last `span` s of simulated time. @param {import("./chart.js").SampleBuffer} buf */
+export function minFloorOver(buf, span) {
+  if (!buf.length) return Infinity;
+  const last = buf.data.t[buf.at(buf.length - 1)];
+  let min = Infinity;
+  for (let k = buf.firstAfter(last - span); k < buf.length; k++) min = Math.min(min, buf.data.floor[buf.at(k)]);
+  return min;
+}
+
+/** The steady floor-force amplitude X √(k² + (c θ̇)²) at drum speed `w`, N. */
+export function floorAmplitudeAt(sim, p, w) {
+  const x = sim.steadyAmplitudeAt(w);
+  return x === 0 ? 0 : x * Math.hypot(p.stiffness, p.damping * w);
+}
 
 /**
- * Writes the readouts into the widget's `[data-out]` elements; returns
- * whether the floor force is negative (the machine would hop).
+ * Writes the readouts into the widget's `[data-out]` elements (each by its
+ * text node's data, so nothing is replaced).
  * @param {(sel: string) => HTMLElement} $ the widget's query function
  * @param {{drumSpeedNow: number, floorForce: number, steadyAmplitudeAt(w: number): number, phaseAt(w: number): number}} sim
- * @param {{naturalFrequency: number, dampingRatio: number, totalMass: number, forcingAmplitude: number, frequencyRatio: number}} d derived values
+ * @param {{naturalFrequency: number, dampingRatio: number, totalMass: number, forcingAmplitude: number, frequencyRatio: number, equilibrium: number}} d derived values
+ * @param {Record<string, number>} p parameters
  * @param {number} measured the amplitude measured from the motion, m (NaN if none yet)
+ * @param {boolean} hop whether the machine hops (HopFlag)
  */
-export function writeReadouts($, sim, d, measured) {
+export function writeReadouts($, sim, d, p, measured, hop) {
   const speed = sim.drumSpeedNow;
   const r = fmt(speed / d.naturalFrequency);
   const x = amplitude(sim.steadyAmplitudeAt(speed), growthRate(d, speed));
   const xm = mm(measured);
   const ff = sim.floorForce;
-  const hop = ff < 0;
-  const out = (k, v) => ($(`[data-out="${k}"]`).textContent = v);
+  const weight = d.totalMass * p.gravity;
+  const ft = floorAmplitudeAt(sim, p, speed);
+  const out = (k, v) => setText($(`[data-out="${k}"]`), v);
   out("wn", `${fmt(d.naturalFrequency)} rad/s · ${whole(d.naturalFrequency * RPM)} rpm`);
   out("zeta", fmt(d.dampingRatio));
   out("speed", `${fmt(speed)} rad/s · ${whole(speed * RPM)} rpm`);
   out("r", r);
+  out("mt", `${fmt(d.totalMass)} kg`);
+  out("f0", `${whole(p.clothesMass * p.eccentricity * speed * speed)} N`);
   out("x", x);
   out("xm", xm);
   out("phase", `${whole((sim.phaseAt(speed) * 180) / Math.PI)}°`);
-  const floor = $('[data-out="floor"]');
-  floor.textContent = `${whole(ff)} N${hop ? " — hops!" : ""}`;
-  floor.classList.toggle("hop", hop);
+  out("floor", `${whole(ff)} N${hop ? " — hops!" : ""}`);
+  out("ft", `${whole(ft)} N (weight ${whole(weight)} N)`);
+  out("sag", mm(weight / p.stiffness));
+  out("yeq", mm(d.equilibrium));
+  $('[data-out="floor"]').classList.toggle("hop", hop);
   const summary = $('[data-out="summary"]');
-  summary.textContent = `r = ${r} · X = ${x} · measured ${xm} · F_floor ${whole(ff)} N${hop ? " (hops!)" : ""}`;
+  setText(summary, `r = ${r} · X = ${x} · measured ${xm} · F floor ${whole(ff)} N${hop ? " (hops!)" : ""}`);
   summary.classList.toggle("hop", hop);
-  return hop;
+  return { ft, weight };
 }
 
 /**

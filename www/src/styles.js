@@ -23,6 +23,7 @@ export const CSS = `
   --wms-drum: #cbd5e1;
   --wms-clothes: #c2410c;
   --wms-focus: #1f6feb;
+  --wms-on-accent: #ffffff;
   display: block;
   container-type: inline-size;
   color: var(--wms-fg);
@@ -30,7 +31,8 @@ export const CSS = `
   border: 1px solid var(--wms-grid);
   border-radius: 10px;
   max-width: 100%;
-  overflow: hidden;
+  /* clip, not hidden: hidden would make the host a scroll container, and the phone layout's sticky figures would stick to it instead of the page. */
+  overflow: clip;
 }
 :host([hidden]), [hidden] { display: none !important; }
 * { box-sizing: border-box; }
@@ -54,7 +56,11 @@ export const CSS = `
 }
 .wms:not(.failed) { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
 .panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
-.panel h3 { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
+.panel .heading { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
+sub { font-size: 0.75em; line-height: 0; vertical-align: -0.25em; }
+math.dot { font: inherit; math-style: normal; }
+/* Figures side by side (one fills the width); the wrapper of scene and chart takes part in the grid only through them, except on a phone. */
+.figs { display: contents; }
 canvas { display: block; width: 100%; touch-action: manipulation; }
 .scene canvas { aspect-ratio: 1 / 1; max-height: 380px; }
 .chart canvas { aspect-ratio: 2 / 1; }
@@ -64,6 +70,24 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
 @container (max-width: 480px) {
   .chart canvas { aspect-ratio: 1.3 / 1; }
   .response canvas { aspect-ratio: 1.6 / 1; }
+}
+/*
+ * Phone (issue 9, item 3): with sliders below them, the scene and the chart
+ * stick to the top of the viewport, shorter, while the rest of the widget
+ * scrolls under them, so a slider's effect stays in view as it moves.
+ */
+@container (max-width: 719.98px) {
+  .wms.with-controls .figs {
+    display: grid; gap: 6px; position: sticky; top: 0; z-index: 2;
+    background: var(--wms-bg); margin: -10px -10px 0; padding: 6px 10px;
+    box-shadow: 0 2px 4px -2px color-mix(in srgb, var(--wms-fg) 35%, transparent);
+  }
+  .wms.with-controls .figs .panel { padding: 4px 8px; }
+  .wms.with-controls .scene canvas { aspect-ratio: 2.4 / 1; max-height: 24vh; }
+  .wms.with-controls .chart canvas { aspect-ratio: 2 / 1; max-height: 28vh; }
+  /* Right under the figures: the sliders, then the buttons and readouts. */
+  .wms.with-controls .controls { order: 1; }
+  .wms.with-controls .transport, .wms.with-controls .response { order: 2; }
 }
 @container (min-width: 720px) {
   .wms.full {
@@ -76,7 +100,10 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .transport { grid-area: transport; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
-  .wms:not(.full) { grid-template-columns: repeat(auto-fit, minmax(320px, 1fr)); }
+  .wms:not(.full) { grid-template-columns: 1fr; }
+  .wms:not(.full)[data-figs="2"], .wms:not(.full)[data-figs="3"] { grid-template-columns: 1fr 1fr; }
+  .wms:not(.full).has-scene[data-figs="2"], .wms:not(.full).has-scene[data-figs="3"] { grid-template-columns: minmax(260px, 2fr) 3fr; }
+  .wms:not(.full)[data-figs="3"] .response,
   .wms:not(.full) .controls, .wms:not(.full) .transport, .wms:not(.full) .mini, .wms:not(.full) .error { grid-column: 1 / -1; }
   .scene canvas { max-height: 340px; }
 }
@@ -87,7 +114,11 @@ button {
   border: 1px solid var(--wms-grid); background: var(--wms-bg); border-radius: 6px;
   padding: 4px 10px; min-height: 32px; cursor: pointer;
 }
-button.primary { background: var(--wms-accent); border-color: var(--wms-accent); color: #fff; min-width: 76px; }
+button.primary { background: var(--wms-accent); border-color: var(--wms-accent); color: var(--wms-on-accent); min-width: 76px; }
+/* The play toggle's icon: its accessible name stays "Play" (the empty alternative text keeps the icon out of it). */
+button[data-act="play"]::before { content: "▶" / ""; display: inline-block; width: 1.2em; font-size: 0.9em; }
+button[data-act="play"][aria-pressed="true"]::before { content: "❚❚" / ""; letter-spacing: -0.1em; }
+button[data-act="play"][aria-pressed="true"] { box-shadow: inset 0 2px 3px rgb(0 0 0 / 35%); }
 select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-radius: 6px; padding: 4px 6px; min-height: 32px; max-width: 100%; }
 :focus-visible { outline: 3px solid var(--wms-focus); outline-offset: 2px; }
 .controls { display: grid; gap: 10px; }
@@ -96,28 +127,33 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 @container (min-width: 960px) { .sliders { grid-template-columns: 1fr 1fr 1fr; } }
 .field { display: grid; grid-template-columns: 1fr auto; gap: 0 8px; align-items: center; }
 .field label { font-size: 13px; }
-.field .extra { font-size: 12px; color: var(--wms-muted); text-align: right; }
-.field input[type="range"] { grid-column: 1 / -1; width: 100%; accent-color: var(--wms-accent); margin: 2px 0; }
+.field .extra { grid-column: 1 / -1; justify-self: end; font-size: 12px; color: var(--wms-muted); font-variant-numeric: tabular-nums; }
+/* 24 px tall targets (WCAG 2.5.8); the track stays thin. */
+input[type="range"] { height: 24px; margin: 0; }
+.field input[type="range"] { grid-column: 1 / -1; width: 100%; accent-color: var(--wms-accent); }
 .num { display: flex; gap: 4px; align-items: baseline; justify-content: end; }
-.num input { width: 7.5em; padding: 2px 4px; border: 1px solid var(--wms-grid); border-radius: 4px; background: var(--wms-bg); text-align: right; }
+.num input { width: 7.5em; min-height: 24px; padding: 2px 4px; border: 1px solid var(--wms-grid); border-radius: 4px; background: var(--wms-bg); text-align: right; }
 .num input.short { width: 6em; }
 .num span { font-size: 12px; color: var(--wms-muted); }
 .num input[aria-invalid="true"] { border-color: var(--wms-warn); }
 .field .msg { grid-column: 1 / -1; font-size: 12px; color: var(--wms-warn); min-height: 0; }
 .readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(230px, 1fr)); gap: 2px 14px; margin: 0; }
-.readouts div { display: flex; justify-content: space-between; gap: 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
-.readouts dt { color: var(--wms-muted); }
-.readouts dd { margin: 0; font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; }
+/* Term and value on one line while they fit, else the value wraps below, right-aligned: nothing is clipped at 320 px (WCAG 1.4.10). */
+.readouts div { display: flex; flex-wrap: wrap; justify-content: space-between; gap: 0 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
+.readouts dt { color: var(--wms-muted); white-space: nowrap; }
+.readouts dd { margin: 0 0 0 auto; font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; max-width: 100%; }
+.ts { font-size: 12px; color: var(--wms-muted); }
 .mini .summary { font-size: 13px; font-variant-numeric: tabular-nums; color: var(--wms-muted); }
 .mini .summary.hop { color: var(--wms-warn); font-weight: 600; }
 .view { display: flex; flex-wrap: wrap; gap: 6px 16px; align-items: center; font-size: 13px; }
-.view label { display: inline-flex; gap: 6px; align-items: center; }
+.view label { display: inline-flex; gap: 6px; align-items: center; min-height: 24px; }
+.view input[type="checkbox"] { width: 18px; height: 18px; margin: 3px; }
 .view input[type="range"] { width: 120px; accent-color: var(--wms-accent); }
 .note { font-size: 13px; color: var(--wms-muted); margin: 0; }
 .error { color: var(--wms-warn); font-weight: 600; padding: 12px; margin: 0; overflow-wrap: anywhere; }
 .error p { margin: 0; }
 .error ul { margin: 4px 0 0; padding-left: 1.2em; font-weight: 400; }
-.sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip: rect(0 0 0 0); white-space: nowrap; }
+.sr { position: absolute; width: 1px; height: 1px; margin: -1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 @media (prefers-reduced-motion: reduce) { * { transition: none !important; } }
 /* Printed: the figures only, each kept whole on one page, in the light
    palette (DARK is screen-only); the element draws a still for it (print.js). */
@@ -153,6 +189,7 @@ export const DARK = `
     --wms-drum: #475569;
     --wms-clothes: #f0883e;
     --wms-focus: #58a6ff;
+    --wms-on-accent: #0d1117;
   }
 }
 `;

@@ -1,0 +1,63 @@
+// Issue 9, accessibility: axe-core (vendored as a dev dependency, injected
+// from node_modules, nothing fetched) on every page, light and dark, desktop
+// and phone widths, the widgets' open shadow roots included. WCAG 2.2 A/AA
+// and best-practice rules: zero violations.
+import { test, expect } from "@playwright/test";
+import { createRequire } from "node:module";
+
+const AXE = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
+
+const PAGES = [
+  "/index.html",
+  "/index.html?preset=hop&panels=scene+chart+response",
+  "/textbook.html",
+  "/embed.html?preset=spinup&panels=chart+response",
+  "/embed.html?preset=beats&panels=scene+controls&sliders=damping+drumSpeed",
+];
+
+async function ready(page) {
+  await page.waitForFunction(() => {
+    const all = [...document.querySelectorAll("washing-machine-sim")];
+    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
+  });
+}
+
+/** axe's violations on the page as it is now, as "rule: target" lines. */
+async function violations(page) {
+  await page.addScriptTag({ path: AXE });
+  const result = await page.evaluate(async () => {
+    // @ts-ignore axe is the injected global
+    const r = await window.axe.run(document, {
+      runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22a", "wcag22aa", "best-practice"] },
+      resultTypes: ["violations"],
+    });
+    return r.violations.map((v) => v.nodes.map((n) => `${v.id}: ${JSON.stringify(n.target)} ${n.failureSummary?.split("\n")[1] ?? ""}`)).flat();
+  });
+  return result;
+}
+
+for (const scheme of /** @type {const} */ (["light", "dark"])) {
+  for (const width of [1280, 390]) {
+    for (const url of PAGES) {
+      test(`axe: ${url} ${scheme} ${width}px`, async ({ page }) => {
+        await page.setViewportSize({ width, height: 900 });
+        await page.emulateMedia({ colorScheme: scheme, reducedMotion: "reduce" });
+        await page.goto(url);
+        await ready(page);
+        // The widgets' own theme follows the page; check that it did, so both palettes are really checked.
+        const themes = await page.evaluate(() => [...document.querySelectorAll("washing-machine-sim")].map((el) => el.theme));
+        expect(themes.every((t) => t === scheme)).toBe(true);
+        expect(await violations(page)).toEqual([]);
+      });
+    }
+  }
+}
+
+test("axe: a dark widget on a light page (theme attribute), playing", async ({ page }) => {
+  await page.emulateMedia({ colorScheme: "light" });
+  await page.goto("/embed.html?preset=hop&theme=dark&autoplay");
+  await ready(page);
+  await page.waitForTimeout(400);
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").theme)).toBe("dark");
+  expect(await violations(page)).toEqual([]);
+});
