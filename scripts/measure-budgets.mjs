@@ -1,7 +1,11 @@
-// Measures the widget's budgets in headless Chromium against dist/ (run
-// `npm run build` first): `node scripts/measure-budgets.mjs`.
+// Measures the widget's budgets against dist/ (run `npm run build` first):
+// `node scripts/measure-budgets.mjs`. Items 2 and 3 in Chromium, Firefox and
+// WebKitGTK through WebDriver (tests/engines/drivers.mjs; WMS_BUDGET_RUNS runs
+// per engine, default 5, WMS_BUDGET_ENGINES=chromium,firefox to choose), one
+// column per engine; the others in headless Chromium through Playwright.
 //   1. bytes the embed transfers (JS, wasm, CSS), gzipped at level 9;
-//   2. script time per frame for one playing widget (its own step + draw work);
+//   2. script time per frame for one playing widget (its own step + draw
+//      work), from the element's frameStats() after 5 s of a spin-up;
 //   3. frame rate with twelve playing widgets on one page;
 //   4. time from navigation to the first frame drawn, served from localhost;
 //   5. the embed page's transfer and the single file's size, gzipped;
@@ -12,8 +16,11 @@ import { gzipSync } from "node:zlib";
 import { readFile } from "node:fs/promises";
 import { serve } from "./serve.mjs";
 import { launchOptions } from "./browser.mjs";
+import { engines, startSession, stopAll, toolchainEnv } from "../tests/engines/drivers.mjs";
+import { start } from "../tests/engines/server.mjs";
 
-const server = await serve("dist", 0);
+const DIST = process.env.WMS_DIST ?? "dist";
+const server = await serve(DIST, 0);
 const base = `http://127.0.0.1:${server.address().port}`;
 const browser = await chromium.launch(launchOptions());
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
@@ -41,50 +48,8 @@ const ready = (page) =>
   await page.close();
 }
 
-// 2. Script time per frame, one widget, every panel, during a spin-up.
-{
-  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  await page.goto(`${base}/index.html?preset=spinup`);
-  await ready(page);
-  await page.waitForTimeout(5000);
-  const s = await page.evaluate(() => document.querySelector("washing-machine-sim").frameStats());
-  console.log(`frame     one widget: median ${s.median.toFixed(3)} ms, p95 ${s.p95.toFixed(3)} ms of script per frame over the last ${Math.min(s.frames, 240)} frames (budget: median ≤ 1 ms)`);
-  await page.close();
-}
-
-// 3. Twelve playing widgets, all on screen.
-{
-  const page = await browser.newPage({ viewport: { width: 1800, height: 2400 } });
-  await page.goto(`${base}/index.html`);
-  await ready(page);
-  await page.evaluate(() => {
-    const presets = ["spin", "below", "resonance", "above", "spinup", "beats", "hop"];
-    document.body.innerHTML = `<div style="display:grid;grid-template-columns:repeat(4,1fr);gap:8px">${Array.from(
-      { length: 12 },
-      (_, i) => `<washing-machine-sim preset="${presets[i % presets.length]}" panels="scene chart response" autoplay></washing-machine-sim>`,
-    ).join("")}</div>`;
-  });
-  await ready(page);
-  await page.waitForTimeout(1000);
-  const r = await page.evaluate(
-    () =>
-      new Promise((done) => {
-        const stamps = [];
-        const t0 = performance.now();
-        requestAnimationFrame(function f(now) {
-          stamps.push(now);
-          if (now - t0 < 5000) requestAnimationFrame(f);
-          else {
-            const gaps = stamps.slice(1).map((t, i) => t - stamps[i]).sort((a, b) => a - b);
-            const costs = [...document.querySelectorAll("washing-machine-sim")].map((el) => el.frameStats().median);
-            done({ fps: (stamps.length - 1) / ((stamps.at(-1) - stamps[0]) / 1000), gap: gaps[gaps.length >> 1], worst: gaps.at(-1), script: costs.reduce((a, b) => a + b, 0) });
-          }
-        });
-      }),
-  );
-  console.log(`twelve    ${r.fps.toFixed(1)} frames/s over 5 s, median frame interval ${r.gap.toFixed(2)} ms, longest ${r.worst.toFixed(1)} ms; summed median script ${r.script.toFixed(2)} ms per frame (budget: 60 frames/s)`);
-  await page.close();
-}
+// 2 and 3 in every engine (ENGINE_RUNS runs each, medians reported).
+await perEngine();
 
 // 4. First frame after navigation.
 {
@@ -114,7 +79,7 @@ const ready = (page) =>
     console.log(`embed     ${path}: ${body.length} B, ${gz} B gzipped`);
   }
   console.log(`embed     total gzipped: ${(total / 1024).toFixed(1)} KiB (budget 60 KB)`);
-  const single = await readFile("dist/washing-machine-sim.html");
+  const single = await readFile(`${DIST}/washing-machine-sim.html`).catch(() => Buffer.alloc(0));
   console.log(`single    dist/washing-machine-sim.html: ${(single.length / 1024).toFixed(1)} KiB, ${(gzipSync(single, { level: 9 }).length / 1024).toFixed(1)} KiB gzipped`);
   await page.close();
 }
@@ -146,3 +111,98 @@ const ready = (page) =>
 
 await browser.close();
 server.close();
+
+/**
+ * Items 2 and 3 in each engine through WebDriver: per run, a fresh load of
+ * the spin-up (one widget, every panel, 1280 × 1000) read after 5 s, then
+ * twelve playing widgets (1800 × 2400) counted over 5 s. One column per engine.
+ */
+async function perEngine() {
+  const runs = Number(process.env.WMS_BUDGET_RUNS ?? 5);
+  const wanted = process.env.WMS_BUDGET_ENGINES?.split(",");
+  const list = engines(4184, toolchainEnv()).filter((e) => !wanted || wanted.includes(e.name));
+  const rows = { one: [], p95: [], fps: [], gap: [], script: [] };
+  const fmt = (v, d) => {
+    const m = median(v);
+    return v.length > 1 ? `${m.toFixed(d)} (${Math.min(...v).toFixed(d)}–${Math.max(...v).toFixed(d)})` : m.toFixed(d);
+  };
+  const versions = [];
+  // Cross-origin isolated pages, so that frameStats() reads a fine clock in every engine.
+  const isolated = await start(DIST, Number(process.env.WMS_BUDGET_PORT ?? 4183), { isolate: true });
+  const base = isolated.url;
+  for (const engine of list) {
+    const { driver, stop } = await startSession(engine, console.log);
+    try {
+      versions.push(`${engine.name} ${(await driver.getCapabilities()).get("browserVersion")}`);
+      await driver.manage().setTimeouts({ script: 30_000, pageLoad: 30_000 });
+      const size = async (width, height) => {
+        for (let i = 0; i < 3; i++) {
+          const [iw, ih] = await driver.executeScript("return [innerWidth, innerHeight]");
+          if (iw === width && ih === height) return;
+          const r = await driver.manage().window().getRect();
+          await driver.manage().window().setRect({ x: 0, y: 0, width: r.width + width - iw, height: r.height + height - ih });
+        }
+      };
+      const ready = async () => {
+        for (let t0 = Date.now(); Date.now() - t0 < 20_000; await new Promise((ok) => setTimeout(ok, 100)))
+          if (await driver.executeScript('return [...document.querySelectorAll("washing-machine-sim")].every((el) => el.sim && Number.isFinite(el.firstFrameAt))')) return;
+        throw new Error(`${engine.name}: the widgets never drew`);
+      };
+      const one = [], p95 = [], fps = [], gap = [], script = [];
+      for (let run = 0; run < runs; run++) {
+        await driver.get("about:blank");
+        await size(1280, 1000);
+        await driver.get(`${base}/index.html?preset=spinup`);
+        await ready();
+        if (!(await driver.executeScript("return crossOriginIsolated"))) throw new Error(`${engine.name}: the page is not cross-origin isolated`);
+        await new Promise((ok) => setTimeout(ok, 5000));
+        const s = await driver.executeScript('return document.querySelector("washing-machine-sim").frameStats()');
+        one.push(s.median);
+        p95.push(s.p95);
+
+        await driver.get("about:blank");
+        await size(1800, 2400);
+        await driver.get(`${base}/index.html`);
+        await ready();
+        await driver.executeScript(`
+          const presets = ["spin", "below", "resonance", "above", "spinup", "beats", "hop"];
+          document.body.innerHTML = '<div style="display:grid;grid-template-columns:repeat(4,1fr);gap:8px">' + Array.from({ length: 12 },
+            (_, i) => '<washing-machine-sim preset="' + presets[i % presets.length] + '" panels="scene chart response" autoplay></washing-machine-sim>').join("") + "</div>";`);
+        await ready();
+        await new Promise((ok) => setTimeout(ok, 1000));
+        const r = await driver.executeAsyncScript(`
+          const done = arguments[arguments.length - 1];
+          const stamps = [];
+          const t0 = performance.now();
+          requestAnimationFrame(function f(now) {
+            stamps.push(now);
+            if (now - t0 < 5000) requestAnimationFrame(f);
+            else {
+              const gaps = stamps.slice(1).map((t, i) => t - stamps[i]).sort((a, b) => a - b);
+              const costs = [...document.querySelectorAll("washing-machine-sim")].map((el) => el.frameStats().median);
+              done({ fps: (stamps.length - 1) / ((stamps.at(-1) - stamps[0]) / 1000), gap: gaps[gaps.length >> 1], script: costs.reduce((a, b) => a + b, 0) });
+            }
+          });`);
+        fps.push(r.fps);
+        gap.push(r.gap);
+        script.push(r.script);
+      }
+      rows.one.push(fmt(one, 2));
+      rows.p95.push(fmt(p95, 2));
+      rows.fps.push(fmt(fps, 1));
+      rows.gap.push(fmt(gap, 1));
+      rows.script.push(fmt(script, 2));
+    } finally {
+      await stop();
+    }
+  }
+  await stopAll();
+  await isolated.close();
+  console.log(`engines   ${versions.join(", ")}; median of ${runs} runs (range):`);
+  console.log(`| | ${list.map((e) => e.name).join(" | ")} |\n|---|${list.map(() => "---").join("|")}|`);
+  console.log(`| one widget, all panels, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.one.join(" | ")} |`);
+  console.log(`| the same, p95 per frame, ms | ${rows.p95.join(" | ")} |`);
+  console.log(`| twelve widgets: frames/s (budget 60) | ${rows.fps.join(" | ")} |`);
+  console.log(`| twelve widgets: median frame interval, ms | ${rows.gap.join(" | ")} |`);
+  console.log(`| twelve widgets: summed median script per frame, ms | ${rows.script.join(" | ")} |`);
+}

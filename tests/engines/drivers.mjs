@@ -4,7 +4,8 @@
 // selenium-manager is never asked to find or download a browser or a driver.
 // Chromium and Firefox sessions ask for BiDi (`webSocketUrl`), which their
 // drivers have; WebKitGTK's driver speaks classic WebDriver only.
-import { spawn } from "node:child_process";
+import { execFileSync, spawn } from "node:child_process";
+import { fileURLToPath } from "node:url";
 import { Builder } from "selenium-webdriver";
 
 /** @typedef {{ name: string, bidi: boolean, driverPort: number, command: string[], capabilities: object }} Engine */
@@ -44,9 +45,31 @@ export function engines(basePort, env = process.env) {
     out.push({
       name: "webkit", bidi: false, driverPort: basePort + 3,
       // MiniBrowser has no headless mode: an X server it can draw into.
-      command: [...(env.WMS_XVFB_RUN ? [env.WMS_XVFB_RUN, "-a", "-s", "-screen 0 1600x1200x24"] : []), env.WMS_WEBKITDRIVER, `--port=${basePort + 3}`],
+      command: [...(env.WMS_XVFB_RUN ? [env.WMS_XVFB_RUN, "-a", "-s", "-screen 0 1920x2600x24"] : []), env.WMS_WEBKITDRIVER, `--port=${basePort + 3}`],
       capabilities: { browserName: "MiniBrowser", "webkitgtk:browserOptions": { args: ["--automation"] } },
     });
+  return out;
+}
+
+/**
+ * The WMS_* paths above as scripts/toolchain.sh finds them (its find_*
+ * functions are the one place that knows where browsers live), for the
+ * variables not already set. Absent tools stay unset.
+ */
+export function toolchainEnv(env = process.env) {
+  const toolchain = fileURLToPath(new URL("../../scripts/toolchain.sh", import.meta.url));
+  const script = `source "$1"
+    c=$(find_chromium) && d=$(find_chromedriver) || { c=; d=; }
+    f=$(find_firefox) && g=$(find_geckodriver) || { f=; g=; }
+    w=$(find_webkitdriver) && have_display || w=
+    x=; [ -n "$w" ] && [ -z "\${DISPLAY:-}" ] && x=$(command -v xvfb-run)
+    printf '%s\\n' "$c" "$d" "$f" "$g" "$w" "$x"`;
+  const lines = execFileSync("bash", ["-c", script, "toolchain", toolchain], { encoding: "utf8", env }).split("\n");
+  const names = ["WMS_CHROMIUM", "WMS_CHROMEDRIVER", "WMS_FIREFOX", "WMS_GECKODRIVER", "WMS_WEBKITDRIVER", "WMS_XVFB_RUN"];
+  const out = { ...env };
+  names.forEach((n, i) => {
+    if (out[n] === undefined && lines[i]) out[n] = lines[i];
+  });
   return out;
 }
 

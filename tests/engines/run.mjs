@@ -5,9 +5,9 @@
 //
 //   node tests/engines/run.mjs [--engines chromium,firefox,webkit] [--grep REGEXP] [--dist DIR]
 //
-// The browser and driver paths come from the environment (WMS_CHROMIUM,
-// WMS_CHROMEDRIVER, WMS_FIREFOX, WMS_GECKODRIVER, WMS_WEBKITDRIVER,
-// WMS_XVFB_RUN; scripts/test-engines.sh sets them from scripts/toolchain.sh).
+// The browser and driver paths: WMS_CHROMIUM, WMS_CHROMEDRIVER, WMS_FIREFOX,
+// WMS_GECKODRIVER, WMS_WEBKITDRIVER, WMS_XVFB_RUN where set, else where
+// scripts/toolchain.sh finds them (CHROME_PATH, GECKODRIVER, … point it elsewhere).
 // Ports: WMS_ENGINE_PORT for the pages (default 4183), the next four for the
 // drivers. Every test fails on any page error (uncaught exception,
 // unhandled rejection, console error or warning, failed load) unless it
@@ -15,7 +15,7 @@
 import { readdir } from "node:fs/promises";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { parseArgs } from "node:util";
-import { engines, startSession, stopAll } from "./drivers.mjs";
+import { engines, startSession, stopAll, toolchainEnv } from "./drivers.mjs";
 import { start } from "./server.mjs";
 import { Page } from "./page.mjs";
 import { tests } from "./harness.mjs";
@@ -31,7 +31,7 @@ if (!chosen.length) {
   process.exit(2);
 }
 const wanted = opt.engines?.split(",");
-const list = engines(PORT + 1).filter((e) => !wanted || wanted.includes(e.name));
+const list = engines(PORT + 1, toolchainEnv()).filter((e) => !wanted || wanted.includes(e.name));
 if (!list.length) {
   console.error("no engine to run: set the browser and driver paths (see scripts/test-engines.sh)");
   process.exit(2);

@@ -22,8 +22,14 @@ export function inject(html) {
   return html.slice(0, at) + PROBE + html.slice(at);
 }
 
-/** Serves `root` (through scripts/serve.mjs) with the suite's additions on `port`. */
-export async function start(root, port) {
+/**
+ * Serves `root` (through scripts/serve.mjs) with the suite's additions on
+ * `port`. `isolate` adds the two headers that make the pages cross-origin
+ * isolated, where every engine times `performance.now()` finely (Firefox and
+ * WebKit round it to 1 ms otherwise), for scripts/measure-budgets.mjs.
+ */
+export async function start(root, port, { isolate = false } = {}) {
+  const extra = isolate ? { "cross-origin-opener-policy": "same-origin", "cross-origin-embedder-policy": "require-corp" } : {};
   const inner = await serve(root, 0);
   const innerPort = inner.address().port;
   const front = createServer(async (req, res) => {
@@ -34,7 +40,7 @@ export async function start(root, port) {
       try {
         const body = await readFile(`${HERE}${name === "errors.js" ? "" : "pages/"}${name}`, "utf8");
         const ext = name.slice(name.lastIndexOf("."));
-        res.writeHead(200, { "content-type": TYPES[ext], "cache-control": "no-store" });
+        res.writeHead(200, { "content-type": TYPES[ext], "cache-control": "no-store", ...extra });
         res.end(ext === ".html" ? inject(body) : body);
       } catch {
         res.writeHead(404).end();
@@ -43,7 +49,7 @@ export async function start(root, port) {
     }
     const up = request({ host: "127.0.0.1", port: innerPort, path: req.url, method: req.method, headers: req.headers }, (r) => {
       if (!String(r.headers["content-type"]).startsWith("text/html")) {
-        res.writeHead(r.statusCode, r.headers);
+        res.writeHead(r.statusCode, { ...r.headers, ...extra });
         return void r.pipe(res);
       }
       const chunks = [];
@@ -51,7 +57,7 @@ export async function start(root, port) {
       r.on("end", () => {
         const body = inject(Buffer.concat(chunks).toString("utf8"));
         const { "content-length": _, ...headers } = r.headers;
-        res.writeHead(r.statusCode, headers);
+        res.writeHead(r.statusCode, { ...headers, ...extra });
         res.end(body);
       });
     });
