@@ -139,7 +139,7 @@ test("θ̇ shows its dot in the frequency-response axis label", async (page) => 
     protos.forEach((p, k) =>
       (p.fillText = function (text, x, y, ...rest) {
         if (String(text).includes("θ"))
-          calls.push({ ctx: this, text: String(text), x, y, font: this.font, align: this.textAlign, baseline: this.textBaseline, direction: this.direction, m: this.getTransform() });
+          calls.push({ ctx: this, text: String(text), x, y, font: this.font, align: this.textAlign, baseline: this.textBaseline, m: this.getTransform(), size: `${this.canvas.width}x${this.canvas.height}` });
         return saved[k].call(this, text, x, y, ...rest);
       }),
     );
@@ -167,7 +167,8 @@ test("θ̇ shows its dot in the frequency-response axis label", async (page) => 
       for (let k = 3; k < img.length; k += 4) ink += img[k] / 255;
       return ink;
     };
-    const out = calls.map((c) => {
+    // A canvas resized since (a layer sized for a passing layout) was cleared: only what is still there counts.
+    const out = calls.filter((c) => c.size === `${c.ctx.canvas.width}x${c.ctx.canvas.height}`).map((c) => {
       // The control: the same text without any dot, drawn alone on a clear canvas of the same size and transform.
       const plain = document.createElement("canvas");
       plain.width = c.ctx.canvas.width;
@@ -182,8 +183,10 @@ test("θ̇ shows its dot in the frequency-response axis label", async (page) => 
     document.documentElement.removeAttribute("data-theme");
     return out;
   });
-  const axis = found.filter((c) => c.text.includes("ω"));
-  assert.ok(axis.length > 0, `the axis label is drawn with a θ (texts with θ: ${JSON.stringify(found.map((c) => c.text))})`);
+  // The θ meant to carry a dot: followed by U+0307, or drawn alone (a label
+  // renderer that draws the dot itself writes the letter on its own).
+  const axis = found.filter((c) => /θ\u0307/.test(c.text) || c.text === "θ");
+  assert.ok(axis.length > 0, `the axis label's θ is drawn (texts with θ: ${JSON.stringify(found.map((c) => c.text))})`);
   for (const c of axis) {
     const [dot, control] = [c.dot.toFixed(2), c.control.toFixed(2)];
     assert.ok(c.control <= 0.5, `the plain θ's band has ink (${control} px) in ${JSON.stringify(c.text)}: the measurement is off`);

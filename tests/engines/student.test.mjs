@@ -10,7 +10,8 @@ import { Key } from "selenium-webdriver";
 import { test, sleep } from "./harness.mjs";
 
 const simTime = (page, i = 0) => page.widget((el) => el.sim.time, i);
-const text = async (el) => (await el.getText()).trim();
+/** Whether a play button says it is playing (aria-pressed="true"). */
+const pressed = async (el) => (await el.getAttribute("aria-pressed")) === "true";
 
 /** The shown play button of widget `i` (the transport's or, without controls, the mini bar's). */
 async function play(page, i = 0) {
@@ -58,14 +59,14 @@ test("Play and Pause stop and resume simulated time", async (page) => {
   await page.ready();
   await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0.05, { what: "time to advance while playing" });
   const button = await play(page);
-  assert.equal(await text(button), "Pause");
+  assert.equal(await pressed(button), true, "playing");
   await button.click();
-  assert.equal(await text(button), "Play");
+  assert.equal(await pressed(button), false, "paused");
   const t = await simTime(page);
   await sleep(400);
   assert.equal(await simTime(page), t, "time stands still while paused");
   await button.click();
-  assert.equal(await text(button), "Pause");
+  assert.equal(await pressed(button), true, "playing again");
   await page.until((t) => document.querySelector("washing-machine-sim").sim.time > t, { args: [t], what: "time to advance again" });
 });
 
@@ -101,7 +102,8 @@ test("choosing a preset from the menu loads it", async (page) => {
     await (await page.part(`[data-act="preset"] option[value="${name}"]`)).click();
     await page.until((name) => document.querySelector("washing-machine-sim").preset === name, { args: [name], what: `preset ${name}` });
     const got = await page.widget((el) => ({ note: el.shadowRoot.querySelector("[data-note]").textContent, params: el.sim.params() }));
-    assert.equal(got.note, PRESETS[name].note);
+    // The note as read: "ω_n" is set as ω with a subscript n.
+    assert.equal(got.note.replace(/\s+/g, " "), PRESETS[name].note.replace(/_\{([^}]*)\}|_/g, "$1"));
     for (const [k, v] of Object.entries(PRESETS[name].params)) assert.equal(got.params[k], v, `${name}: ${k}`);
   }
 });
@@ -114,9 +116,9 @@ test("the textbook page's three figures run, pause and take input independently"
   const mini = await play(page, 0);
   await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", mini);
   await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0, { what: "figure 9.7 to run" });
-  assert.equal(await text(mini), "Pause");
+  assert.equal(await pressed(mini), true, "figure 9.7 plays");
   await mini.click();
-  assert.equal(await text(mini), "Play");
+  assert.equal(await pressed(mini), false, "figure 9.7 paused");
   const t0 = await simTime(page, 0);
   // Figure 9.9: paused until Play; its damping box is one of the two sliders it keeps.
   const params0 = JSON.stringify(await page.widget((el) => el.sim.params(), 0));
