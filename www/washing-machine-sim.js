@@ -306,7 +306,8 @@ export class WashingMachineSim extends HTMLElement {
    * change that follows a key which only moves the selection (arrows,
    * Home/End, Page keys, type-ahead) waits for Enter or for the menu to lose
    * focus; Escape puts the loaded preset back. A mouse or touch choice, or
-   * one made in the open list, applies at once.
+   * one made in the open list (whose keys the page does not see, and which
+   * fires one change when it closes), applies at once.
    */
   wirePresetMenu(on) {
     const menu = /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]'));
@@ -323,6 +324,8 @@ export class WashingMachineSim extends HTMLElement {
       const k = /** @type {KeyboardEvent} */ (e);
       if (k.key === "Enter") {
         browsing = false;
+        // A choice waiting is loaded; Enter then does not also open the list (Chromium on Linux opens it on Enter).
+        if (pending) k.preventDefault();
         commit();
       } else if (k.key === "Escape" && pending) {
         pending = false;
@@ -891,6 +894,8 @@ export class WashingMachineSim extends HTMLElement {
         weight: d.totalMass * p.gravity,
         forcing: this.overlays.forcing,
         envelope: this.overlays.envelope,
+        unbalance: p.clothesMass * p.eccentricity,
+        stiffness: p.stiffness,
       });
     }
     if (this.shown.response) {

@@ -104,7 +104,8 @@ export function widgetDom(id) {
           { "data-needs": "scene" },
           "Motion ×",
           h("input", { type: "range", min: 0, max: 2.3, step: 0.01, "data-act": "mag", "aria-label": "Motion magnification" }),
-          h("output", { "data-out": "mag" }),
+          // Not an <output>: that is a live region of its own, and the widget has one.
+          h("span", { "data-out": "mag" }),
         ),
         h(
           "label",

@@ -85,9 +85,13 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.with-controls .figs .panel { padding: 4px 8px; }
   .wms.with-controls .scene canvas { aspect-ratio: 2.4 / 1; max-height: 24vh; }
   .wms.with-controls .chart canvas { aspect-ratio: 2 / 1; max-height: 28vh; }
-  /* Right under the figures: the sliders, then the buttons and readouts. */
-  .wms.with-controls .controls { order: 1; }
-  .wms.with-controls .transport, .wms.with-controls .response { order: 2; }
+  /* Under the figures: the buttons and the preset, the sliders, then the note, readouts and response. */
+  .wms.with-controls .transport { display: contents; }
+  .wms.with-controls .transport > * { background: var(--wms-panel); border-radius: 8px; padding: 8px; margin: 0; }
+  .wms.with-controls .transport > .bar { order: 1; }
+  .wms.with-controls .controls { order: 2; }
+  .wms.with-controls .transport > .note, .wms.with-controls .transport > .readouts { order: 3; }
+  .wms.with-controls .response { order: 4; }
 }
 @container (min-width: 720px) {
   .wms.full {
@@ -116,10 +120,12 @@ button {
 }
 button.primary { background: var(--wms-accent); border-color: var(--wms-accent); color: var(--wms-on-accent); min-width: 76px; }
 /* The play toggle's icon: its accessible name stays "Play" (the empty alternative text keeps the icon out of it). */
-button[data-act="play"]::before { content: "▶" / ""; display: inline-block; width: 1.2em; font-size: 0.9em; }
+button[data-act="play"]::before { content: "▶" / ""; display: inline-block; min-width: 1em; margin-right: 0.4em; font-size: 0.85em; text-align: center; }
 button[data-act="play"][aria-pressed="true"]::before { content: "❚❚" / ""; letter-spacing: -0.1em; }
 button[data-act="play"][aria-pressed="true"] { box-shadow: inset 0 2px 3px rgb(0 0 0 / 35%); }
 select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-radius: 6px; padding: 4px 6px; min-height: 32px; max-width: 100%; }
+/* A width in % makes the menu compressible: its longest option no longer sets the widget's narrowest width (reflow at 320 px). */
+.bar select { width: 100%; max-width: 20em; flex: 1 1 12em; }
 :focus-visible { outline: 3px solid var(--wms-focus); outline-offset: 2px; }
 .controls { display: grid; gap: 10px; }
 .sliders { display: grid; gap: 6px 16px; grid-template-columns: 1fr; }
@@ -136,6 +142,12 @@ input[type="range"] { height: 24px; margin: 0; }
 .num input.short { width: 6em; }
 .num span { font-size: 12px; color: var(--wms-muted); }
 .num input[aria-invalid="true"] { border-color: var(--wms-warn); }
+/* Narrow: the label above its boxes, and the boxes may wrap (nothing wider than the column at 320 px). */
+@container (max-width: 420px) {
+  .field { grid-template-columns: minmax(0, 1fr); }
+  .num { justify-content: start; flex-wrap: wrap; }
+  .num input.short { width: 5.5em; }
+}
 .field .msg { grid-column: 1 / -1; font-size: 12px; color: var(--wms-warn); min-height: 0; }
 .readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(230px, 1fr)); gap: 2px 14px; margin: 0; }
 /* Term and value on one line while they fit, else the value wraps below, right-aligned: nothing is clipped at 320 px (WCAG 1.4.10). */
