@@ -4,8 +4,11 @@ import { test, sleep } from "./harness.mjs";
 
 // 1. A ResizeObserver loop error at load (about 2 % of loads in WebKitGTK),
 // with a canvas whose backing store missed its box's final size.
-const LOADS = Number(process.env.WMS_ENGINE_LOADS ?? 50);
-test(`${LOADS} page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio`, async (page) => {
+// 50 loads in WebKitGTK, where it showed (a 2 % defect then shows with odds
+// of 64 %), 20 in the others; WMS_ENGINE_LOADS sets the count for all.
+const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? (engine === "webkit" ? 50 : 20));
+test("repeated page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio", async (page) => {
+  const LOADS = loads(page.engine);
   // Both pages, at a desktop width and at WebKitGTK's default window width,
   // where the defect was seen (the scene's box 443 px wide).
   const paths = ["/index.html", "/textbook.html"];
@@ -33,7 +36,7 @@ test(`${LOADS} page loads: no ResizeObserver loop error, every canvas's backing 
     });
     assert.deepEqual(off, [], `load ${n + 1} of ${LOADS} (${path})`);
   }
-}, { timeout: 15_000 + LOADS * 4000 });
+}, { timeout: 15_000 + loads("webkit") * 4000 });
 
 // 2. The dot of θ̇. Wherever the page draws a θ that is meant to carry a dot
 // (in HTML, or with fillText on a canvas), there must be ink just above
