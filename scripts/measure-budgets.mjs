@@ -2,7 +2,8 @@
 // `node scripts/measure-budgets.mjs`. Items 2 and 3 in Chromium, Firefox and
 // WebKitGTK through WebDriver (tests/engines/drivers.mjs; WMS_BUDGET_RUNS runs
 // per engine, default 5, WMS_BUDGET_ENGINES=chromium,firefox to choose), one
-// column per engine; the others in headless Chromium through Playwright.
+// column per engine; the others in headless Chromium through Playwright
+// (WMS_BUDGET_ONLY=engines skips them).
 //   1. bytes the embed transfers (JS, wasm, CSS), gzipped at level 9;
 //   2. script time per frame for one playing widget (its own step + draw
 //      work), from the element's frameStats() after 5 s of a spin-up;
@@ -22,6 +23,12 @@ import { start } from "../tests/engines/server.mjs";
 const DIST = process.env.WMS_DIST ?? "dist";
 const server = await serve(DIST, 0);
 const base = `http://127.0.0.1:${server.address().port}`;
+if (process.env.WMS_BUDGET_ONLY === "engines") {
+  // Items 2 and 3 alone (WMS_BUDGET_ONLY=engines), e.g. to compare two builds back to back.
+  await perEngine();
+  server.close();
+  process.exit(0);
+}
 const browser = await chromium.launch(launchOptions());
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
 const ready = (page) =>

@@ -1,7 +1,9 @@
 // The three engines through W3C WebDriver, with selenium-webdriver as the
 // client. Each driver is started here from an explicit path, on an explicit
-// port, and the client only connects to it (`usingServer`), so
-// selenium-manager is never asked to find or download a browser or a driver.
+// port, and the client only connects to it (`usingServer`, with the
+// SELENIUM_REMOTE_URL-style overrides off), so selenium-manager is never
+// asked to find or download a browser or a driver: the suite passes in a
+// network namespace with nothing but loopback.
 // Chromium and Firefox sessions ask for BiDi (`webSocketUrl`), which their
 // drivers have; WebKitGTK's driver speaks classic WebDriver only.
 import { execFileSync, spawn } from "node:child_process";
@@ -115,7 +117,7 @@ export async function startSession(engine, log = () => {}) {
     killers.add(kill);
     try {
       await waitReady(engine.driverPort, child);
-      const driver = await new Builder().usingServer(`http://127.0.0.1:${engine.driverPort}`).withCapabilities(engine.capabilities).build();
+      const driver = await new Builder().disableEnvironmentOverrides().usingServer(`http://127.0.0.1:${engine.driverPort}`).withCapabilities(engine.capabilities).build();
       await driver.manage().setTimeouts({ script: 20_000, pageLoad: 30_000 });
       const stop = async () => {
         try { await Promise.race([driver.quit(), sleep(10_000)]); } catch {}
