@@ -683,7 +683,7 @@ export class WashingMachineSim extends HTMLElement {
     const custom = /** @type {HTMLOptionElement} */ (ts.querySelector("[data-custom]"));
     custom.hidden = TIME_SCALES.includes(this.timeScale);
     custom.value = custom.hidden ? "" : String(this.timeScale);
-    custom.textContent = custom.hidden ? "" : `×${fmt(this.timeScale)} slow motion`;
+    setText(custom, custom.hidden ? "" : `×${fmt(this.timeScale)} slow motion`);
     ts.value = String(this.timeScale);
     /** @type {HTMLInputElement} */ (this.$('[data-act="forcing"]')).checked = this.overlays.forcing;
     /** @type {HTMLInputElement} */ (this.$('[data-act="envelope"]')).checked = this.overlays.envelope;

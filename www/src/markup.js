@@ -66,11 +66,33 @@ export function widgetDom(id) {
       h(
         "p",
         { class: "caption" },
-        "Green: the steady amplitude theory predicts for each speed; blue: the amplitude measured from the motion (traced while the speed changes); ring: the target speed.",
+        rich(
+          "Green line: theory X(r), the steady amplitude at each speed; green dot: theory at the speed now. Blue: the amplitude measured from the motion, traced while the speed changes, with a ring at the speed now. Small grey ring: the target speed. Dashed: X = m_c e / m_T, the amplitude approached far above resonance (1 on the right-hand scale, X m_T / (m_c e)).",
+        ),
       ),
       h("div", { class: "sr", "data-table": "response" }),
     ),
-    h("div", { class: "panel mini bar", "data-panel": "mini" }, play(), button("reset", "Reset"), h("span", { class: "summary", "data-out": "summary" })),
+    h(
+      "div",
+      { class: "panel mini bar", "data-panel": "mini" },
+      play(),
+      button("reset", "Reset"),
+      // Fixed words and notation, with a text node per number (readouts.js writes them).
+      h(
+        "span",
+        { class: "summary", "data-out": "summary" },
+        "r = ",
+        h("span", { "data-sum": "r" }, "—"),
+        " · X = ",
+        h("span", { "data-sum": "x" }, "—"),
+        " · measured ",
+        h("span", { "data-sum": "xm" }, "—"),
+        " · ",
+        rich("F_floor"),
+        " ",
+        h("span", { "data-sum": "floor" }, "—"),
+      ),
+    ),
     h(
       "div",
       { class: "panel transport", "data-panel": "controls" },

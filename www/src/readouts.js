@@ -88,7 +88,11 @@ export function writeReadouts($, sim, d, p, measured, hop) {
   out("yeq", mm(d.equilibrium));
   $('[data-out="floor"]').classList.toggle("hop", hop);
   const summary = $('[data-out="summary"]');
-  setText(summary, `r = ${r} · X = ${x} · measured ${xm} · F floor ${whole(ff)} N${hop ? " (hops!)" : ""}`);
+  const sum = (k, v) => setText($(`[data-sum="${k}"]`), v);
+  sum("r", r);
+  sum("x", x);
+  sum("xm", xm);
+  sum("floor", `${whole(ff)} N${hop ? " (hops!)" : ""}`);
   summary.classList.toggle("hop", hop);
   return { ft, weight };
 }

@@ -149,7 +149,7 @@ input[type="range"] { height: 24px; margin: 0; }
   .num input.short { width: 5.5em; }
 }
 .field .msg { grid-column: 1 / -1; font-size: 12px; color: var(--wms-warn); min-height: 0; }
-.readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(230px, 1fr)); gap: 2px 14px; margin: 0; }
+.readouts { display: grid; grid-template-columns: repeat(auto-fill, minmax(min(300px, 100%), 1fr)); gap: 2px 14px; margin: 0; }
 /* Term and value on one line while they fit, else the value wraps below, right-aligned: nothing is clipped at 320 px (WCAG 1.4.10). */
 .readouts div { display: flex; flex-wrap: wrap; justify-content: space-between; gap: 0 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
 .readouts dt { color: var(--wms-muted); white-space: nowrap; }
