@@ -272,20 +272,25 @@ test("Spin up from rest shows and says that it set the spin-up time", async ({ p
   await expect(w.locator('[data-out="ts"]')).toBeHidden();
 });
 
-test("notation is markup: subscripts and the dot of θ̇ (MathML, drawn by every engine)", async ({ page }) => {
+test("notation is markup: subscripts and the dot of θ̇ (drawn by CSS, shown by every engine)", async ({ page }) => {
   await page.goto("/index.html");
   await ready(page);
   const w = widget(page);
   const subs = await w.evaluate((el) => [...el.shadowRoot.querySelectorAll("dt sub, .field label sub")].map((s) => s.textContent));
   for (const s of ["n", "T", "0", "floor", "eq", "w", "d", "c", "s"]) expect(subs).toContain(s);
-  const dots = await w.evaluate((el) => [...el.shadowRoot.querySelectorAll("dt math mover")].map((m) => [m.children[0].textContent, m.children[1].textContent, m.getAttribute("accent")]));
-  expect(dots).toContainEqual(["θ", "˙", "true"]);
-  // The dot is drawn above the θ: its box sits higher than the letter's.
-  const [letter, dot] = await w.evaluate((el) => {
-    const m = el.shadowRoot.querySelector('[data-readout="speed"] mover');
-    return [m.children[0].getBoundingClientRect(), m.children[1].getBoundingClientRect()].map((r) => ({ top: r.top, h: r.height }));
+  // θ̇: the letter, a dot drawn above it by CSS (every engine shows it), and "θ dot" for screen readers.
+  const dot = await w.evaluate((el) => {
+    const d = el.shadowRoot.querySelector('[data-readout="speed"] dt .dot');
+    const letter = d.querySelector("[aria-hidden]");
+    const range = document.createRange();
+    range.selectNodeContents(letter);
+    const after = getComputedStyle(letter, "::after");
+    return { letter: letter.textContent, spoken: d.querySelector(".sr").textContent, w: parseFloat(after.width), bg: after.backgroundColor, color: getComputedStyle(letter).color, top: parseFloat(after.top), glyph: range.getBoundingClientRect().height };
   });
-  expect(dot.top).toBeLessThan(letter.top);
+  expect(dot).toMatchObject({ letter: "θ", spoken: "θ dot" });
+  expect(dot.w).toBeGreaterThan(1.5);
+  expect(dot.bg).toBe(dot.color);
+  expect(dot.top).toBeLessThan(0.2 * dot.glyph);
   expect(await page.evaluate(() => document.body.innerHTML.includes("_"))).toBe(false);
 });
 

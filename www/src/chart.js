@@ -154,7 +154,8 @@ export class StripChart {
    * @param {import("./canvas.js").Surface} s
    * @param {Record<string, string>} c
    * @param {SampleBuffer} buf
-   * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean}} o
+   * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean, unbalance: number, stiffness: number}} o
+   *   unbalance m_c e (kg m), stiffness k (N/m): for the forcing's scale
    */
   draw(s, c, buf, o) {
     const { width: w, height: h } = s;
@@ -199,16 +200,29 @@ export class StripChart {
     const ff = this.fixed.force;
     const [fLo, fHi] = ff ? (this.fixedAboutWeight ? [o.weight + ff[0], o.weight + ff[1]] : ff) : [o.weight - fS, o.weight + fS];
     this.envelopeShown = o.envelope && bounded;
-    const forcingScale = forcingMax > 0 ? (theoryMax > 0 ? theoryMax : dyS) / forcingMax : 0;
-    // The forcing's scale follows X; quantized so that it changes (and forces a full repaint) rarely.
+    // The forcing is drawn in displacement units, each sample times the
+    // machine's compliance at that instant's drum speed, X / F0 = X / (m_c e θ̇²)
+    // (1/k at rest): in steady motion its amplitude is X, and during a
+    // spin-up it follows X without a scale that changes the whole trace.
+    // Where X is infinite (undamped resonance) one scale, the Δy axis over
+    // the largest forcing in view, stands in, in steps so it seldom changes.
+    const forcingScale = forcingMax > 0 ? dyS / forcingMax : 0;
     const fq = forcingScale > 0 ? 2 ** (Math.round(Math.log2(forcingScale) * 4) / 4) : 0;
+    const me = o.unbalance;
+    const k = o.stiffness;
+    const forcingOf = (i) => {
+      const w2 = d.speed[i] * d.speed[i];
+      const x = d.theory[i];
+      const h = !Number.isFinite(x) ? fq : me * w2 > 0 ? x / (me * w2) : 1 / k;
+      return d.forcing[i] * h;
+    };
 
-    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && fq > 0},${fq},${o.window},${c.fg},${c.accent}`;
+    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && forcingMax > 0},${bounded ? 0 : fq},${me},${k},${o.window},${c.fg},${c.accent}`;
     const staticKey = `${scales}:${o.weight}:${size}:${!!this.fixed.dy},${!!this.fixed.force}:${ghost ? ghost.t.length + ":" + ghost.t0 : ""}`;
     const staticChanged = this.static.stale(s, staticKey);
     if (staticChanged) {
       const pad = this.padKey;
-      this.drawStatic(this.static.ctx, c, L, size, { t0, dyLo, dyHi, fLo, fHi, weight: o.weight, forcing: o.forcing && fq > 0 });
+      this.drawStatic(this.static.ctx, c, L, size, { t0, dyLo, dyHi, fLo, fHi, weight: o.weight, forcing: o.forcing && forcingMax > 0 });
       // The tick labels asked for another left margin: lay out again now (once), not at some later frame.
       if (this.padKey !== pad && !this.relayout) {
         this.relayout = true;
@@ -230,88 +244,81 @@ export class StripChart {
     }
     this.frameKey = frameKey;
 
-    // The plot layer: shift, then paint the columns that came in.
-    const ctx = this.plot.ctx;
     const P = {
       buf, d, colDt, from, last, W, L, c, s,
       yDy: (v) => L.dev1.y + ((dyHi - v * 1000) / (dyHi - dyLo)) * L.dev1.h,
       yF: (v) => L.dev2.y + ((fHi - v) / (fHi - fLo)) * L.dev2.h,
-      forcing: o.forcing && fq > 0 ? fq : 0,
+      forcing: o.forcing && forcingMax > 0 ? forcingOf : null,
       envelope: this.envelopeShown,
+      bg: /** @type {HTMLCanvasElement | null} */ (null),
     };
-    this.plot.stale(s, "plot");
-    if (plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from < this.shownFrom || last - this.painted > W) {
-      this.plotKey = plotKey;
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, this.plot.canvas.width, this.plot.canvas.height);
-      this.paint(ctx, P, from, last);
-      this.stats.full++;
-    } else {
-      const shift = from - this.shownFrom;
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      if (shift > 0) {
-        for (const p of [L.dev1, L.dev2]) {
-          ctx.save();
-          ctx.beginPath();
-          ctx.rect(p.x, p.y, p.w, p.h);
-          ctx.clip();
-          ctx.globalCompositeOperation = "copy";
-          ctx.drawImage(this.plot.canvas, p.x + shift, p.y, p.w - shift, p.h, p.x, p.y, p.w - shift, p.h);
-          ctx.restore();
-        }
+    const m = s.ctx;
+    const full = plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from < this.shownFrom || last - this.painted > W;
+    const shift = from - this.shownFrom;
+    // Columns whose look depends on the last one painted, which may have gained samples.
+    const dirty = full ? from : Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale));
+    this.plotKey = plotKey;
+    m.setTransform(1, 0, 0, 1, 0, 0);
+    if (!ghost) {
+      // Straight onto the canvas: shift the panes' insides (not their
+      // frames) left, and paint the new columns over the static layer's
+      // copy of them. Everything static inside a pane is the same in every
+      // column (horizontal lines, shading), so the shift cannot smear it.
+      P.bg = this.static.canvas;
+      if (staticChanged || full || this.mode !== "direct") {
+        m.clearRect(0, 0, s.canvas.width, s.canvas.height);
+        m.drawImage(this.static.canvas, 0, 0);
+        this.paint(m, P, from, last);
+        this.stats.full++;
+      } else {
+        if (shift > 0) for (const p of [L.in1, L.in2]) blit(m, p, shift);
+        this.paint(m, P, dirty, last);
+        this.stats.partial++;
       }
-      const a = Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale)); // columns whose look depends on the last one painted, which may have gained samples
-      this.paint(ctx, P, a, last);
-      this.stats.partial++;
+      this.mode = "direct";
+    } else {
+      // With a ghost (static, under the traces, not the same in every
+      // column) the traces scroll in a layer of their own, composited over
+      // the static layer.
+      const ctx = this.plot.ctx;
+      this.plot.stale(s, "plot");
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      if (full || this.mode !== "layered") {
+        ctx.clearRect(0, 0, this.plot.canvas.width, this.plot.canvas.height);
+        this.paint(ctx, P, from, last);
+        this.stats.full++;
+      } else {
+        if (shift > 0) for (const p of [L.in1, L.in2]) blit(ctx, p, shift);
+        this.paint(ctx, P, dirty, last);
+        this.stats.partial++;
+      }
+      if (staticChanged || this.mode !== "layered") {
+        m.clearRect(0, 0, s.canvas.width, s.canvas.height);
+        m.drawImage(this.static.canvas, 0, 0);
+      }
+      for (const r of [L.in1, L.in2]) {
+        m.clearRect(r.x, r.y, r.w, r.h);
+        m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+        m.drawImage(this.plot.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+      }
+      this.mode = "layered";
     }
     this.shownFrom = from;
     this.painted = last;
 
-    // Composite: static, plot, then what moves with time on top.
-    const m = s.ctx;
-    m.setTransform(1, 0, 0, 1, 0, 0);
-    if (staticChanged || !this.composited) {
-      m.clearRect(0, 0, s.canvas.width, s.canvas.height);
-      m.drawImage(this.static.canvas, 0, 0);
-      this.composited = true;
-    }
-    for (const r of [L.dev1, L.dev2, L.devTicks1, L.devTicks2]) {
-      m.clearRect(r.x, r.y, r.w, r.h);
-      m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
-    }
-    for (const r of [L.dev1, L.dev2]) m.drawImage(this.plot.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+    // The time ticks under the lower pane, stamped; none where the axis title "t (s)" sits.
+    const r = L.devTicks2;
+    m.clearRect(r.x, r.y, r.w, r.h);
+    m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
     s.reset();
     this.frameBoxes = [];
-    const boxes = this.frameBoxes;
-    // Time ticks under both panes; none where the axis title "t (s)" sits.
     const scale = s.scale;
-    for (const [pane, row] of [[L.pane1, L.ticks1], [L.pane2, L.ticks2]]) {
-      for (const v of ticks(t0, t0 + o.window, 5)) {
-        const x = (L.dev1.x + Math.floor(v / colDt + 1e-9) - from + 0.5) / scale;
-        const text = tickLabel(v);
-        const half = labelWidth(m, text, size) / 2;
-        if (x - half < pane.x - 2 || x + half > pane.x + pane.w + 4) continue;
-        if (row === L.ticks2 && x + half > L.tTitle.x - 6) continue;
-        boxes.push({ text, ...stampLabel(m, text, x, row.base, scale, { size, align: "center", color: c.muted }) });
-      }
-    }
-    m.fillStyle = c.muted;
-    if (L.dev2.h > 0) {
-      const tag = (text, x, y, align, color) => {
-        const wt = labelWidth(m, text, size);
-        const x0 = align === "right" ? x - wt : x;
-        m.fillStyle = c.panel;
-        m.globalAlpha = 0.85;
-        m.fillRect(x0 - 2, y - size * 0.95, wt + 4, size * 1.25);
-        m.globalAlpha = 1;
-        boxes.push({ text, ...stampLabel(m, text, x, y, scale, { size, align, color }) });
-      };
-      const yW = P.yF(o.weight) / s.scaleY;
-      if (yW > L.pane2.y + size && yW < L.pane2.y + L.pane2.h) tag(`weight ${Math.round(o.weight)} N`, L.pane2.x + 4, yW - 3, "left", c.muted);
-      const zeroY = P.yF(0) / s.scaleY;
-      if (zeroY <= L.pane2.y + L.pane2.h && zeroY >= L.pane2.y + size) {
-        tag("0: lift-off", L.pane2.x + L.pane2.w - 4, Math.min(zeroY + size * 1.05, L.pane2.y + L.pane2.h - 2), "right", c.warn);
-      }
+    for (const v of ticks(t0, t0 + o.window, 5)) {
+      const x = (L.dev1.x + Math.floor(v / colDt + 1e-9) - from + 0.5) / scale;
+      const text = tickLabel(v);
+      const half = labelWidth(m, text, size) / 2;
+      if (x - half < L.pane2.x - 2 || x + half > L.pane2.x + L.pane2.w + 4 || x + half > L.tTitle.x - 6) continue;
+      this.frameBoxes.push({ text, ...stampLabel(m, text, x, L.ticks2.base, scale, { size, align: "center", color: c.muted }) });
     }
   }
 
@@ -340,7 +347,14 @@ export class StripChart {
     const ticks2 = { x: pane2.x - size * 2, y: pane2.y + pane2.h + 1, w: pane2.w + size * 2 + padR, h: row, base: pane2.y + pane2.h + size * 1.15 };
     const titleW = labelWidth(ctx, "t (s)", size);
     const tTitle = { x: pane2.x + pane2.w - titleW, y: ticks2.base };
-    this.geom = { key, pane1, pane2, ticks1, ticks2, tTitle, dev1: dev(pane1), dev2: dev(pane2), devTicks1: dev(ticks1), devTicks2: dev(ticks2) };
+    // Inside the frame line (1 CSS px on the pane's edge): what scrolls.
+    const inner = (p) => {
+      const e = Math.ceil(0.5 * s.scale);
+      return { x: p.x + e, y: p.y + e, w: p.w - 2 * e, h: p.h - 2 * e };
+    };
+    const dev1 = dev(pane1);
+    const dev2 = dev(pane2);
+    this.geom = { key, pane1, pane2, ticks1, ticks2, tTitle, dev1, dev2, in1: inner(dev1), in2: inner(dev2), devTicks2: dev(ticks2) };
     return this.geom;
   }
 
@@ -360,11 +374,16 @@ export class StripChart {
       ctx.lineWidth = 1;
       ctx.beginPath();
       let widest = 0;
-      for (const v of ticks(lo, hi, 4)) {
+      let lastY = -Infinity;
+      // As many ticks as fit a label's height apart (up to 4), and a label only where it clears the one before.
+      for (const v of ticks(lo, hi, Math.max(1, Math.min(4, Math.floor(p.h / (size * 1.5)))))) {
         const y = p.y + p.h - ((v - lo) / (hi - lo)) * p.h;
         ctx.moveTo(p.x, y);
         ctx.lineTo(p.x + p.w, y);
-        const b = label(tickLabel(v), p.x - 5, Math.min(Math.max(y + size * 0.35, p.y + size * 0.7), p.y + p.h + size * 0.35), "right", c.muted);
+        const base = Math.min(Math.max(y + size * 0.35, p.y + size * 0.7), p.y + p.h + size * 0.35);
+        if (Math.abs(base - lastY) < size * 1.25) continue;
+        lastY = base;
+        const b = label(tickLabel(v), p.x - 5, base, "right", c.muted);
         widest = Math.max(widest, b.w);
       }
       ctx.stroke();
@@ -385,9 +404,9 @@ export class StripChart {
       yAxis(pane1, o.dyLo, o.dyHi, this.fixed.dy ? "Δy (mm, fixed)" : "Δy (mm)"),
       yAxis(pane2, o.fLo, o.fHi, this.fixed.force ? "F_floor (N, fixed)" : "F_floor (N)"),
     );
-    // If the tick labels need more room than the layout gave them, lay out again next frame.
+    // If the tick labels need another width than the layout gave them, lay out again (see draw).
     const need = Math.ceil(widest);
-    if (this.tickWidth === undefined || need > this.tickWidth || need < this.tickWidth - size * 2) {
+    if (need !== this.tickWidth) {
       this.tickWidth = need;
       this.padKey = need;
     }
@@ -399,13 +418,12 @@ export class StripChart {
     ctx.beginPath();
     ctx.rect(pane2.x, pane2.y, pane2.w, pane2.h);
     ctx.clip();
+    // Solid: a dash pattern would not survive the chart's scrolling by copy.
     ctx.strokeStyle = c.muted;
-    ctx.setLineDash([5, 4]);
     ctx.beginPath();
     ctx.moveTo(pane2.x, yF(o.weight));
     ctx.lineTo(pane2.x + pane2.w, yF(o.weight));
     ctx.stroke();
-    ctx.setLineDash([]);
     const zeroY = yF(0);
     if (zeroY <= pane2.y + pane2.h) {
       ctx.fillStyle = c.warn;
@@ -461,9 +479,30 @@ export class StripChart {
     };
     legend("Δy", c.accent);
     if (this.envelopeShown) legend("±X steady", c.ok);
-    if (o.forcing) legend("forcing (scaled)", c["accent-2"]);
+    if (o.forcing) legend("forcing (scaled to X)", c["accent-2"]);
     if (g) legend("previous run", c.muted);
     if (this.fixed.dy || this.fixed.force) legend("▮ off scale", c.warn);
+    // The force pane's lines, named between the panes (the time axis is labelled once, below).
+    lx = pane2.x + pane2.w - 2;
+    const ly2 = L.ticks1.base;
+    const zero = yF(0);
+    const swatch = (color, y) => {
+      ctx.strokeStyle = color;
+      ctx.beginPath();
+      ctx.moveTo(lx - size * 1.4, y);
+      ctx.lineTo(lx, y);
+      ctx.stroke();
+      lx -= size * 1.4 + 4;
+    };
+    if (zero <= pane2.y + pane2.h && zero >= pane2.y) {
+      const b = label("0: lift-off", lx, ly2, "right", c.warn);
+      lx = b.x - 4;
+      swatch(c.warn, ly2 - size * 0.35);
+      lx -= size * 0.5;
+    }
+    const b = label(`weight m_T g = ${Math.round(o.weight)} N`, lx, ly2, "right", c.muted);
+    lx = b.x - 4;
+    swatch(c.muted, ly2 - size * 0.35);
   }
 
   /**
@@ -474,7 +513,18 @@ export class StripChart {
     const { L, c, from, colDt, buf, d } = P;
     if (b < a) return;
     const s = P.s;
-    for (const p of [L.dev1, L.dev2]) ctx.clearRect(p.x + a - from, p.y, b - a + 1, p.h);
+    // The columns' span inside each pane's frame, device px.
+    const span = (dev, inn) => {
+      const x0 = Math.max(inn.x, dev.x + a - from);
+      const x1 = Math.min(inn.x + inn.w, dev.x + b + 1 - from);
+      return { x: x0, y: inn.y, w: x1 - x0, h: inn.h };
+    };
+    const spans = [span(L.dev1, L.in1), span(L.dev2, L.in2)];
+    for (const r of spans) {
+      if (r.w <= 0) continue;
+      ctx.clearRect(r.x, r.y, r.w, r.h);
+      if (P.bg) ctx.drawImage(P.bg, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+    }
     // Vertical grid at the time ticks.
     ctx.fillStyle = c.grid;
     const gw = Math.max(1, Math.round(s.scale));
@@ -483,18 +533,22 @@ export class StripChart {
     for (let v = Math.ceil((a * colDt) / dt - 1e-9) * dt; v <= (b + 1) * colDt; v += dt) {
       const col = Math.floor(v / colDt + 1e-9);
       if (col < a || col > b || col === from) continue;
-      for (const p of [L.dev1, L.dev2]) ctx.fillRect(p.x + col - from, p.y, gw, p.h);
+      for (const [i, p] of [L.dev1, L.dev2].entries()) {
+        const r = spans[i];
+        const x = p.x + col - from;
+        if (x >= r.x && x + gw <= r.x + r.w) ctx.fillRect(x, r.y, gw, r.h);
+      }
     }
     const k0 = Math.max(0, buf.firstAfter((a - 6) * colDt) - 1);
     const k1 = Math.min(buf.length, buf.firstAfter((b + 4) * colDt) + 1);
-    const clip = (p) => {
+    const clip = (r) => {
       ctx.save();
       ctx.beginPath();
-      ctx.rect(p.x + a - from, p.y, b - a + 1, p.h);
+      ctx.rect(r.x, r.y, Math.max(0, r.w), r.h);
       ctx.clip();
     };
     const sc = s.scale;
-    clip(L.dev1);
+    clip(spans[0]);
     if (P.envelope) {
       ctx.fillStyle = c.ok;
       const dash = Math.max(1, Math.round(7 * sc));
@@ -504,12 +558,12 @@ export class StripChart {
     }
     if (P.forcing) {
       ctx.fillStyle = c["accent-2"];
-      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.forcing[i] * P.forcing), 1.2 * sc, null);
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(P.forcing(i)), 1.2 * sc, null);
     }
     ctx.fillStyle = c.accent;
     const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     ctx.restore();
-    clip(L.dev2);
+    clip(spans[1]);
     ctx.fillStyle = c.fg;
     const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
     ctx.restore();
@@ -517,16 +571,32 @@ export class StripChart {
     if (over1 || over2) {
       ctx.fillStyle = c.warn;
       const m = Math.max(2, Math.round(3 * sc));
-      for (const [p, over] of [[L.dev1, over1], [L.dev2, over2]]) {
+      for (const [i, over] of [over1, over2].entries()) {
         if (!over) continue;
+        const p = [L.dev1, L.dev2][i];
+        const r = spans[i];
         for (let col = a; col <= b; col++) {
           const f = over[col - a];
-          if (f & 1) ctx.fillRect(p.x + col - from, p.y, 1, m);
-          if (f & 2) ctx.fillRect(p.x + col - from, p.y + p.h - m, 1, m);
+          const x = p.x + col - from;
+          if (x < r.x || x >= r.x + r.w) continue;
+          if (f & 1) ctx.fillRect(x, r.y, 1, m);
+          if (f & 2) ctx.fillRect(x, r.y + r.h - m, 1, m);
         }
       }
     }
   }
+}
+
+/** Shifts the inside of pane rect `p` (device px) left by `shift` columns. */
+function blit(ctx, p, shift) {
+  if (shift >= p.w) return;
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(p.x, p.y, p.w - shift, p.h);
+  ctx.clip();
+  ctx.globalCompositeOperation = "copy";
+  ctx.drawImage(ctx.canvas, p.x + shift, p.y, p.w - shift, p.h, p.x, p.y, p.w - shift, p.h);
+  ctx.restore();
 }
 
 /** Scratch columns for `band`, grown once to the widest chart. */

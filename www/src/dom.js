@@ -32,12 +32,11 @@ function append(parent, children) {
   }
 }
 
-const MATHML = "http://www.w3.org/1998/Math/MathML";
 
 /**
  * Notation as markup: "m_T", "F_floor", "F_{0}" get a real <sub>; a letter
- * followed by U+0307 ("θ̇") becomes MathML's <mover> with a dot accent,
- * which every engine draws (WebKit drops the combining mark in HTML text).
+ * followed by U+0307 ("θ̇") gets a drawn dot (see dotted), which every
+ * engine shows (WebKit drops the combining mark in HTML text).
  * Everything else stays text. Only for the widget's own labels: a value
  * someone typed is never passed through here.
  * @param {string} text @returns {Node[]}
@@ -56,18 +55,14 @@ export function rich(text) {
   return out;
 }
 
-/** "θ̇" as MathML: <math><mover accent><mi>θ</mi><mo>˙</mo></mover></math>. @param {string} base */
+/**
+ * "θ̇" as a letter with a dot drawn by CSS (.dot in styles.js) above it, and
+ * "θ dot" for screen readers. WebKit drops the combining mark in HTML text
+ * and did not show MathML's <mover> accent either; a drawn dot shows
+ * everywhere. @param {string} base
+ */
 function dotted(base) {
-  const el = (tag, ...kids) => {
-    const e = document.createElementNS(MATHML, tag);
-    e.append(...kids);
-    return e;
-  };
-  const mover = el("mover", el("mi", base), el("mo", "˙"));
-  mover.setAttribute("accent", "true");
-  const math = el("math", mover);
-  math.setAttribute("class", "dot");
-  return math;
+  return h("span", { class: "dot" }, h("span", { "aria-hidden": "true" }, base), h("span", { class: "sr" }, `${base} dot`));
 }
 
 /** A label as a screen reader should hear it in an attribute or a live message: "m_T" → "m T", "θ̇" stays. @param {string} text */

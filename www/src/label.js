@@ -78,13 +78,26 @@ export function plainText(text) {
   return parse(text).map((r) => r.text + (r.dot ? DOT : "")).join("");
 }
 
-/** Width of a label in the context's units, at `size` CSS px. */
-export function labelWidth(ctx, text, size, weight = "") {
-  let w = 0;
+// Text is measured on a canvas outside the document, and widths are kept:
+// setting `font` on a canvas in the page makes Chromium bring the page's
+// style up to date first, which with several widgets writing readouts costs
+// more than all the drawing (measured: 2.4 ms per widget and frame with 12).
+const measurer = /** @type {CanvasRenderingContext2D} */ (document.createElement("canvas").getContext("2d"));
+/** @type {Map<string, number>} */
+const widths = new Map();
+
+/** Width of a label in CSS px at `size` CSS px (`_ctx` is unused: measuring happens off the page). */
+export function labelWidth(_ctx, text, size, weight = "") {
+  const key = `${weight}|${size}|${text}`;
+  let w = widths.get(key);
+  if (w !== undefined) return w;
+  w = 0;
   for (const r of parse(text)) {
-    ctx.font = font(r.sub ? size * SUB : size, weight);
-    w += ctx.measureText(r.text).width;
+    measurer.font = font(r.sub ? size * SUB : size, weight);
+    w += measurer.measureText(r.text).width;
   }
+  if (widths.size > 2000) widths.clear();
+  widths.set(key, w);
   return w;
 }
 
@@ -162,4 +175,45 @@ export function stampLabel(ctx, text, x, y, scale, o) {
   const dy = Math.round((y - st.base) * scale) / scale;
   ctx.drawImage(st.c, dx, dy, st.c.width / scale, st.c.height / scale);
   return { x: left, y: y - o.size * 0.95, w: st.w, h: o.size * 1.2 };
+}
+
+/**
+ * One place on a panel for text that changes (a clock, a flag): rendered
+ * into its own small canvas off the page when the text changes, then copied.
+ */
+export class TextSlot {
+  constructor() {
+    this.canvas = document.createElement("canvas");
+    this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext("2d"));
+    this.key = "";
+    this.w = 0;
+    this.pad = 2;
+    this.base = 0;
+  }
+  /** Same contract as stampLabel. @param {CanvasRenderingContext2D} ctx @param {string} text @param {number} scale */
+  draw(ctx, text, x, y, scale, o) {
+    const key = `${text}|${o.size}|${o.weight ?? ""}|${o.color}|${scale}`;
+    if (key !== this.key) {
+      this.key = key;
+      const g = this.ctx;
+      this.w = labelWidth(g, text, o.size, o.weight);
+      const cw = Math.max(1, Math.ceil((this.w + 2 * this.pad) * scale));
+      const ch = Math.max(1, Math.ceil(o.size * 1.6 * scale));
+      if (this.canvas.width < cw || this.canvas.height !== ch) {
+        this.canvas.width = Math.max(cw, Math.ceil(this.canvas.width * 1.25));
+        this.canvas.height = ch;
+      }
+      g.setTransform(1, 0, 0, 1, 0, 0);
+      g.clearRect(0, 0, this.canvas.width, this.canvas.height);
+      g.setTransform(scale, 0, 0, scale, 0, 0);
+      g.fillStyle = o.color;
+      this.base = o.size * 1.05;
+      drawLabel(g, text, this.pad, this.base, { size: o.size, weight: o.weight });
+    }
+    const left = o.align === "right" ? x - this.w : o.align === "center" ? x - this.w / 2 : x;
+    const dx = Math.round((left - this.pad) * scale) / scale;
+    const dy = Math.round((y - this.base) * scale) / scale;
+    ctx.drawImage(this.canvas, dx, dy, this.canvas.width / scale, this.canvas.height / scale);
+    return { x: left, y: y - o.size * 0.95, w: this.w, h: o.size * 1.2 };
+  }
 }

@@ -26,6 +26,8 @@ export class ResponsePlot {
     this.layer = new Layer();
     this.lastFrame = "";
     this.version = 0;
+    /** What the canvas shows of the trail and markers (for partial repaints). @type {{key: string, n: number, marks: {x: number, y: number, w: number, h: number}[]} | null} */
+    this.drawn = null;
   }
 
   /**
@@ -91,24 +93,74 @@ export class ResponsePlot {
     const frame = `${q(X(o.rNow))},${q(Y(o.xNow))},${q(Y(o.measured))},${q(X(o.rTarget))},${this.trail.n},${this.layer.key}`;
     if (frame === this.lastFrame) return;
     this.lastFrame = frame;
-    s.clear();
-    this.layer.drawTo(s);
-    ctx.save();
-    ctx.beginPath();
-    ctx.rect(p.x, p.y, p.w, p.h);
-    ctx.clip();
-    ctx.lineJoin = "round";
-    ctx.lineCap = "round";
+    // Only what moved is painted again: the markers' last places (from the
+    // layer, with the trail through them) and the trail's new stretch. After
+    // a new layer, or a cleared trail, all of it.
     const t = this.trail;
-    if (t.n > 1) {
+    const d = this.drawn;
+    const whole = !d || d.key !== this.layer.key || t.n < d.n;
+    const trail = (from, clipRect) => {
+      if (t.n - from < 2) return;
+      ctx.save();
+      ctx.beginPath();
+      if (clipRect) {
+        const x0 = Math.max(p.x, clipRect.x);
+        const y0 = Math.max(p.y, clipRect.y);
+        ctx.rect(x0, y0, Math.min(p.x + p.w, clipRect.x + clipRect.w) - x0, Math.min(p.y + p.h, clipRect.y + clipRect.h) - y0);
+      } else ctx.rect(p.x, p.y, p.w, p.h);
+      ctx.clip();
+      ctx.lineJoin = "round";
+      ctx.lineCap = "round";
       ctx.strokeStyle = c.accent;
       ctx.lineWidth = 1.5;
       ctx.beginPath();
-      ctx.moveTo(X(t.r[0]), Y(t.x[0]));
-      for (let i = 1; i < t.n; i++) ctx.lineTo(X(t.r[i]), Y(t.x[i]));
+      let px = X(t.r[from]);
+      let py = Y(t.x[from]);
+      ctx.moveTo(px, py);
+      for (let i = from + 1; i < t.n; i++) {
+        const x = X(t.r[i]);
+        const y = Y(t.x[i]);
+        // Within a clip, only the segments that can reach it.
+        const away = clipRect && (Math.max(x, px) < clipRect.x - 2 || Math.min(x, px) > clipRect.x + clipRect.w + 2 || Math.max(y, py) < clipRect.y - 2 || Math.min(y, py) > clipRect.y + clipRect.h + 2);
+        if (away) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+        px = x;
+        py = y;
+      }
       ctx.stroke();
+      ctx.restore();
+    };
+    if (whole) {
+      s.clear();
+      this.layer.drawTo(s);
+      trail(0, null);
+    } else {
+      for (const r of d.marks) {
+        // Whole device pixels around the old marker, restored from the layer.
+        const k = s.scale;
+        const x0 = Math.floor(r.x * k);
+        const y0 = Math.floor(r.y * k);
+        const x1 = Math.ceil((r.x + r.w) * k);
+        const y1 = Math.ceil((r.y + r.h) * k);
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
+        ctx.drawImage(this.layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+        s.reset();
+        trail(0, { x: x0 / k, y: y0 / k, w: (x1 - x0) / k, h: (y1 - y0) / k });
+      }
+      trail(Math.max(0, d.n - 2), null);
     }
-    ctx.restore();
+    /** @type {{x: number, y: number, w: number, h: number}[]} */
+    const marks = [];
+    const mark = (x, y, r) => marks.push({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
+    // The trail's last stretch too: its end may yet move (addTrail with replace).
+    if (t.n > 1) {
+      const xa = X(t.r[t.n - 2]);
+      const ya = Y(t.x[t.n - 2]);
+      const xb = X(t.r[t.n - 1]);
+      const yb = Y(t.x[t.n - 1]);
+      marks.push({ x: Math.min(xa, xb) - 2, y: Math.min(ya, yb) - 2, w: Math.abs(xb - xa) + 4, h: Math.abs(yb - ya) + 4 });
+    }
     // The markers are not clipped to the plot: the top margin leaves room
     // for a ring at the top of the scale.
     ctx.lineWidth = 1.5;
@@ -117,6 +169,7 @@ export class ResponsePlot {
       ctx.beginPath();
       ctx.arc(X(o.rTarget), p.y + p.h - 5, 4, 0, 2 * Math.PI);
       ctx.stroke();
+      mark(X(o.rTarget), p.y + p.h - 5, 7);
     }
     if (o.rNow >= this.rMin && o.rNow <= this.rMax) {
       // The live operating point on the curve: a dot with a thin dark rim
@@ -129,6 +182,7 @@ export class ResponsePlot {
       ctx.arc(X(o.rNow), yNow, 5, 0, 2 * Math.PI);
       ctx.fill();
       ctx.stroke();
+      mark(X(o.rNow), yNow, 8);
       // The measured amplitude as a ring on top, so it shows even where it
       // coincides with the theory point (the steady state).
       if (Number.isFinite(o.measured)) {
@@ -137,8 +191,10 @@ export class ResponsePlot {
         ctx.beginPath();
         ctx.arc(X(o.rNow), Y(o.measured), 8, 0, 2 * Math.PI);
         ctx.stroke();
+        mark(X(o.rNow), Y(o.measured), 11);
       }
     }
+    this.drawn = { key: this.layer.key, n: t.n, marks };
   }
 
   /** Axes, grid, the theory curve (and its ghost) and the legend; returns the mapping. */
@@ -155,11 +211,8 @@ export class ResponsePlot {
     for (const v of this.x) if (Number.isFinite(v)) peak = Math.max(peak, v);
     const cap = 25 * this.unit;
     const yMax = Math.max(Math.min(peak, cap) * 1.1, this.unit * 1.5, 1e-9);
-    const leftTicks = ticks(0, yMax * 1000, 4);
-    const rightTicks = ticks(0, yMax / this.unit, 4);
-    const tw = (v) => labelWidth(ctx, tickLabel(v), size);
-    const padL = Math.ceil(size * 1.4 + Math.max(...leftTicks.map(tw)) + 8);
-    const padR = Math.ceil(size * 1.4 + Math.max(...rightTicks.map(tw)) + 10);
+    // The legend's rows come first (they set the plot's height, and so how many ticks fit).
+
 
     // The legend, in as many right-aligned rows as the width needs.
     const items = [
@@ -167,6 +220,7 @@ export class ResponsePlot {
       ["dot", "now, theory", c.ok],
       ["ring", "measured (trace and now)", c.accent],
       ["small", "target speed", c.muted],
+      ["dash", "X → m_c e / m_T as r → ∞", c.muted],
     ];
     if (this.ghost) items.push(["ghost", "previous run", c.muted]);
     const sw = size * 1.5; // swatch width
@@ -186,19 +240,35 @@ export class ResponsePlot {
     }
     const lineH = size * 1.35;
     const top = Math.ceil(rows.length * lineH + size * 0.6 + 6);
-    const bottom = Math.ceil(size * 2.9);
-    const p = { x: padL, y: top, w: Math.max(10, w - padL - padR), h: Math.max(10, h - top - bottom) };
+    const bottom = Math.ceil(size * 3.0);
+    const ph = Math.max(10, h - top - bottom);
+    const count = Math.max(1, Math.min(4, Math.floor(ph / (size * 1.5))));
+    const leftTicks = ticks(0, yMax * 1000, count);
+    const rightTicks = ticks(0, yMax / this.unit, count);
+    const tw = (v) => labelWidth(ctx, tickLabel(v), size);
+    const padL = Math.ceil(size * 1.4 + Math.max(...leftTicks.map(tw)) + 8);
+    const padR = Math.ceil(size * 1.4 + Math.max(...rightTicks.map(tw)) + 10);
+    const p = { x: padL, y: top, w: Math.max(10, w - padL - padR), h: ph };
     const X = (r) => p.x + ((r - this.rMin) / (this.rMax - this.rMin)) * p.w;
     const Y = (v) => p.y + p.h - (Math.min(v, yMax * 1.02) / yMax) * p.h;
 
     ctx.lineWidth = 1;
     ctx.strokeStyle = c.grid;
+    let last = Infinity;
     for (const v of leftTicks) {
       const y = Y(v / 1000);
       hline(ctx, p, y);
+      if (last - y < size * 1.25) continue; // a label only where it clears the one below
+      last = y;
       label(tickLabel(v), p.x - 5, y + size * 0.35, "right", c.muted);
     }
-    for (const v of rightTicks) label(tickLabel(v), p.x + p.w + 5, Y(v * this.unit) + size * 0.35, "left", c.muted);
+    last = Infinity;
+    for (const v of rightTicks) {
+      const y = Y(v * this.unit);
+      if (last - y < size * 1.25) continue;
+      last = y;
+      label(tickLabel(v), p.x + p.w + 5, y + size * 0.35, "left", c.muted);
+    }
     ctx.beginPath();
     for (const v of ticks(this.rMin, this.rMax, 6)) {
       const x = X(v);
@@ -207,7 +277,7 @@ export class ResponsePlot {
       label(tickLabel(v), x, p.y + p.h + size * 1.15, "center", c.muted);
     }
     ctx.stroke();
-    label("frequency ratio r = θ̇ / ω_n", p.x + p.w / 2, h - size * 0.35, "center", c.muted);
+    label("frequency ratio r = θ̇ / ω_n", p.x + p.w / 2, h - size * 0.5, "center", c.muted);
     ctx.strokeStyle = c.muted;
     ctx.strokeRect(p.x, p.y, p.w, p.h);
     const vertical = (text, x, turn) => {
@@ -261,10 +331,8 @@ export class ResponsePlot {
     curve(this.r, this.x);
     ctx.restore();
     // What the dashed lines are, on them.
-    // (below the curve, which peaks at r = 1 and tends to the limit from above).
+    // (below the curve, which peaks at r = 1); the horizontal one is in the legend.
     if (1 > this.rMin && 1 < this.rMax) label("r = 1", X(1) + 4, p.y + p.h - 5, "left", c.muted);
-    const yUnit = Y(this.unit);
-    if (yUnit + size * 1.3 < p.y + p.h) label("X → m_c e / m_T", p.x + p.w - 4, yUnit + size * 1.15, "right", c.muted);
 
     // Legend rows, each item a swatch of what is drawn and its name.
     rows.forEach((row, ri) => {
@@ -277,9 +345,9 @@ export class ResponsePlot {
         ctx.lineWidth = it.kind === "ring" ? 2 : 1.5;
         ctx.beginPath();
         const mx = x + sw / 2;
-        if (it.kind === "line" || it.kind === "ghost") {
-          ctx.lineWidth = it.kind === "line" ? 2 : 1.5;
-          if (it.kind === "ghost") ctx.setLineDash([4, 3]);
+        if (it.kind === "line" || it.kind === "ghost" || it.kind === "dash") {
+          ctx.lineWidth = it.kind === "line" ? 2 : it.kind === "ghost" ? 1.5 : 1;
+          if (it.kind !== "line") ctx.setLineDash(it.kind === "ghost" ? [4, 3] : [4, 4]);
           ctx.moveTo(x, y);
           ctx.lineTo(x + sw, y);
           ctx.stroke();

@@ -10,7 +10,7 @@ const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
 import { Layer } from "./canvas.js";
-import { textSize, drawLabel } from "./label.js";
+import { textSize, drawLabel, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
 
 const layer = new WeakMap(); // surface → its static layer (floor, lines, captions)
@@ -54,12 +54,6 @@ export function drawScene(s, c, st) {
 
   /** @type {{text: string, x: number, y: number, w: number, h: number}[]} */
   const boxes = [];
-  const label = (g, text, x, y, align, color, weight = "") => {
-    g.fillStyle = color;
-    const b = drawLabel(g, text, x, y, { size, align, weight });
-    boxes.push({ text, ...b });
-    return b;
-  };
 
   // Static: floor, the equilibrium and free-length lines, the fixed captions.
   let L = layer.get(s);
@@ -87,19 +81,19 @@ export function drawScene(s, c, st) {
     g.setLineDash([5, 4]);
     g.strokeStyle = c.muted;
     line(g, 8, eqY, w - 8, eqY);
-    // Free length: a short dashed mark over the spring foot, with the sag between.
+    // Free length: where the housing's bottom would be on unloaded springs,
+    // a dashed mark beside the housing, with the sag between it and the line.
     if (sagPx > 2) {
       g.setLineDash([2, 3]);
-      line(g, footL - 16, freeY, footL + 16, freeY);
+      line(g, left - 30, freeY, left - 4, freeY);
       g.setLineDash([]);
-      const bx = footL - 22;
+      const bx = left - 17;
       line(g, bx, freeY, bx, eqY);
       line(g, bx - 3, freeY, bx + 3, freeY);
-      line(g, bx - 3, eqY, bx + 3, eqY);
-      if (h >= 220) sl("sag", bx - 5, freeY - 3, "right", c.muted);
+      if (h >= 220) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
     }
     g.setLineDash([]);
-    sl("equilibrium", 8, eqY - 4, "left", c.muted);
+    sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
     sl(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, size * 2.6, "left", c.muted);
     // Below the floor, where a small scene has no room for it.
     if (h >= 220) sl(`y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}`, 8, h - 5, "left", c.muted);
@@ -194,13 +188,15 @@ export function drawScene(s, c, st) {
     ctx.lineTo(ax + 4, bottom + dir * 6);
     ctx.fill();
   }
+  // Text that moves or changes, copied from small canvases off the page
+  // (setting a font on this canvas would make the page recompute its style).
+  const slots = (L.slots ??= [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()]);
+  const put = (i, text, x, y, align, color, weight = "") => boxes.push({ text, ...slots[i].draw(ctx, text, x, y, s.scale, { size, align, color, weight }) });
   // The Δy label beside the arrow, on the housing's side of the dashed line, never on it.
-  label(ctx, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
-
-  // Captions that change.
-  label(ctx, `t = ${st.time.toFixed(2)} s`, 8, size * 1.3, "left", c.fg);
-  if (clipped) label(ctx, "(clipped)", w - 8, size * 2.6, "right", c.muted);
-  if (hop) label(ctx, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
+  put(0, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
+  put(1, `t = ${st.time.toFixed(2)} s`, 8, size * 1.3, "left", c.fg);
+  if (clipped) put(2, "(clipped)", w - 8, size * 2.6, "right", c.muted);
+  if (hop) put(3, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
   return boxes;
 }
 

@@ -58,7 +58,12 @@ export const CSS = `
 .panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
 .panel .heading { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
 sub { font-size: 0.75em; line-height: 0; vertical-align: -0.25em; }
-math.dot { font: inherit; math-style: normal; }
+/* θ̇: the dot drawn above the letter (the combining mark is not shown by WebKit). */
+.dot { position: relative; display: inline-block; }
+.dot > [aria-hidden]::after {
+  content: "" / ""; position: absolute; left: 50%; top: -0.08em; width: 0.16em; height: 0.16em;
+  margin-left: -0.08em; border-radius: 50%; background: currentColor;
+}
 /* Figures side by side (one fills the width); the wrapper of scene and chart takes part in the grid only through them, except on a phone. */
 .figs { display: contents; }
 canvas { display: block; width: 100%; touch-action: manipulation; }
