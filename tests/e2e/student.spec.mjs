@@ -223,6 +223,7 @@ test("readouts: F0, m_T, F_T beside F_floor, the static sag and y_eq, from the s
     return {
       f0: [text("f0"), p.clothesMass * p.eccentricity * speed ** 2],
       mt: [text("mt"), d.totalMass],
+      weight: text("weight"),
       ft: [text("ft"), el.sim.steadyAmplitudeAt(speed) * Math.hypot(p.stiffness, p.damping * speed), d.totalMass * p.gravity],
       sag: [text("sag"), (d.totalMass * p.gravity) / p.stiffness],
       yeq: [text("yeq"), d.equilibrium, p.freeLength - (d.totalMass * p.gravity) / p.stiffness],
@@ -230,7 +231,8 @@ test("readouts: F0, m_T, F_T beside F_floor, the static sag and y_eq, from the s
   });
   expect(v.f0[0]).toBe(`${Math.round(v.f0[1])} N`);
   expect(v.mt[0]).toBe(`${Number(v.mt[1].toPrecision(3))} kg`);
-  expect(v.ft[0]).toBe(`${Math.round(v.ft[1])} N (weight ${Math.round(v.ft[2])} N)`);
+  expect(v.ft[0]).toBe(`${Math.round(v.ft[1])} N`);
+  expect(v.weight).toBe(`${Math.round(v.ft[2])} N`);
   expect(v.sag[0]).toBe(mm(v.sag[1]));
   expect(v.yeq[2]).toBeCloseTo(v.yeq[1], 12);
   expect(v.yeq[0]).toBe(mm(v.yeq[1]));

@@ -28,6 +28,7 @@ export const READOUTS = [
   ["phase", "phase lag φ"],
   ["floor", "floor force F_floor now"],
   ["ft", "floor-force amplitude F_T"],
+  ["weight", "weight m_T g"],
   ["sag", "static sag m_T g / k"],
   ["yeq", "equilibrium y_eq"],
 ];

@@ -1,5 +1,5 @@
 // The widget's numbers as text: ω_n, ζ, θ̇, r, m_T, F_0, X (theory and
-// measured), φ, F_floor now and its steady amplitude F_T, the static sag
+// measured), φ, F_floor now, its steady amplitude F_T and the weight, the static sag
 // m_T g / k and y_eq, in the readout list and the compact bar's summary.
 // Every value goes through numbers.js, so none prints with 17 digits, and
 // X = ∞ at undamped resonance reads as growth in proportion to t, at its rate.
@@ -83,7 +83,8 @@ export function writeReadouts($, sim, d, p, measured, hop) {
   out("xm", xm);
   out("phase", `${whole((sim.phaseAt(speed) * 180) / Math.PI)}°`);
   out("floor", `${whole(ff)} N${hop ? " — hops!" : ""}`);
-  out("ft", `${whole(ft)} N (weight ${whole(weight)} N)`);
+  out("ft", `${whole(ft)} N`);
+  out("weight", `${whole(weight)} N`);
   out("sag", mm(weight / p.stiffness));
   out("yeq", mm(d.equilibrium));
   $('[data-out="floor"]').classList.toggle("hop", hop);

@@ -133,7 +133,7 @@ select { border: 1px solid var(--wms-grid); background: var(--wms-bg); border-ra
 .bar select { width: 100%; max-width: 20em; flex: 1 1 12em; }
 :focus-visible { outline: 3px solid var(--wms-focus); outline-offset: 2px; }
 .controls { display: grid; gap: 10px; }
-.sliders { display: grid; gap: 6px 16px; grid-template-columns: 1fr; }
+.sliders { display: grid; gap: 6px 16px; grid-template-columns: 1fr; align-items: start; }
 @container (min-width: 560px) { .sliders { grid-template-columns: 1fr 1fr; } }
 @container (min-width: 960px) { .sliders { grid-template-columns: 1fr 1fr 1fr; } }
 .field { display: grid; grid-template-columns: 1fr auto; gap: 0 8px; align-items: center; }
@@ -148,7 +148,7 @@ input[type="range"] { height: 24px; margin: 0; }
 .num span { font-size: 12px; color: var(--wms-muted); }
 .num input[aria-invalid="true"] { border-color: var(--wms-warn); }
 /* Narrow: the label above its boxes, and the boxes may wrap (nothing wider than the column at 320 px). */
-@container (max-width: 420px) {
+@container (max-width: 340px) {
   .field { grid-template-columns: minmax(0, 1fr); }
   .num { justify-content: start; flex-wrap: wrap; }
   .num input.short { width: 5.5em; }
