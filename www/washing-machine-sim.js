@@ -7,11 +7,19 @@
 // Attributes (src/attributes.js has the list and the checks): `preset` (see
 // src/presets.js), any simulation parameter by its API name (`drumSpeed="40"`;
 // HTML folds it to `drumspeed`, and `drum-speed` works too), `panels` (any of:
-// scene chart response controls), `sliders`, `autoplay` (read once, at
-// start), `time-scale` (1e-3 to 1), `magnification` (1 to 1000). Changing
+// scene chart response controls), `sliders` (by default all but the optional
+// gravity and freeLength), `controls` (the parts of the controls kept: any of
+// preset transport view sliders readouts), `heading-level` (1 to 6, default
+// 3), `theme`, `autoplay` (read once, at start), `time-scale` (1e-3 to 1),
+// `magnification` (1 to 1000), and the fixed axes of src/axes.js. Changing
 // `preset` restarts the run; changing a parameter applies it mid-run as a
 // slider does; the view attributes never touch the run. It fires `wms-change`
 // when a user changes it.
+//
+// Screen readers get one live region (src/live.js), each canvas described in
+// words and the data as hidden tables (src/describe.js), refreshed with the
+// readouts (at most four times a second, the words once a second), never per
+// frame.
 //
 // The element conducts: the DOM is in src/markup.js, the frame loop in
 // src/loop.js, the physics all in the wasm `Simulation`: per frame one
