@@ -23,6 +23,7 @@ import { start } from "../tests/engines/server.mjs";
 const DIST = process.env.WMS_DIST ?? "dist";
 const server = await serve(DIST, 0);
 const base = `http://127.0.0.1:${server.address().port}`;
+const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
 if (process.env.WMS_BUDGET_ONLY === "engines") {
   // Items 2 and 3 alone (WMS_BUDGET_ONLY=engines), e.g. to compare two builds back to back.
   await perEngine();
@@ -30,7 +31,6 @@ if (process.env.WMS_BUDGET_ONLY === "engines") {
   process.exit(0);
 }
 const browser = await chromium.launch(launchOptions());
-const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
 const ready = (page) =>
   page.waitForFunction(() => [...document.querySelectorAll("washing-machine-sim")].every((el) => el.sim && Number.isFinite(el.firstFrameAt)));
 
