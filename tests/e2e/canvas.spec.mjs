@@ -2,11 +2,11 @@
 // (subscripts, the dot of θ̇), where labels sit (boxes the panels record as
 // they draw them), the strip chart's scrolling by copy against a full
 // repaint, fixed axes, the ghost and the static sag. Screenshots of what was
-// checked go to test-results/canvas/.
+// checked go to screenshots/canvas/ (ignored by git).
 import { test, expect } from "@playwright/test";
 import { mkdirSync } from "node:fs";
 
-const SHOTS = "test-results/canvas";
+const SHOTS = "screenshots/canvas"; // ignored by git; test-results/ is emptied by each run
 mkdirSync(SHOTS, { recursive: true });
 
 async function ready(page) {

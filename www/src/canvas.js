@@ -1,5 +1,6 @@
 // Canvas plumbing shared by the three views: HiDPI backing stores that follow
-// the element's CSS size, the theme's colours, and "nice" axis ticks.
+// the element's CSS size, offscreen layers redrawn only when what they show
+// changes, the theme's colours, and "nice" axis ticks.
 
 /**
  * A canvas whose backing store tracks its CSS size × devicePixelRatio.

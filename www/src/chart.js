@@ -4,16 +4,19 @@
 // sample time), so the trace does not depend on the display's frame rate.
 // Memory is a fixed ring buffer.
 //
-// Drawing is layered, so a frame costs little more than the new columns:
-//  - a static layer (axes, horizontal grid, labels, legend, the weight line,
-//    a ghost of the previous run) redrawn only when the size, theme, scales
-//    or options change;
-//  - a plot layer in device pixels holding what scrolls (traces and the
-//    vertical grid), one column per device pixel, anchored to absolute
-//    simulated time: each frame it is shifted left by whole columns (a blit)
-//    and only the columns that came in, and the last few whose look depends
-//    on them, are painted again;
-//  - the time tick labels and tags, stamped from cached bitmaps.
+// Drawing costs little more than the new columns per frame:
+//  - a static layer (axes, horizontal grid, labels, legends, the weight
+//    line, a ghost of the previous run) is redrawn only when the size,
+//    theme, scales or options change;
+//  - the panes' insides scroll: one column per device pixel, anchored to
+//    absolute simulated time, so each frame they are shifted left by whole
+//    columns (a copy) and only the columns that came in, and the last few
+//    whose look depends on them, are painted again, over the static layer's
+//    copy of them (everything static inside a pane is the same in every
+//    column). A ghost is not, so with one the traces scroll in a layer of
+//    their own, composited over the static layer;
+//  - the time tick labels are stamped from cached bitmaps;
+//  - a frame with nothing new draws nothing.
 // Each column of a trace is the band from its lowest to its highest sample
 // (joined to its neighbours), widened by the line's half width across the
 // slope, so steep stretches keep their thickness instead of thinning.

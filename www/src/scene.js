@@ -5,13 +5,15 @@
 // m_T g / k, magnified like Δy). When the drum turns too far between frames to
 // be seen (a 60 Hz display aliases anything above ~20 rad/s), the lump's path
 // since the last frame is drawn as a blur instead of a wagon-wheel illusion.
-
-const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
-const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
+// What does not move (floor, lines, fixed captions) is a layer drawn once per
+// size, theme and parameters; text that changes is copied from small canvases.
 
 import { Layer } from "./canvas.js";
 import { textSize, drawLabel, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
+
+const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
+const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
 const layer = new WeakMap(); // surface → its static layer (floor, lines, captions)
 
