@@ -5,17 +5,16 @@
 // m_T g / k, magnified like Δy). When the drum turns too far between frames to
 // be seen (a 60 Hz display aliases anything above ~20 rad/s), the lump's path
 // since the last frame is drawn as a blur instead of a wagon-wheel illusion.
-// What does not move (floor, lines, fixed captions) is a layer drawn once per
-// size, theme and parameters; text that changes is copied from small canvases.
+// Text is copied from small canvases drawn off the page (cached while it
+// stays the same), so no font is set on this canvas per frame.
 
-import { Layer } from "./canvas.js";
-import { textSize, drawLabel, TextSlot } from "./label.js";
+import { textSize, stampLabel, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
 
 const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
-const layer = new WeakMap(); // surface → its static layer (floor, lines, captions)
+const textSlots = new WeakMap(); // surface → its slots for text that changes
 
 /**
  * @param {import("./canvas.js").Surface} s
@@ -57,53 +56,44 @@ export function drawScene(s, c, st) {
   /** @type {{text: string, x: number, y: number, w: number, h: number}[]} */
   const boxes = [];
 
-  // Static: floor, the equilibrium and free-length lines, the fixed captions.
-  let L = layer.get(s);
-  if (!L) layer.set(s, (L = new Layer()));
-  const key = `${c.fg}:${c.muted}:${size}:${st.magnification}:${st.timeScale}:${Math.round(sagPx * 4)}:${fmt(st.sag * 1000, 2)}:${fmt(st.equilibrium * 1000, 3)}`;
-  if (L.stale(s, key)) {
-    const g = L.ctx;
-    L.boxes = [];
-    const sl = (text, x, y, align, color) => {
-      g.fillStyle = color;
-      L.boxes.push({ text, ...drawLabel(g, text, x, y, { size, align }) });
-    };
-    g.strokeStyle = c.fg;
-    g.lineWidth = 2;
-    line(g, 0, floorY, w, floorY);
-    g.lineWidth = 1;
-    g.strokeStyle = c.grid;
-    g.beginPath();
-    for (let x = -10; x < w; x += 12) {
-      g.moveTo(x + 10, floorY + 1);
-      g.lineTo(x, floorY + 11);
-    }
-    g.stroke();
-    // Equilibrium: where the housing's bottom rests when Δy = 0, y_eq above the floor.
-    g.setLineDash([5, 4]);
-    g.strokeStyle = c.muted;
-    line(g, 8, eqY, w - 8, eqY);
-    // Free length: where the housing's bottom would be on unloaded springs,
-    // a dashed mark beside the housing, with the sag between it and the line.
-    if (sagPx > 2) {
-      g.setLineDash([2, 3]);
-      line(g, left - 30, freeY, left - 4, freeY);
-      g.setLineDash([]);
-      const bx = left - 17;
-      line(g, bx, freeY, bx, eqY);
-      line(g, bx - 3, freeY, bx + 3, freeY);
-      if (h >= 220) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
-    }
-    g.setLineDash([]);
-    sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
-    sl(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, size * 2.6, "left", c.muted);
-    // Below the floor, where a small scene has no room for it.
-    if (h >= 220) sl(`y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}`, 8, h - 5, "left", c.muted);
-    sl(`motion magnified ×${st.magnification}`, w - 8, size * 1.3, "right", c.muted);
-  }
+  // Floor, the equilibrium and free-length lines, the fixed captions: a few
+  // strokes, and text copied from cached bitmaps (copying a whole prepared
+  // layer each frame cost more, in Firefox, than drawing these).
   s.clear();
-  L.drawTo(s);
-  boxes.push(...L.boxes);
+  const g = ctx;
+  const sl = (text, x, y, align, color) => boxes.push({ text, ...stampLabel(g, text, x, y, s.scale, { size, align, color }) });
+  g.strokeStyle = c.fg;
+  g.lineWidth = 2;
+  line(g, 0, floorY, w, floorY);
+  g.lineWidth = 1;
+  g.strokeStyle = c.grid;
+  g.beginPath();
+  for (let x = -10; x < w; x += 12) {
+    g.moveTo(x + 10, floorY + 1);
+    g.lineTo(x, floorY + 11);
+  }
+  g.stroke();
+  // Equilibrium: where the housing's bottom rests when Δy = 0, y_eq above the floor.
+  g.setLineDash([5, 4]);
+  g.strokeStyle = c.muted;
+  line(g, 8, eqY, w - 8, eqY);
+  // Free length: where the housing's bottom would be on unloaded springs,
+  // a dashed mark beside the housing, with the sag between it and the line.
+  if (sagPx > 2) {
+    g.setLineDash([2, 3]);
+    line(g, left - 30, freeY, left - 4, freeY);
+    g.setLineDash([]);
+    const bx = left - 17;
+    line(g, bx, freeY, bx, eqY);
+    line(g, bx - 3, freeY, bx + 3, freeY);
+    if (h >= 220) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
+  }
+  g.setLineDash([]);
+  sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
+  sl(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, size * 2.6, "left", c.muted);
+  // Below the floor, where a small scene has no room for it.
+  if (h >= 220) sl(`y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}`, 8, h - 5, "left", c.muted);
+  sl(`motion magnified ×${st.magnification}`, w - 8, size * 1.3, "right", c.muted);
 
   // Feet: a spring on the left, a dashpot on the right.
   ctx.strokeStyle = hop ? c.warn : c["machine-edge"];
@@ -192,7 +182,8 @@ export function drawScene(s, c, st) {
   }
   // Text that moves or changes, copied from small canvases off the page
   // (setting a font on this canvas would make the page recompute its style).
-  const slots = (L.slots ??= [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()]);
+  let slots = textSlots.get(s);
+  if (!slots) textSlots.set(s, (slots = [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()]));
   const put = (i, text, x, y, align, color, weight = "") => boxes.push({ text, ...slots[i].draw(ctx, text, x, y, s.scale, { size, align, color, weight }) });
   // The Δy label beside the arrow, on the housing's side of the dashed line, never on it.
   put(0, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
