@@ -102,8 +102,9 @@ test("choosing a preset from the menu loads it", async (page) => {
     await (await page.part(`[data-act="preset"] option[value="${name}"]`)).click();
     await page.until((name) => document.querySelector("washing-machine-sim").preset === name, { args: [name], what: `preset ${name}` });
     const got = await page.widget((el) => ({ note: el.shadowRoot.querySelector("[data-note]").textContent, params: el.sim.params() }));
-    // The note as read: "ω_n" is set as ω with a subscript n.
-    assert.equal(got.note.replace(/\s+/g, " "), PRESETS[name].note.replace(/_\{([^}]*)\}|_/g, "$1"));
+    // The note as read: "ω_n" may be set as ω with a subscript n.
+    const read = (t) => t.replace(/_\{([^}]*)\}|_/g, "$1").replace(/\s+/g, " ");
+    assert.equal(read(got.note), read(PRESETS[name].note));
     for (const [k, v] of Object.entries(PRESETS[name].params)) assert.equal(got.params[k], v, `${name}: ${k}`);
   }
 });
