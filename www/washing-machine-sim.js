@@ -30,7 +30,7 @@ import init, { Simulation } from "./pkg/washing_machine_sim.js";
 import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
 import { StripChart } from "./src/chart.js";
-import { Sampling } from "./src/sampling.js";
+import { Sampling, WINDOW } from "./src/sampling.js";
 import { writeReadouts, growthRate, HopFlag, minFloorOver, floorAmplitudeAt } from "./src/readouts.js";
 import { Announcer, RunWatch } from "./src/live.js";
 import { Describer } from "./src/describe.js";
@@ -47,6 +47,7 @@ import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
+import { EquationPanel } from "./src/equation.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -263,6 +264,8 @@ export class WashingMachineSim extends HTMLElement {
     this.colors = null; // read by themeChanged once the sheets are adopted
     this.announcer = new Announcer($("[data-live]"));
     this.describer = new Describer($);
+    this.equation = new EquationPanel();
+    $("[data-equation]").replaceWith(this.equation.el);
     this.problemText = "";
     this.wire();
   }
@@ -280,6 +283,7 @@ export class WashingMachineSim extends HTMLElement {
       else if (act === "reset") this.userReset();
       else if (act === "spinup") this.spinUp();
       else if (act === "csv") this.downloadCsv();
+      else if (act === "csv-response") this.downloadResponseCsv();
     });
     this.wirePresetMenu(on);
     on($('[data-act="mag"]'), "input", (e) => {
@@ -429,8 +433,17 @@ export class WashingMachineSim extends HTMLElement {
     const raw = this.getAttribute(name);
     this.problems.delete(name);
     if (AXIS_ATTRIBUTES.includes(name)) return this.axesAttribute(name);
-    if (name === "panels") {
-      const r = raw === null ? { value: ALL_PANELS } : attrs.readList("panels", raw, ALL_PANELS);
+    if (name === "window") {
+      // The chart's span, s of simulated time; absent: 5 wall-clock seconds' worth at the time scale.
+      const r = raw === null ? { value: null } : attrs.readRange(name, raw, WINDOW, " s");
+      this.note(name, r.problem);
+      if (r.value === undefined || r.value === this.sampling.fixedWindow) return;
+      this.sampling.setWindow(r.value, this.sim.time);
+      this.chart.reset();
+      this.advance(0);
+      this.draw();
+    } else if (name === "panels") {
+      const r = raw === null ? { value: attrs.DEFAULT_PANELS } : attrs.readList("panels", raw, ALL_PANELS);
       this.note(name, r.problem);
       this.showPanels(r.value);
     } else if (name === "sliders") {
@@ -482,7 +495,8 @@ export class WashingMachineSim extends HTMLElement {
     // key numbers, so no figure is stuck or silent.
     this.$('[data-panel="mini"]').hidden = panels.includes("controls");
     const wms = this.$(".wms");
-    wms.classList.toggle("full", ALL_PANELS.every((p) => panels.includes(p)));
+    wms.classList.toggle("full", attrs.DEFAULT_PANELS.every((p) => panels.includes(p)));
+    wms.classList.toggle("has-equation", panels.includes("equation"));
     this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response") };
     // The layout by how many figures there are (so one figure fills a wide container), and whether sliders go with them.
     wms.setAttribute("data-figs", String(["scene", "chart", "response"].filter((p) => panels.includes(p)).length));
@@ -626,6 +640,7 @@ export class WashingMachineSim extends HTMLElement {
     const d = (this.derived = this.sim.derived());
     const p = (this.current = this.sim.params());
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
+    this.equation.update(p, d);
     // What the measured-amplitude trace needs while the speed changes.
     this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
     keepGhost(this);
@@ -833,6 +848,7 @@ export class WashingMachineSim extends HTMLElement {
       this.live = { sim: this.sim, sampling: this.sampling, samples: this.samples, response: this.response, dTheta: this.dTheta };
       this.sim = still;
       this.sampling = new Sampling();
+      this.sampling.fixedWindow = this.live.sampling.fixedWindow;
       this.samples = this.sampling.samples;
       this.response = new ResponsePlot();
       this.setCurve(this.response, params, this.derived);
@@ -934,7 +950,7 @@ export class WashingMachineSim extends HTMLElement {
     const ft = floorAmplitudeAt(sim, p, speed);
     const twoPeriods = speed > 0 ? (4 * Math.PI) / speed : this.sampling.window;
     const hop = this.hopFlag.update(ft, weight, minFloorOver(this.samples, Math.min(twoPeriods, this.sampling.window)), now);
-    writeReadouts(this.$, sim, d, p, measured, hop);
+    writeReadouts(this.$, sim, d, p, measured, hop, { phase: this.sampling.phaseNow(), decrement: this.sampling.peaks.decrement() });
     const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
     if (said.length) this.announce(said.join(" "));
     this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);

@@ -31,7 +31,9 @@ const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
 /** Attribute name (HTML folds `drumSpeed` to `drumspeed`; `drum-speed` works too) → parameter key. */
 export const ATTR_TO_KEY = new Map(PARAM_KEYS.flatMap((k) => [[k.toLowerCase(), k], [kebab(k), k]]));
 
-export const ALL_PANELS = ["scene", "chart", "response", "controls"];
+/** The panels a figure may show; without a `panels` attribute, the first four (the equation panel is chosen). */
+export const ALL_PANELS = ["scene", "chart", "response", "controls", "equation"];
+export const DEFAULT_PANELS = ["scene", "chart", "response", "controls"];
 
 /**
  * Time scale: simulated seconds per wall-clock second. The menu's smallest
@@ -46,7 +48,7 @@ export const HEADING_LEVEL = { min: 1, max: 6 };
 export const CONTROL_PARTS = ["preset", "transport", "view", "sliders", "readouts"];
 
 /** Attributes that only change how the widget looks; they never restart the run. */
-export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "heading-level", "controls", "y-range", "force-range", "r-range", "ghost"];
+export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "heading-level", "controls", "y-range", "force-range", "r-range", "ghost", "window"];
 /** Every attribute the element reads (its observedAttributes). */
 export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys()];
 const KNOWN = new Set(ELEMENT_ATTRIBUTES);

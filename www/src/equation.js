@@ -51,7 +51,7 @@ export class EquationPanel {
     this.numbers = false;
     this.button = h("button", { type: "button", class: "eq-toggle", "aria-pressed": "false" }, "Show the numbers");
     this.body = h("div", { class: "eq-body" });
-    this.el = h("div", { class: "equation", role: "group", "aria-label": "The equation of motion and its solution" }, this.button, this.body);
+    this.el = h("div", { class: "eq", role: "group", "aria-label": "The equation of motion and its solution" }, this.button, this.body);
     /** The values last typeset, to re-typeset on toggle. @type {{ p: Record<string, number>, d: Record<string, number> } | null} */
     this.last = null;
     this.button.addEventListener("click", () => {

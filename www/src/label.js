@@ -82,7 +82,9 @@ export function plainText(text) {
 // setting `font` on a canvas in the page makes Chromium bring the page's
 // style up to date first, which with several widgets writing readouts costs
 // more than all the drawing (measured: 2.4 ms per widget and frame with 12).
-const measurer = /** @type {CanvasRenderingContext2D} */ (document.createElement("canvas").getContext("2d"));
+/** A context for measuring text, made on first use (so the module loads where there is no DOM, e.g. Node's tests). @type {CanvasRenderingContext2D | null} */
+let measuring = null;
+const measurer = () => (measuring ??= /** @type {CanvasRenderingContext2D} */ (document.createElement("canvas").getContext("2d")));
 /** @type {Map<string, number>} */
 const widths = new Map();
 
@@ -93,8 +95,9 @@ export function labelWidth(_ctx, text, size, weight = "") {
   if (w !== undefined) return w;
   w = 0;
   for (const r of parse(text)) {
-    measurer.font = font(r.sub ? size * SUB : size, weight);
-    w += measurer.measureText(r.text).width;
+    const m = measurer();
+    m.font = font(r.sub ? size * SUB : size, weight);
+    w += m.measureText(r.text).width;
   }
   if (widths.size > 2000) widths.clear();
   widths.set(key, w);

@@ -60,6 +60,33 @@ export const PRESETS = {
     view: { timeScale: 0.05, magnification: 5 },
     note: "A big lump at 1400 rpm: the floor force dips below zero, so the feet would leave the floor and the model no longer holds.",
   },
+  isolation: {
+    label: "Isolation: soft feet (r = 3)",
+    params: {},
+    ratio: 3,
+    steady: true,
+    view: { timeScale: 0.05, magnification: 20 },
+    note: "At r = 3, about 1120 rpm, the soft feet pass on only about 17 % of the unbalance force: beyond r = √2 a soft mount isolates the floor. Feet ten times stiffer would put this speed at r ≈ 0.95, next to resonance, and pass on about 7 times the force.",
+  },
+  free: {
+    label: "Free vibration: let go from 10 mm",
+    params: { drumSpeed: 0, damping: 200, initialDisplacement: 0.01 },
+    view: { timeScale: 0.25, magnification: 5 },
+    note: "No forcing: the drum stands still and the housing is let go 10 mm above equilibrium. Every peak is the one before divided by the same factor; its logarithm, the logarithmic decrement δ, is measured from the peaks and compared with 2πζ/√(1 − ζ²).",
+  },
+  undamped: {
+    label: "No damping at resonance",
+    params: { damping: 0 },
+    ratio: 1,
+    view: { timeScale: 0.25, magnification: 2 },
+    note: "No damping and the drum at exactly ω_n: nothing limits the motion. It grows in proportion to t, by F_0/(2 m_T ω_n), about 30 mm every second, with no steady amplitude to settle at.",
+  },
+  overdamped: {
+    label: "Overdamped (ζ = 2)",
+    params: { drumSpeed: 0, damping: 10240, initialDisplacement: 0.01 },
+    view: { timeScale: 0.25, magnification: 5 },
+    note: "Damping twice the critical value: let go 10 mm above equilibrium, the housing creeps back without ever crossing it, and no peak follows.",
+  },
 };
 
 export const DEFAULT_PRESET = "resonance";

@@ -63,8 +63,9 @@ export function floorAmplitudeAt(sim, p, w) {
  * @param {Record<string, number>} p parameters
  * @param {number} measured the amplitude measured from the motion, m (NaN if none yet)
  * @param {boolean} hop whether the machine hops (HopFlag)
+ * @param {{phase: number, decrement: {decrement: number, peaks: number}}} [motion] measured from the motion (measure.js): the phase lag, rad, and the free vibration's decrement
  */
-export function writeReadouts($, sim, d, p, measured, hop) {
+export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN, decrement: { decrement: NaN, peaks: 0 } }) {
   const speed = sim.drumSpeedNow;
   const r = fmt(speed / d.naturalFrequency);
   const x = amplitude(sim.steadyAmplitudeAt(speed), growthRate(d, speed));
@@ -84,6 +85,16 @@ export function writeReadouts($, sim, d, p, measured, hop) {
   out("phase", `${whole((sim.phaseAt(speed) * 180) / Math.PI)}°`);
   out("floor", `${whole(ff)} N${hop ? " — hops!" : ""}`);
   out("ft", `${whole(ft)} N`);
+  out("phasem", Number.isFinite(motion.phase) ? `${whole((motion.phase * 180) / Math.PI)}°` : "—");
+  // The decrement belongs to a free vibration: shown while the drum is at rest.
+  const free = !(speed > 0);
+  $('[data-readout="delta"]').hidden = !free;
+  if (free) {
+    const z = d.dampingRatio;
+    const theory = z < 1 ? fmt((2 * Math.PI * z) / Math.sqrt(1 - z * z), 4) : "none (ζ ≥ 1: no oscillation)";
+    const m = motion.decrement;
+    out("delta", `${Number.isFinite(m.decrement) ? `${fmt(m.decrement, 4)} over ${m.peaks - 1} periods` : "— (needs two peaks)"} · theory 2πζ/√(1 − ζ²) = ${theory}`);
+  }
   out("weight", `${whole(weight)} N`);
   out("sag", mm(weight / p.stiffness));
   out("yeq", mm(d.equilibrium));

@@ -109,6 +109,9 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .transport { grid-area: transport; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
+  .wms.full.has-equation { grid-template-areas: "error error" "scene chart" "response transport" "equation equation" "controls controls"; }
+  .wms.full .equation { grid-area: equation; }
+  .wms:not(.full) .equation { grid-column: 1 / -1; }
   .wms:not(.full) { grid-template-columns: 1fr; }
   .wms:not(.full)[data-figs="2"], .wms:not(.full)[data-figs="3"] { grid-template-columns: 1fr 1fr; }
   .wms:not(.full).has-scene[data-figs="2"], .wms:not(.full).has-scene[data-figs="3"] { grid-template-columns: minmax(260px, 2fr) 3fr; }
@@ -117,6 +120,11 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .scene canvas { max-height: 340px; }
 }
 .transport { display: grid; gap: 8px; align-content: start; }
+/* The equation panel (equation.js): MathML in a math font where the system has one; wide lines scroll. */
+.equation math { font-family: math, "STIX Two Math", "Cambria Math", "Latin Modern Math", "DejaVu Math TeX Gyre", serif; font-size: 1.05em; margin: 2px 0; }
+.equation .eq-body { overflow-x: auto; padding: 2px 0; }
+.equation .eq-label, .equation .eq-units { margin: 8px 0 2px; font-size: 13px; color: var(--wms-muted); }
+.equation .eq-toggle { float: right; }
 .bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
 button, select, input { font: inherit; color: inherit; }
 button {

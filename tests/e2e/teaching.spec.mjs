@@ -1,0 +1,161 @@
+// Issue 11 (teaching) and issue 9 item 9 (CSV), as a student meets them:
+// the new presets play and show what their notes promise, measured from the
+// motion; the equation panel's numbers follow a change; the `window`
+// attribute fixes the chart's span; the response table downloads.
+import { test, expect } from "@playwright/test";
+
+async function ready(page) {
+  await page.waitForFunction(() => {
+    const all = [...document.querySelectorAll("washing-machine-sim")];
+    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
+  });
+}
+const widget = (page) => page.locator("washing-machine-sim").first();
+
+/** Runs the widget's own loop body for `seconds` of simulated time, paused, in 60 frames/s steps. */
+async function advance(page, seconds) {
+  await widget(page).evaluate((el, s) => {
+    el.pause();
+    const frame = 1 / 60;
+    for (let t = 0; t < s; t += frame) el.advance(frame);
+    el.readouts(true);
+    el.draw();
+  }, seconds);
+}
+
+for (const preset of ["isolation", "free", "undamped", "overdamped"]) {
+  test(`preset ${preset} loads and plays without errors`, async ({ page }) => {
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(e.message));
+    page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+    await page.goto(`/index.html?preset=${preset}`);
+    await ready(page);
+    await widget(page).evaluate((el) => el.play());
+    await page.waitForFunction(() => document.querySelector("washing-machine-sim").sim.time > 0.05);
+    expect(await widget(page).evaluate((el) => el.preset)).toBe(preset);
+    expect(errors).toEqual([]);
+  });
+}
+
+test("free vibration: the decrement measured from the peaks agrees with 2πζ/√(1 − ζ²) to 1 %", async ({ page }) => {
+  await page.goto("/index.html?preset=free");
+  await ready(page);
+  await advance(page, 1.2);
+  const row = widget(page).locator('[data-readout="delta"]');
+  await expect(row).toBeVisible();
+  const text = await row.locator("dd").textContent();
+  const [measured, theory] = [...text.matchAll(/(\d+\.\d+)/g)].map((m) => Number(m[1]));
+  const zeta = await widget(page).evaluate((el) => el.derived.dampingRatio);
+  const exact = (2 * Math.PI * zeta) / Math.sqrt(1 - zeta * zeta);
+  expect(Math.abs(theory / exact - 1)).toBeLessThan(1e-3);
+  expect(Math.abs(measured / exact - 1)).toBeLessThan(0.01);
+  // A forced machine has no decrement to show.
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  await expect(widget(page).locator('[data-readout="delta"]')).toBeHidden();
+});
+
+test("overdamped: let go, the housing creeps back without crossing equilibrium", async ({ page }) => {
+  await page.goto("/index.html?preset=overdamped");
+  await ready(page);
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    let least = Infinity;
+    for (let i = 0; i < 240; i++) {
+      el.advance(1 / 60);
+      least = Math.min(least, el.sim.displacement);
+    }
+    return { least, zeta: el.derived.dampingRatio, last: el.sim.displacement };
+  });
+  expect(out.zeta).toBeGreaterThan(1.9);
+  expect(out.least).toBeGreaterThan(0);
+  expect(out.last).toBeLessThan(0.01 * 0.5);
+});
+
+test("undamped resonance grows in proportion to t, as the note says", async ({ page }) => {
+  await page.goto("/index.html?preset=undamped");
+  await ready(page);
+  await advance(page, 2);
+  await expect(widget(page).locator('[data-out="x"]')).toContainText("unbounded");
+  const peak = await widget(page).evaluate((el) => {
+    let m = 0;
+    for (let i = 0; i < 60; i++) {
+      el.advance(1 / 60);
+      m = Math.max(m, Math.abs(el.sim.displacement));
+    }
+    return { m, t: el.sim.time };
+  });
+  // F0/(2 m_T ω_n) ≈ 29.8 mm/s for the default machine: about 90 mm by t = 3 s.
+  expect(peak.m).toBeGreaterThan(0.0298 * peak.t * 0.9);
+  expect(peak.m).toBeLessThan(0.0298 * peak.t * 1.1);
+});
+
+test("isolation: the floor-force readout is the transmissibility times F0, below 1 at r = 3", async ({ page }) => {
+  await page.goto("/index.html?preset=isolation");
+  await ready(page);
+  const [f0, ft] = await Promise.all(["f0", "ft"].map((k) => widget(page).locator(`[data-out="${k}"]`).textContent()));
+  const out = await widget(page).evaluate((el) => ({ r: el.derived.frequencyRatio, z: el.derived.dampingRatio }));
+  const tr = Math.hypot(1, 2 * out.z * out.r) / Math.hypot(1 - out.r ** 2, 2 * out.z * out.r);
+  expect(out.r).toBeCloseTo(3, 9);
+  expect(Math.abs(parseFloat(ft) / parseFloat(f0) / tr - 1)).toBeLessThan(0.01);
+  expect(tr).toBeLessThan(0.2);
+});
+
+test("steady motion: the phase lag measured from the motion matches theory", async ({ page }) => {
+  await page.goto("/index.html?preset=below");
+  await ready(page);
+  await advance(page, 0.5);
+  const [theory, measured] = await Promise.all(["phase", "phasem"].map((k) => widget(page).locator(`[data-out="${k}"]`).textContent()));
+  expect(measured).toBe(theory);
+});
+
+test("the equation panel typesets the model in MathML, and its numbers follow a change", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance&panels=equation%20controls");
+  await ready(page);
+  const panel = widget(page).locator('[data-panel="equation"]');
+  await expect(panel).toBeVisible();
+  expect(await panel.locator("math").count()).toBeGreaterThanOrEqual(4);
+  const toggle = panel.getByRole("button", { name: "Show the numbers" });
+  await toggle.click();
+  await expect(toggle).toHaveAttribute("aria-pressed", "true");
+  const first = panel.locator("math").first();
+  await expect(first).toContainText("800");
+  await expect(first).toContainText("100000");
+  const box = widget(page).locator('input[id$="-damping-n"]');
+  await box.fill("200");
+  await box.press("Enter");
+  await expect(first).toContainText("200");
+  await expect(first).not.toContainText("800");
+  // y_eq with its numbers: y0 − m_T g / k.
+  const d = await widget(page).evaluate((el) => el.derived);
+  await expect(panel.locator("math").nth(1)).toContainText(String(Number(d.equilibrium.toPrecision(4))));
+  await page.screenshot({ path: "test-results/equation-panel.png", fullPage: true });
+});
+
+test("window fixes the chart's span; a bad value is refused by name with its range", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance&window=2");
+  await ready(page);
+  expect(await widget(page).evaluate((el) => el.sampling.window)).toBe(2);
+  await widget(page).evaluate((el) => el.setAttribute("time-scale", "0.1"));
+  expect(await widget(page).evaluate((el) => el.sampling.window)).toBe(2);
+  await widget(page).evaluate((el) => el.setAttribute("window", "600"));
+  await expect(widget(page).locator("[data-problems]")).toContainText("window");
+  await expect(widget(page).locator("[data-problems]")).toContainText("60 s");
+  expect(await widget(page).evaluate((el) => el.sampling.window)).toBe(2);
+  await widget(page).evaluate((el) => el.removeAttribute("window"));
+  expect(await widget(page).evaluate((el) => el.sampling.window)).toBeCloseTo(0.5, 12);
+});
+
+test("the response table downloads, with X at r = 1 as the simulation computes it", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  const [download] = await Promise.all([page.waitForEvent("download"), widget(page).locator('[data-act="csv-response"]').click()]);
+  const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
+  expect(text).toMatch(/^# stiffness,100000,N\/m$/m);
+  const rows = text.trim().split("\n").filter((l) => !l.startsWith("#"));
+  expect(rows[0]).toBe("r,omega_rad_s,amplitude_m,phase_deg,floor_force_amplitude_N,transmissibility");
+  const one = rows.find((l) => l.startsWith("1,")).split(",").map(Number);
+  const x = await widget(page).evaluate((el) => el.sim.steadyAmplitudeAt(el.derived.naturalFrequency));
+  expect(one[2]).toBe(x);
+  expect(one[3]).toBeCloseTo(90, 9);
+});
