@@ -5,6 +5,7 @@
 //! * [`model`]: parameters, ranges, derived quantities (the physics and units).
 //! * [`spin`]: the prescribed drum angle, constant speed or spin-up.
 //! * [`integrator`]: exact propagation over any step.
+//! * [`floor`]: feet that push but never pull (`floorContact: "unilateral"`).
 //! * [`simulation`]: the step/reset/setParams object the page drives.
 //! * [`exact`] and [`rk4`]: closed-form references and a plain RK4 baseline,
 //!   for tests and benchmarks.
@@ -12,6 +13,7 @@
 //!   class of the JS API.
 
 pub mod exact;
+pub mod floor;
 pub mod integrator;
 pub mod model;
 pub mod rk4;
@@ -20,5 +22,6 @@ pub mod spin;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
+pub use floor::FloorContact;
 pub use model::{Derived, Param, ParamError, Params, SteadyStartError};
 pub use simulation::{Simulation, StepError, MAX_MAGNITUDE, MAX_STEP, WORK_LIMIT};

@@ -35,8 +35,11 @@
 //! The feet push on the floor with `F_floor = m_T g − k Δy − c Δẏ` (positive:
 //! pressing down). Its steady dynamic part has amplitude `X √(k² + (c ω)²)`;
 //! when `F_floor < 0` a real machine would hop and the model's "never leaves the
-//! floor" assumption has failed.
+//! floor" assumption has failed. [`Params::lift_off_speed`] is the lowest drum
+//! speed at which that happens in the steady state, and `floorContact:
+//! "unilateral"` ([`crate::floor`]) lets the machine leave the floor instead.
 
+use crate::floor::FloorContact;
 use std::fmt;
 
 /// Every parameter of the model, in SI units. Construct with [`Params::default`]
@@ -74,6 +77,9 @@ pub struct Params {
     pub initial_displacement: f64,
     /// `Δẏ(0)`, initial velocity, m/s.
     pub initial_velocity: f64,
+    /// Whether the feet may leave the floor (not a number, so not in
+    /// [`SPECS`]; the JS key is `floorContact`).
+    pub floor_contact: FloorContact,
 }
 
 /// Defaults for a representative domestic front-loader (7 kg drum class).
@@ -103,6 +109,7 @@ impl Default for Params {
             spin_up_time: 0.0,
             initial_displacement: 0.0,
             initial_velocity: 0.0,
+            floor_contact: FloorContact::Fixed,
         }
     }
 }
@@ -267,6 +274,9 @@ pub enum ParamError {
     /// key once, with its last value), and the amplitude (m) and peak speed
     /// (m/s) the motion would have had.
     WouldOverflow { changes: Vec<(Param, f64)>, amplitude: f64, speed: f64 },
+    /// `floorContact` was not one of its allowed strings (`got` describes
+    /// what it was).
+    FloorContact { got: String },
 }
 
 impl ParamError {
@@ -309,6 +319,9 @@ impl ParamError {
                 num(*speed),
                 crate::simulation::MAX_MAGNITUDE_TEXT
             ),
+            ParamError::FloorContact { got } => {
+                format!("floorContact must be {}, got {got}", FloorContact::ALLOWED)
+            }
         }
     }
 }
@@ -545,7 +558,95 @@ impl Params {
             steady_amplitude,
             phase,
             floor_force_amplitude: steady_amplitude * k.hypot(c * w),
+            lift_off_speed: self.lift_off_speed(),
         }
+    }
+
+    /// The lowest drum speed, rad/s, at which the steady floor force
+    /// `m_T g − F_T sin(ωt + …)` first reaches zero: the smallest `ω` with
+    /// `F_T(ω) = m_c e ω² √(k² + c²ω²) / |k − m_T ω² + i c ω| = m_T g`.
+    /// Below it a machine on its steady motion never leaves the floor; above
+    /// it, it does once per turn of the drum (for `floorContact:
+    /// "unilateral"`). `0` without gravity (any motion lifts the weightless
+    /// machine), `+∞` with no unbalance (`m_c e = 0`) or when `F_T` never
+    /// reaches the weight. It may exceed the largest `drumSpeed` accepted.
+    ///
+    /// With `x = ω²`, `F_T ≥ m_T g` is the cubic `a²x²(k² + c²x) −
+    /// W²((k − m_T x)² + c²x) ≥ 0` (`a = m_c e`, `W = m_T g`), negative at
+    /// `x = 0`; its first positive root is bracketed between the turning
+    /// points and bisected to the last bit.
+    pub fn lift_off_speed(&self) -> f64 {
+        let (m, k, c) = (self.total_mass(), self.stiffness, self.damping);
+        let (a, w) = (self.clothes_mass * self.eccentricity, m * self.gravity);
+        if w == 0.0 {
+            return 0.0;
+        }
+        if a == 0.0 {
+            return f64::INFINITY;
+        }
+        // Scaled by 1/(W k)² so that nothing overflows: p(x) = A x³ + B x² + C x − 1.
+        let (ak, wk) = (a / w, 1.0 / k);
+        let big_a = (ak * c * wk) * (ak * c * wk);
+        let big_b = ak * ak - (m * wk) * (m * wk);
+        let big_c = (2.0 * m - c * c * wk) * wk;
+        let p = |x: f64| ((big_a * x + big_b) * x + big_c) * x - 1.0;
+        // Turning points of p in (0, ∞): roots of 3A x² + 2B x + C.
+        let mut cuts = [f64::NAN; 2];
+        if big_a == 0.0 {
+            if big_b != 0.0 {
+                cuts[0] = -big_c / (2.0 * big_b);
+            }
+        } else {
+            let disc = big_b * big_b - 3.0 * big_a * big_c;
+            if disc >= 0.0 {
+                let q = -(big_b + big_b.signum() * disc.sqrt());
+                cuts = [q / (3.0 * big_a), if q != 0.0 { big_c / q } else { 0.0 }];
+            }
+        }
+        if cuts[1] < cuts[0] {
+            cuts.swap(0, 1);
+        }
+        let mut edges = [0.0, f64::INFINITY, f64::INFINITY];
+        let mut n = 1;
+        for x in cuts {
+            if x > 0.0 && x.is_finite() {
+                edges[n] = x;
+                n += 1;
+            }
+        }
+        let rises = big_a > 0.0 || (big_a == 0.0 && (big_b > 0.0 || (big_b == 0.0 && big_c > 0.0)));
+        for i in 0..n {
+            let lo = edges[i];
+            let mut hi = if i + 1 < n { edges[i + 1] } else { f64::INFINITY };
+            if hi.is_infinite() {
+                if !rises {
+                    return f64::INFINITY;
+                }
+                hi = lo.max(1e-300) * 2.0;
+                while p(hi) < 0.0 {
+                    hi *= 2.0;
+                    if hi.is_infinite() {
+                        return f64::INFINITY;
+                    }
+                }
+            } else if p(hi) < 0.0 {
+                continue;
+            }
+            let mut lo = lo;
+            loop {
+                let mid = 0.5 * (lo + hi);
+                if !(mid > lo && mid < hi) {
+                    break;
+                }
+                if p(mid) < 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return hi.sqrt();
+        }
+        f64::INFINITY
     }
 }
 
@@ -613,6 +714,8 @@ pub struct Derived {
     pub phase: f64,
     /// `X √(k² + (c ω)²)`, N: amplitude of the floor force about `m_T g`.
     pub floor_force_amplitude: f64,
+    /// [`Params::lift_off_speed`], rad/s (`+∞` if never).
+    pub lift_off_speed: f64,
 }
 
 #[cfg(test)]

@@ -87,18 +87,23 @@ export function returnedError(message) {
 }
 
 /**
- * A plain object `{ key0: values[0], … }` for `params()`, `derived()` and
- * `steadyStart()`. Its properties are defined, not assigned, so setters a
- * page may have put on Object.prototype never run (assignment would call
- * them, and one that throws would throw into wasm).
+ * A plain object `{ key0: values[0], …, textKey: text }` for `params()`,
+ * `derived()` and `steadyStart()` (`textKey` empty: no text entry). Its
+ * properties are defined, not assigned, so setters a page may have put on
+ * Object.prototype never run (assignment would call them, and one that
+ * throws would throw into wasm).
  * @param {string} keys comma-separated
  * @param {Float64Array} values
+ * @param {string} textKey
+ * @param {string} text
  */
-export function record(keys, values) {
+export function record(keys, values, textKey, text) {
   const o = {};
   const names = keys.split(",");
+  const field = { value: 0, writable: true, enumerable: true, configurable: true };
   for (let i = 0; i < names.length; i++) {
-    defineProperty(o, names[i], { value: values[i], writable: true, enumerable: true, configurable: true });
+    defineProperty(o, names[i], { ...field, value: values[i] });
   }
+  if (textKey) defineProperty(o, textKey, { ...field, value: text });
   return o;
 }

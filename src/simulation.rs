@@ -41,6 +41,7 @@
 //! velocity impulse `−(m_c e / m_T)(ω' − ω) cos θ`, so `Δẏ` jumps by that (the
 //! centre of mass's `ż` stays continuous).
 
+use crate::floor::{self, FloorContact, FloorLog, Regime, Switch};
 use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
 use crate::model::{js_number, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
@@ -83,6 +84,10 @@ pub enum StepError {
     /// amplitude `√(Δy² + (Δẏ/ω_n)²)` (m) and peak speed (`ω_n` times that,
     /// m/s) it would have reached.
     WouldOverflow { name: &'static str, value: f64, amplitude: f64, speed: f64 },
+    /// `floorContact: "unilateral"` only: the machine switched between
+    /// standing and flying so often (`switches` times before the budget ran
+    /// out) that the call would exceed [`WORK_LIMIT`].
+    TooManySwitches { name: &'static str, value: f64, switches: u64 },
 }
 
 impl StepError {
@@ -124,6 +129,13 @@ impl StepError {
                 num(amplitude),
                 num(speed)
             ),
+            StepError::TooManySwitches { name, value, switches } => format!(
+                "{name} = {} was refused: the machine switched between standing on the floor and flying {} \
+                 times before this call used up the work one call may do ({WORK_LIMIT_TEXT} units); nothing \
+                 changed. Take shorter steps",
+                num(value),
+                num(switches as f64)
+            ),
         }
     }
 }
@@ -154,6 +166,20 @@ pub struct Simulation {
     /// The state in the integrator's frame for the present time
     /// ([`Integrator::frame_at`]).
     state: State,
+    /// Hops, switches and the last touchdown (`floorContact: "unilateral"`).
+    floor: FloorLog,
+    /// Every switch since [`Simulation::record_switches`] turned this on.
+    switches: Option<Vec<Switch>>,
+    /// Work units left in the present call (unilateral mode counts them).
+    budget: f64,
+}
+
+/// Why [`Simulation::advance_to`] refused.
+enum Refusal {
+    /// The amplitude and peak speed beyond [`MAX_MAGNITUDE`].
+    Beyond(f64, f64),
+    /// The call's work budget ran out (unilateral mode).
+    OutOfWork,
 }
 
 /// The equation's coefficients for a parameter set.
@@ -206,7 +232,16 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Simulation, ParamError> {
         params.check_rates()?;
         let integrator = Integrator::new(coefficients(&params));
-        let mut sim = Simulation { params, integrator, spin: Spin::start(0.0, 0.0), time: 0.0, state: [0.0; 2] };
+        let mut sim = Simulation {
+            params,
+            integrator,
+            spin: Spin::start(0.0, 0.0),
+            time: 0.0,
+            state: [0.0; 2],
+            floor: FloorLog::default(),
+            switches: None,
+            budget: WORK_LIMIT,
+        };
         sim.reset();
         Ok(sim)
     }
@@ -231,6 +266,12 @@ impl Simulation {
 
     /// [`Simulation::max_step`] and the fastest rate behind it.
     fn max_span(&self) -> (f64, f64) {
+        if self.params.floor_contact == FloorContact::Unilateral {
+            // Substeps may use a quarter of the budget; switches the rest.
+            let work = floor::substep_work_rate(&self.params, &self.spin, self.time);
+            let span = WORK_LIMIT * floor::SUBSTEP_SHARE / work;
+            return (span.min(MAX_STEP), floor::rate(&self.params, &self.spin, self.time));
+        }
         let (span, rate) = self.integrator.max_span(&self.spin, self.time, WORK_LIMIT);
         (span.min(MAX_STEP), rate)
     }
@@ -248,11 +289,25 @@ impl Simulation {
         if dt > span {
             return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate });
         }
-        let (time, state) = (self.time, self.state);
-        self.advance_to(self.time + dt).map_err(|(amplitude, speed)| {
-            (self.time, self.state) = (time, state);
-            StepError::WouldOverflow { name: "dt", value: dt, amplitude, speed }
+        let saved = self.saved();
+        self.budget = WORK_LIMIT;
+        self.advance_to(self.time + dt).map_err(|refusal| {
+            let switches = self.floor.switches - saved.2.switches;
+            self.restore(saved);
+            refusal.into_error("dt", dt, switches)
         })
+    }
+
+    /// What a refused call restores.
+    fn saved(&self) -> (f64, State, FloorLog, usize) {
+        (self.time, self.state, self.floor, self.switches.as_ref().map_or(0, Vec::len))
+    }
+
+    fn restore(&mut self, (time, state, floor, recorded): (f64, State, FloorLog, usize)) {
+        (self.time, self.state, self.floor) = (time, state, floor);
+        if let Some(list) = self.switches.as_mut() {
+            list.truncate(recorded);
+        }
     }
 
     /// Advances the state over exactly the interval the clock moves, which
@@ -261,17 +316,41 @@ impl Simulation {
     /// slip between the motion and the drum angle, which shows at high r and
     /// in long runs. Refuses (with the quantity beyond the limit) a state
     /// beyond [`MAX_MAGNITUDE`], leaving the caller to restore the old one.
-    fn advance_to(&mut self, end: f64) -> Result<(), (f64, f64)> {
+    fn advance_to(&mut self, end: f64) -> Result<(), Refusal> {
         if end > self.time {
-            self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
-            self.time = end;
+            if self.params.floor_contact == FloorContact::Unilateral {
+                self.advance_unilateral(end)?;
+            } else {
+                self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+                self.time = end;
+            }
             // The integration state differs from (Δy, Δẏ) by at most u ≤ 10 m
             // and u θ̇ ≤ 1e5 m/s (centre-of-mass frame), nothing against the
             // limit, so it is checked as it stands: one conversion less per step.
-            if let Some(beyond) = beyond_limits(self.state, self.integrator.natural_frequency()) {
-                return Err(beyond);
+            if let Some((amplitude, speed)) = beyond_limits(self.state, self.integrator.natural_frequency()) {
+                return Err(Refusal::Beyond(amplitude, speed));
             }
         }
+        Ok(())
+    }
+
+    /// [`Simulation::advance_to`] with feet that only push ([`crate::floor`]):
+    /// the work is charged against the call's budget.
+    fn advance_unilateral(&mut self, end: f64) -> Result<(), Refusal> {
+        let mut x = self.housing();
+        let mut stepper = floor::Stepper::new(
+            &self.params,
+            &self.spin,
+            &mut self.integrator,
+            self.budget,
+            &mut self.floor,
+            self.switches.as_mut(),
+        );
+        let result = stepper.advance(&self.params, &mut x, self.time, end);
+        self.budget = stepper.budget;
+        result.map_err(|_| Refusal::OutOfWork)?;
+        self.time = end;
+        self.set_housing(x);
         Ok(())
     }
 
@@ -318,10 +397,12 @@ impl Simulation {
         if !(first_index >= 0.0 && first_index.is_finite()) {
             return Err(StepError::OutOfRange { name: "firstIndex", value: first_index, range: "≥ 0" });
         }
-        let (time, state) = (self.time, self.state);
-        let refuse = |sim: &mut Simulation, (amplitude, speed)| {
-            (sim.time, sim.state) = (time, state);
-            StepError::WouldOverflow { name: "until", value: until, amplitude, speed }
+        let saved = self.saved();
+        self.budget = WORK_LIMIT;
+        let refuse = |sim: &mut Simulation, refusal: Refusal| {
+            let switches = sim.floor.switches - saved.2.switches;
+            sim.restore(saved);
+            refusal.into_error("until", until, switches)
         };
         let mut count = 0;
         for record in out.chunks_exact_mut(SAMPLE_FIELDS) {
@@ -367,6 +448,10 @@ impl Simulation {
             v0 -= self.integrator.offset() * p.drum_speed;
         }
         self.set_housing([p.initial_displacement, v0]);
+        self.floor = FloorLog::default();
+        if let Some(list) = self.switches.as_mut() {
+            list.clear();
+        }
     }
 
     /// Applies several changes at once, all or nothing. The absolute position
@@ -381,9 +466,25 @@ impl Simulation {
     /// change would carry `Δy` or `Δẏ` beyond [`MAX_MAGNITUDE`]; the
     /// simulation is then unchanged.
     pub fn set_params(&mut self, changes: &[(Param, f64)]) -> Result<(), ParamError> {
+        self.set_params_and_floor(changes, None)
+    }
+
+    /// [`Simulation::set_params`] with a new [`FloorContact`] too (`None`
+    /// keeps it), all or nothing. The floor model changes nothing at once:
+    /// the state stays as it is, and the next step applies the new model to
+    /// it (a machine that the fixed floor was holding down with a negative
+    /// force starts flying).
+    pub fn set_params_and_floor(
+        &mut self,
+        changes: &[(Param, f64)],
+        floor_contact: Option<FloorContact>,
+    ) -> Result<(), ParamError> {
         let mut next = self.params;
         for &(param, value) in changes {
             next.set(param, value)?;
+        }
+        if let Some(f) = floor_contact {
+            next.floor_contact = f;
         }
         next.check_rates()?;
         let mut candidate = self.clone();
@@ -480,11 +581,78 @@ impl Simulation {
     }
 
     /// `F_floor = m_T g − k Δy − c Δẏ`, N: the feet's push on the floor;
-    /// negative means the real machine would lift off.
+    /// negative means the real machine would lift off. With
+    /// `floorContact: "unilateral"` it is the floor force `R ≥ 0` instead
+    /// (0 in flight).
     pub fn floor_force(&self) -> f64 {
         let p = &self.params;
         let [dy, dv] = self.housing();
+        if p.floor_contact == FloorContact::Unilateral {
+            let feet = floor::Feet::new(p);
+            return feet.reaction(feet.regime([dy, dv], self.forcing()), [dy, dv]);
+        }
         p.total_mass() * p.gravity - p.stiffness * dy - p.damping * dv
+    }
+
+    /// Whether the feet press on the floor now (`R > 0`, or the state on the
+    /// boundary about to press). Always true for `floorContact: "fixed"`.
+    pub fn in_contact(&self) -> bool {
+        match self.params.floor_contact {
+            FloorContact::Fixed => true,
+            FloorContact::Unilateral => {
+                floor::Feet::new(&self.params).regime(self.housing(), self.forcing()) == Regime::Contact
+            }
+        }
+    }
+
+    /// Height of the feet above the floor, m: `max(0, y − y0)`; 0 while they
+    /// touch it, and always 0 for `floorContact: "fixed"` (the feet are held).
+    pub fn clearance(&self) -> f64 {
+        match self.params.floor_contact {
+            FloorContact::Fixed => 0.0,
+            FloorContact::Unilateral => floor::Feet::new(&self.params).clearance(self.housing()),
+        }
+    }
+
+    /// Flights since the last reset in which the feet left the floor
+    /// (counted within a substep of the moment they do, at the latest at
+    /// the landing).
+    pub fn hop_count(&self) -> u64 {
+        self.floor.hops
+    }
+
+    /// Downward speed `−ẏ` at the last touchdown, m/s; 0 before any since
+    /// the last reset.
+    pub fn last_impact_speed(&self) -> f64 {
+        self.floor.last_impact_speed
+    }
+
+    /// Switches of regime (lift-offs, touchdowns, re-engagements) since the
+    /// last reset, and the time of the last one (NaN before any).
+    pub fn switch_count(&self) -> (u64, f64) {
+        (self.floor.switches, self.floor.last_switch)
+    }
+
+    /// Keeps a list of every switch from now on (`true`), or stops (`false`).
+    /// For tests and tools: the list grows, so the stepping path allocates
+    /// while it is on.
+    pub fn record_switches(&mut self, on: bool) {
+        self.switches = on.then(Vec::new);
+    }
+
+    /// The switches recorded since [`Simulation::record_switches`] (or the
+    /// last reset).
+    pub fn switches(&self) -> &[Switch] {
+        self.switches.as_deref().unwrap_or(&[])
+    }
+}
+
+impl Refusal {
+    fn into_error(self, name: &'static str, value: f64, switches: u64) -> StepError {
+        match self {
+            Refusal::Beyond(amplitude, speed) => StepError::WouldOverflow { name, value, amplitude, speed },
+            Refusal::OutOfWork => StepError::TooManySwitches { name, value, switches },
+        }
     }
 }
 

@@ -23,6 +23,7 @@
 //! `derived()` build plain objects and are meant for configuration and
 //! readouts, not for the hot path.
 
+use crate::floor::FloorContact;
 use crate::model::{Param, ParamError, Params, SPECS};
 use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
 use crate::{rk4, spin::Spin};
@@ -62,9 +63,10 @@ extern "C" {
     /// `new Error(message)`, marked as returned by wasm (see src/facade.js).
     #[wasm_bindgen(js_name = returnedError)]
     fn returned_error(message: &str) -> JsValue;
-    /// A plain object of the comma-separated `keys` and `values`, built with
-    /// defined (not assigned) properties.
-    fn record(keys: &str, values: &[f64]) -> JsValue;
+    /// A plain object of the comma-separated `keys` and `values`, and
+    /// `text_key: text` unless `text_key` is empty, built with defined (not
+    /// assigned) properties.
+    fn record(keys: &str, values: &[f64], text_key: &str, text: &str) -> JsValue;
 }
 
 /// Longest piece of user text quoted in a message.
@@ -82,7 +84,9 @@ fn clip(s: &str) -> String {
 
 /// What a non-number JS value was, for error messages. Runs no user code.
 fn describe(v: &JsValue) -> String {
-    if v.is_undefined() {
+    if let Some(n) = v.as_f64() {
+        format!("the number {}", js_num(n))
+    } else if v.is_undefined() {
         "undefined".into()
     } else if v.is_null() {
         "null".into()
@@ -123,13 +127,17 @@ fn step_err(e: StepError) -> JsValue {
     js_err(&e.message(&js_num))
 }
 
+/// The numeric changes of a params object, and its `floorContact` if given.
+type Changes = (Vec<(Param, f64)>, Option<FloorContact>);
+
 /// Reads a params object into validated-by-type changes. `undefined` and
 /// `null` are an empty object when `optional`. Keys are read as `Object.keys`
 /// would, by `readParams` in JS, so that a throwing getter or Proxy trap
-/// becomes an `Error` naming the key.
-fn read_changes(value: &JsValue, optional: bool) -> Result<Vec<(Param, f64)>, JsValue> {
+/// becomes an `Error` naming the key. `floorContact` is the one key whose
+/// value is a string: `"fixed"` or `"unilateral"`, nothing else.
+fn read_changes(value: &JsValue, optional: bool) -> Result<Changes, JsValue> {
     if optional && (value.is_undefined() || value.is_null()) {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), None));
     }
     if !value.is_object() || try_is_array(value) != Ok(false) {
         return Err(param_err(ParamError::NotAnObject { got: describe(value) }));
@@ -141,15 +149,24 @@ fn read_changes(value: &JsValue, optional: bool) -> Result<Vec<(Param, f64)>, Js
     }
     let pairs = (read.length() - 1) / 2;
     let mut changes: Vec<(Param, f64)> = Vec::with_capacity(pairs as usize);
+    let mut floor = None;
     for i in 0..pairs {
         let name = read.get(1 + 2 * i).as_string().unwrap_or_default();
-        let param = Param::from_name(&name).map_err(param_err)?;
         let v = read.get(2 + 2 * i);
+        if name == FLOOR_KEY {
+            let chosen = v.as_string().and_then(|s| FloorContact::from_name(&s));
+            floor = Some(chosen.ok_or_else(|| param_err(ParamError::FloorContact { got: describe(&v) }))?);
+            continue;
+        }
+        let param = Param::from_name(&name).map_err(param_err)?;
         let number = v.as_f64().ok_or_else(|| param_err(ParamError::NotANumber { param, got: describe(&v) }))?;
         changes.push((param, number));
     }
-    Ok(changes)
+    Ok((changes, floor))
 }
+
+/// The key of the floor model in params objects.
+const FLOOR_KEY: &str = "floorContact";
 
 /// A numeric argument: a JS number (NaN and ±∞ included; ranges are checked
 /// by the physics), or an `Error` naming the argument and its range.
@@ -159,8 +176,12 @@ fn number_arg(name: &str, range: &str, v: &JsValue) -> Result<f64, JsValue> {
 
 fn params_from(value: &JsValue) -> Result<Params, JsValue> {
     let mut params = Params::default();
-    for (param, v) in read_changes(value, true)? {
+    let (changes, floor) = read_changes(value, true)?;
+    for (param, v) in changes {
         params.set(param, v).map_err(param_err)?;
+    }
+    if let Some(f) = floor {
+        params.floor_contact = f;
     }
     params.check_rates().map_err(param_err)?;
     Ok(params)
@@ -170,7 +191,7 @@ fn params_from(value: &JsValue) -> Result<Params, JsValue> {
 const PARAM_KEYS: &str = "washerMass,drumMass,clothesMass,drumInertia,eccentricity,stiffness,damping,\
                           drumSpeed,gravity,freeLength,spinUpTime,initialDisplacement,initialVelocity";
 const DERIVED_KEYS: &str = "totalMass,equilibrium,naturalFrequency,dampingRatio,frequencyRatio,\
-                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude";
+                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude,liftOffSpeed";
 
 fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
     number_arg("dt", &format!("{STEP_RANGE} (simulated seconds to advance)"), dt)
@@ -238,22 +259,27 @@ impl Simulation {
         self.inner.reset();
     }
 
-    /// Changes any parameters mid-run, all or nothing.
+    /// Changes any parameters mid-run, all or nothing. `floorContact:
+    /// "unilateral"` lets the feet leave the floor (`"fixed"`, the default,
+    /// holds them to it); the state carries on unchanged.
     #[wasm_bindgen(js_name = setParams)]
     pub fn set_params(&mut self, partial: JsValue) -> Result<(), JsValue> {
-        let changes = read_changes(&partial, false)?;
-        self.inner.set_params(&changes).map_err(param_err)
+        let (changes, floor) = read_changes(&partial, false)?;
+        self.inner.set_params_and_floor(&changes, floor).map_err(param_err)
     }
 
-    /// All current parameters, as a plain object.
+    /// All current parameters, as a plain object: the numbers, then
+    /// `floorContact` (`"fixed"` or `"unilateral"`).
     pub fn params(&self) -> JsValue {
         let p = self.inner.params();
-        record(PARAM_KEYS, &SPECS.map(|s| p.get(s.param)))
+        record(PARAM_KEYS, &SPECS.map(|s| p.get(s.param)), FLOOR_KEY, p.floor_contact.name())
     }
 
     /// `{ totalMass, equilibrium, naturalFrequency, dampingRatio,
     /// frequencyRatio, forcingAmplitude, steadyAmplitude, phase,
-    /// floorForceAmplitude }` for the target drum speed.
+    /// floorForceAmplitude, liftOffSpeed }` for the target drum speed;
+    /// `liftOffSpeed` (rad/s) is the lowest drum speed at which the steady
+    /// floor force reaches zero (`Infinity` if none, 0 without gravity).
     pub fn derived(&self) -> JsValue {
         let d = self.inner.derived();
         let values = [
@@ -266,8 +292,9 @@ impl Simulation {
             d.steady_amplitude,
             d.phase,
             d.floor_force_amplitude,
+            d.lift_off_speed,
         ];
-        record(DERIVED_KEYS, &values)
+        record(DERIVED_KEYS, &values, "", "")
     }
 
     /// Simulated time t, s.
@@ -330,9 +357,37 @@ impl Simulation {
     }
 
     /// Force of the feet on the floor, N (negative: the machine would hop).
+    /// With `floorContact: "unilateral"` the floor force R, never negative
+    /// (0 while the machine flies).
     #[wasm_bindgen(getter, js_name = floorForce)]
     pub fn floor_force(&self) -> f64 {
         self.inner.floor_force()
+    }
+
+    /// Whether the feet press on the floor now (always true with
+    /// `floorContact: "fixed"`).
+    #[wasm_bindgen(getter, js_name = inContact)]
+    pub fn in_contact(&self) -> bool {
+        self.inner.in_contact()
+    }
+
+    /// Height of the feet above the floor, m, `max(0, y − y0)` (0 while they
+    /// touch it, and always with `floorContact: "fixed"`).
+    #[wasm_bindgen(getter)]
+    pub fn clearance(&self) -> f64 {
+        self.inner.clearance()
+    }
+
+    /// Hops since the last reset: flights in which the feet left the floor.
+    #[wasm_bindgen(getter, js_name = hopCount)]
+    pub fn hop_count(&self) -> f64 {
+        self.inner.hop_count() as f64
+    }
+
+    /// Downward speed at the last touchdown, m/s (0 before any since reset).
+    #[wasm_bindgen(getter, js_name = lastImpactSpeed)]
+    pub fn last_impact_speed(&self) -> f64 {
+        self.inner.last_impact_speed()
     }
 }
 
@@ -347,7 +402,7 @@ impl Simulation {
     #[wasm_bindgen(js_name = steadyStart)]
     pub fn steady_start(&self) -> Result<JsValue, JsValue> {
         let (x0, v0) = self.inner.params().steady_start().map_err(|e| js_err(&e.message(&js_num)))?;
-        Ok(record("initialDisplacement,initialVelocity", &[x0, v0]))
+        Ok(record("initialDisplacement,initialVelocity", &[x0, v0], "", ""))
     }
 }
 
