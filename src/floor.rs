@@ -138,10 +138,12 @@ impl FloorContact {
 pub const EVENT_TOLERANCE: f64 = 1e-12;
 
 /// Work units (see [`crate::simulation::WORK_LIMIT`]) of one evaluation of
-/// the flight closed form, of the constant-speed contact closed form, and
-/// the extra for the integrator's propagators being rebuilt for an odd length.
+/// the flight closed form, of the constant-speed contact closed form (twice
+/// that when its homogeneous propagator is not the cached one of the last
+/// length), and the extra for the integrator's propagators being rebuilt for
+/// an odd length.
 const FLIGHT_COST: f64 = 1.0;
-const STEADY_COST: f64 = 2.0;
+const STEADY_COST: f64 = 1.0;
 const REBUILD_COST: f64 = 8.0;
 
 /// The share of [`crate::simulation::WORK_LIMIT`] the longest accepted call
@@ -379,6 +381,8 @@ pub struct Stepper<'a> {
     pub budget: f64,
     pub log: &'a mut FloorLog,
     pub record: Option<&'a mut Vec<Switch>>,
+    /// The homogeneous propagator of the last length asked for.
+    propagator: (f64, [[f64; 2]; 2]),
 }
 
 /// The call ran out of work (see [`crate::simulation::WORK_LIMIT`]).
@@ -417,7 +421,7 @@ impl<'a> Stepper<'a> {
             let (sin_phi, cos_phi) = phi.sin_cos();
             Steady { amplitude: x, sin_phi, cos_phi }
         });
-        Stepper { feet, spin, integrator, steady, budget, log, record }
+        Stepper { feet, spin, integrator, steady, budget, log, record, propagator: (f64::NAN, [[0.0; 2]; 2]) }
     }
 
     fn charge(&mut self, units: f64) -> Result<(), OutOfWork> {
@@ -469,8 +473,15 @@ impl<'a> Stepper<'a> {
                 [z + tau * (zd - 0.5 * g * tau) - u * drum.sin, zd - g * tau - u * drum.speed * drum.cos]
             }
             Law::Steady { transient } => {
+                // Substeps of one call share a length up to the rounding of
+                // their end times (a few ulps of t, far below the switches'
+                // tolerance), and so one propagator.
+                if !((tau - self.propagator.0).abs() <= 4.0 * f64::EPSILON * t.abs()) {
+                    self.charge(STEADY_COST)?;
+                    self.propagator = (tau, self.feet.homogeneous(tau));
+                }
                 self.charge(STEADY_COST)?;
-                let phi = self.feet.homogeneous(tau);
+                let phi = self.propagator.1;
                 let xp = self.steady.map(|s| s.at(&drum)).unwrap_or([0.0; 2]);
                 [
                     xp[0] + phi[0][0] * transient[0] + phi[0][1] * transient[1],
@@ -527,9 +538,9 @@ impl<'a> Stepper<'a> {
             let (sa, da) = self.feet.inside(regime, a.x, fa);
             let (sb, db) = self.feet.inside(regime, end.x, self.forcing(&end));
             let bracket = if sb < 0.0 {
-                Some(end)
+                Some((end, sb))
             } else if da < 0.0 && db > 0.0 {
-                self.dip(regime, &law, &a, (sa, da), (&end, db))?
+                self.dip(regime, &law, &a, da, (&end, db))?
             } else {
                 None
             };
@@ -538,8 +549,8 @@ impl<'a> Stepper<'a> {
                     self.note_clearance(regime, &end);
                     return Ok(end);
                 }
-                Some(hi) => {
-                    let at = self.root(regime, &law, &a, (sa, da), hi)?;
+                Some((hi, s_hi)) => {
+                    let at = self.root(regime, &law, &a, sa, hi, s_hi)?;
                     self.switch(regime, &at)?;
                     if at.t >= b {
                         return Ok(at);
@@ -594,9 +605,9 @@ impl<'a> Stepper<'a> {
         regime: Regime,
         law: &Law,
         a: &Point,
-        (_sa, da): (f64, f64),
+        da: f64,
         (b, db): (&Point, f64),
-    ) -> Result<Option<Point>, OutOfWork> {
+    ) -> Result<Option<(Point, f64)>, OutOfWork> {
         // Illinois on ṡ; stops as soon as s < 0 somewhere, or once the
         // quadratic model of s about the iterate leaves s clearly positive.
         let (mut lo, mut dlo, mut hi, mut dhi) = (a.t, da, b.t, db);
@@ -615,7 +626,7 @@ impl<'a> Stepper<'a> {
             let p = self.eval(law, a, t)?;
             let (s, d) = self.feet.inside(regime, p.x, self.forcing(&p));
             if s < 0.0 {
-                return Ok(Some(p));
+                return Ok(Some((p, s)));
             }
             let curvature = (dhi - dlo) / width;
             if curvature > 0.0 && s > 2.0 * d * d / curvature {
@@ -640,48 +651,56 @@ impl<'a> Stepper<'a> {
 
     /// With `s(a) ≥ 0 > s(hi)`, the first switch: bracketed Newton on the
     /// exact solution down to a bracket of [`tolerance`], returning the
-    /// state at its far end (where `s < 0`).
+    /// state at its far end (where `s < 0`). The first iterate is the secant
+    /// point; once a Newton step is within the tolerance, the next point is
+    /// put just past the root it predicts, which closes the bracket.
     fn root(
         &mut self,
         regime: Regime,
         law: &Law,
         a: &Point,
-        (sa, da): (f64, f64),
+        sa: f64,
         mut hi: Point,
+        s_hi: f64,
     ) -> Result<Point, OutOfWork> {
         let mut lo = a.t;
         let tol = tolerance(hi.t);
         let guard = 0.25 * tol;
-        let (mut t, mut s, mut d) = (a.t, sa, da);
-        let mut slow = 0;
+        let mut next = lo - sa * (hi.t - lo) / (s_hi - sa);
+        let mut last_step = hi.t - lo;
         for _ in 0..200 {
-            let width = hi.t - lo;
-            if width <= tol {
+            if hi.t - lo <= tol {
                 break;
             }
-            let newton = t - s / d;
-            let mut next = if slow < 3 && newton > lo && newton < hi.t { newton } else { 0.5 * (lo + hi.t) };
-            if (next - t).abs() < guard {
-                // Converged: step just across the root to close the bracket.
-                next = if s < 0.0 { t - guard } else { t + guard };
+            if !(next > lo && next < hi.t) {
+                next = 0.5 * (lo + hi.t);
             }
             next = next.clamp(lo + guard, hi.t - guard);
             if !(next > lo && next < hi.t) {
-                next = 0.5 * (lo + hi.t);
-                if !(next > lo && next < hi.t) {
-                    break;
-                }
+                break;
             }
-            let p = self.eval(law, a, next)?;
-            (s, d) = self.feet.inside(regime, p.x, self.forcing(&p));
-            let before = width;
+            let t = next;
+            let p = self.eval(law, a, t)?;
+            let (s, d) = self.feet.inside(regime, p.x, self.forcing(&p));
             if s < 0.0 {
                 hi = p;
             } else {
-                lo = next;
+                lo = t;
             }
-            t = next;
-            slow = if hi.t - lo > 0.5 * before { slow + 1 } else { 0 };
+            // Newton while it lands inside the bracket and at least halves
+            // its step each time, bisection otherwise (as in `rtsafe`). A
+            // step within the tolerance (perhaps below an ulp of t) means
+            // converged: the next point goes just past the predicted root.
+            let step = -s / d;
+            if step.abs() <= 0.5 * tol {
+                next = t + step + if step > 0.0 || (step == 0.0 && s >= 0.0) { guard } else { -guard };
+            } else if t + step > lo && t + step < hi.t && step.abs() <= 0.5 * last_step {
+                last_step = step.abs();
+                next = t + step;
+            } else {
+                next = 0.5 * (lo + hi.t);
+                last_step = 0.5 * (hi.t - lo);
+            }
         }
         Ok(hi)
     }

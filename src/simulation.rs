@@ -284,13 +284,18 @@ impl Simulation {
     /// [`StepError::WouldOverflow`] if the motion would leave
     /// [`MAX_MAGNITUDE`]; nothing changes then.
     pub fn step(&mut self, dt: f64) -> Result<(), StepError> {
+        self.step_within(dt, WORK_LIMIT)
+    }
+
+    /// [`Simulation::step`] with a work budget of `budget` units.
+    fn step_within(&mut self, dt: f64, budget: f64) -> Result<(), StepError> {
         let dt = StepError::check_dt(dt)?;
         let (span, rate) = self.max_span();
         if dt > span {
             return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate });
         }
         let saved = self.saved();
-        self.budget = WORK_LIMIT;
+        self.budget = budget;
         self.advance_to(self.time + dt).map_err(|refusal| {
             let switches = self.floor.switches - saved.2.switches;
             self.restore(saved);
@@ -671,6 +676,37 @@ mod tests {
             assert_eq!(sim.time(), before.time());
             assert_eq!(sim.state, before.state);
         }
+    }
+
+    #[test]
+    fn a_call_out_of_work_is_refused_and_changes_nothing() {
+        // A light, stiff, undamped machine dropped onto the floor bounces
+        // every 0.6 ms; with a budget of 1000 units a 0.1 s step runs out.
+        let mut p = Params::default();
+        for (k, v) in [
+            (Param::Stiffness, 1e9),
+            (Param::WasherMass, 5.0),
+            (Param::DrumMass, 4.5),
+            (Param::Damping, 0.0),
+            (Param::Eccentricity, 0.0),
+        ] {
+            p.set(k, v).unwrap();
+        }
+        p.set(Param::InitialDisplacement, 1.1 * p.total_mass() * p.gravity / p.stiffness).unwrap();
+        p.floor_contact = FloorContact::Unilateral;
+        let mut sim = Simulation::new(p).unwrap();
+        sim.record_switches(true);
+        sim.step(1e-3).unwrap();
+        let before = sim.clone();
+        let err = sim.step_within(0.1, 1000.0).unwrap_err();
+        let StepError::TooManySwitches { name: "dt", value, switches } = err else { panic!("{err:?}") };
+        assert!(value == 0.1 && switches > 10, "{err:?}");
+        assert!(err.to_string().starts_with("dt = 0.1 was refused: the machine switched between standing"), "{err}");
+        assert_eq!((sim.time, sim.state, sim.floor), (before.time, before.state, before.floor));
+        assert_eq!(sim.switches(), before.switches());
+        // With the full budget the same step goes through.
+        sim.step(0.1).unwrap();
+        assert!(sim.switch_count().0 > before.switch_count().0 + 100);
     }
 
     #[test]

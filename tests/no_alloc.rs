@@ -1,11 +1,11 @@
 //! Stepping allocates nothing: a counting global allocator watches a long
 //! run through every path (spin-up ramp, ramp end, constant speed, new step
-//! lengths, a parameter change between steps).
+//! lengths, a parameter change between steps, feet that leave the floor).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use washing_machine_sim::{Param, Params, Simulation};
+use washing_machine_sim::{FloorContact, Param, Params, Simulation};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -48,6 +48,17 @@ fn stepping_allocates_nothing() {
     let mut out = [0.0; washing_machine_sim::simulation::SAMPLE_FIELDS * 16];
     let mut index = 5.0;
     for _ in 0..1000 {
+        let until = sim.time() + 1.0 / 60.0;
+        index += sim.advance_sampled(until, 0.004, index, &mut out).unwrap() as f64;
+    }
+    // Feet that only push: the hop machine leaves the floor every turn.
+    sim.set_params_and_floor(&[(Param::ClothesMass, 4.0), (Param::Eccentricity, 0.25)], Some(FloorContact::Unilateral))
+        .unwrap();
+    for i in 0..2000u32 {
+        sim.step(1.0 / 60.0 + 1e-4 * f64::from(i % 5)).unwrap();
+    }
+    assert!(sim.hop_count() > 50, "{} hops", sim.hop_count());
+    for _ in 0..200 {
         let until = sim.time() + 1.0 / 60.0;
         index += sim.advance_sampled(until, 0.004, index, &mut out).unwrap() as f64;
     }
