@@ -381,7 +381,8 @@ pub struct Stepper<'a> {
     pub budget: f64,
     pub log: &'a mut FloorLog,
     pub record: Option<&'a mut Vec<Switch>>,
-    /// The homogeneous propagator of the last length asked for.
+    /// The homogeneous propagator of the last length asked for (none yet:
+    /// length −1).
     propagator: (f64, [[f64; 2]; 2]),
 }
 
@@ -421,7 +422,7 @@ impl<'a> Stepper<'a> {
             let (sin_phi, cos_phi) = phi.sin_cos();
             Steady { amplitude: x, sin_phi, cos_phi }
         });
-        Stepper { feet, spin, integrator, steady, budget, log, record, propagator: (f64::NAN, [[0.0; 2]; 2]) }
+        Stepper { feet, spin, integrator, steady, budget, log, record, propagator: (-1.0, [[0.0; 2]; 2]) }
     }
 
     fn charge(&mut self, units: f64) -> Result<(), OutOfWork> {
@@ -476,7 +477,7 @@ impl<'a> Stepper<'a> {
                 // Substeps of one call share a length up to the rounding of
                 // their end times (a few ulps of t, far below the switches'
                 // tolerance), and so one propagator.
-                if !((tau - self.propagator.0).abs() <= 4.0 * f64::EPSILON * t.abs()) {
+                if (tau - self.propagator.0).abs() > 4.0 * f64::EPSILON * t.abs() {
                     self.charge(STEADY_COST)?;
                     self.propagator = (tau, self.feet.homogeneous(tau));
                 }
