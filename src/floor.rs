@@ -302,8 +302,18 @@ impl Feet {
             let (sn, cs) = (w * tau).sin_cos();
             (cs, sn / w)
         } else if d < 0.0 {
+            // cosh and sinh from one exp (libm's would add to the wasm);
+            // a τ ≤ 1 here, and below 0.1 sinh(x)/x by its series.
             let a = (-d).sqrt();
-            ((a * tau).cosh(), (a * tau).sinh() / a)
+            let x = a * tau;
+            let e = x.exp();
+            let sinhc = if x < 0.1 {
+                let x2 = x * x;
+                1.0 + x2 / 6.0 * (1.0 + x2 / 20.0 * (1.0 + x2 / 42.0 * (1.0 + x2 / 72.0)))
+            } else {
+                0.5 * (e - 1.0 / e) / x
+            };
+            (0.5 * (e + 1.0 / e), tau * sinhc)
         } else {
             (1.0, tau)
         };
@@ -676,7 +686,9 @@ impl<'a> Stepper<'a> {
             if !(next > lo && next < hi.t) {
                 next = 0.5 * (lo + hi.t);
             }
-            next = next.clamp(lo + guard, hi.t - guard);
+            // (Not `clamp`: its panic message would pull float formatting
+            // into the wasm.)
+            next = next.max(lo + guard).min(hi.t - guard);
             if !(next > lo && next < hi.t) {
                 break;
             }

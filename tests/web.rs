@@ -42,6 +42,10 @@ fn get(o: &JsValue, key: &str) -> f64 {
     Reflect::get(o, &key.into()).unwrap().as_f64().unwrap_or_else(|| panic!("{key} is not a number"))
 }
 
+fn floor_contact(p: &JsValue) -> String {
+    Reflect::get(p, &"floorContact".into()).unwrap().as_string().expect("floorContact is a string")
+}
+
 fn keys_of(o: &JsValue) -> Vec<String> {
     let o: &Object = o.unchecked_ref();
     Object::keys(o).iter().map(|k| k.as_string().unwrap()).collect()
@@ -63,9 +67,14 @@ fn snapshot(sim: &Simulation) -> Vec<u64> {
         sim.drum_angle(),
         sim.drum_speed_now(),
         sim.floor_force(),
+        sim.clearance(),
+        sim.hop_count(),
+        sim.last_impact_speed(),
+        f64::from(u8::from(sim.in_contact())),
     ];
     let p = sim.params();
     v.extend(KEYS.iter().map(|k| get(&p, k)));
+    v.push(if floor_contact(&p) == "unilateral" { 1.0 } else { 0.0 });
     v.into_iter().map(f64::to_bits).collect()
 }
 
@@ -74,8 +83,11 @@ fn defaults_fill_every_key() {
     for arg in [JsValue::UNDEFINED, JsValue::NULL, Object::new().into()] {
         let sim = Simulation::new(arg).unwrap();
         let p = sim.params();
-        assert_eq!(keys_of(&p), KEYS);
+        let mut keys = KEYS.to_vec();
+        keys.push("floorContact");
+        assert_eq!(keys_of(&p), keys);
         assert_eq!(get(&p, "stiffness"), 1e5);
+        assert_eq!(floor_contact(&p), "fixed");
         assert_eq!(sim.time(), 0.0);
     }
 }
@@ -95,7 +107,8 @@ fn derived_has_the_documented_keys() {
             "forcingAmplitude",
             "steadyAmplitude",
             "phase",
-            "floorForceAmplitude"
+            "floorForceAmplitude",
+            "liftOffSpeed"
         ]
     );
     assert_eq!(get(&d, "totalMass"), 62.5);
@@ -317,4 +330,111 @@ fn hostile_params_objects_are_refused_in_this_engine() {
     assert_eq!(snapshot(&sim), before);
     sim.step(num(0.1)).unwrap();
     assert!(sim.displacement().is_finite());
+}
+
+/// The hop preset's machine with feet that only push.
+fn hopping() -> Simulation {
+    Simulation::new(obj(&[
+        ("clothesMass", num(4.0)),
+        ("eccentricity", num(0.25)),
+        ("drumSpeed", num(146.6)),
+        ("floorContact", "unilateral".into()),
+    ]))
+    .unwrap()
+}
+
+#[wasm_bindgen_test]
+fn unilateral_feet_leave_the_floor_and_report_it() {
+    let mut sim = hopping();
+    assert_eq!(floor_contact(&sim.params()), "unilateral");
+    let lift = get(&sim.derived(), "liftOffSpeed");
+    assert!(lift > 0.0 && lift < 146.6, "{lift}");
+    assert!(sim.in_contact() && sim.clearance() == 0.0 && sim.hop_count() == 0.0);
+    assert_eq!(sim.last_impact_speed(), 0.0);
+    let (mut highest, mut flying) = (0.0f64, 0);
+    for _ in 0..240 {
+        sim.step(num(1.0 / 240.0)).unwrap();
+        assert!(sim.floor_force() >= 0.0, "{}", sim.floor_force());
+        highest = highest.max(sim.clearance());
+        if !sim.in_contact() {
+            flying += 1;
+            assert_eq!(sim.floor_force(), 0.0);
+        }
+    }
+    assert!(highest > 0.005 && flying > 50, "clearance {highest}, {flying} frames in flight");
+    assert!(sim.hop_count() >= 20.0 && sim.last_impact_speed() > 1.0, "{} hops", sim.hop_count());
+    // Back to the fixed floor mid-run: the state carries on, the force can pull.
+    let y = sim.position();
+    sim.set_params(obj(&[("floorContact", "fixed".into())])).unwrap();
+    assert_eq!(floor_contact(&sim.params()), "fixed");
+    assert_eq!(sim.position(), y);
+    assert!(sim.in_contact() && sim.clearance() == 0.0);
+    sim.reset();
+    assert_eq!((sim.hop_count(), sim.last_impact_speed()), (0.0, 0.0));
+}
+
+#[wasm_bindgen_test]
+fn bad_floor_contact_is_refused_naming_the_value_and_the_choices() {
+    let mut sim = hopping();
+    sim.step(num(0.3)).unwrap();
+    let before = snapshot(&sim);
+    let string_object = js_sys::JsString::from("unilateral");
+    let cases: Vec<(JsValue, &str)> = vec![
+        ("glued".into(), "the string \"glued\""),
+        ("Unilateral".into(), "the string \"Unilateral\""),
+        ("".into(), "the string \"\""),
+        (num(1.0), "the number 1"),
+        (num(f64::NAN), "the number NaN"),
+        (JsValue::TRUE, "the boolean true"),
+        (JsValue::NULL, "null"),
+        (JsValue::UNDEFINED, "undefined"),
+        (Object::new().into(), "an object"),
+        (js_sys::Array::new().into(), "an array"),
+        (revoked(), "a revoked Proxy"),
+        (js_sys::Object::from(string_object).into(), "an object"),
+    ];
+    for (value, got) in cases {
+        let want = format!("floorContact must be \"fixed\" or \"unilateral\", got {got}");
+        // Alone and with a valid change next to it: all or nothing.
+        for partial in
+            [obj(&[("floorContact", value.clone())]), obj(&[("damping", num(5.0)), ("floorContact", value.clone())])]
+        {
+            let err = message(sim.set_params(partial.clone()).unwrap_err());
+            assert_eq!(err, want);
+            assert_eq!(snapshot(&sim), before, "setParams changed the simulation");
+            let err = message(Simulation::new(partial).err().expect("constructor should throw"));
+            assert_eq!(err, want);
+        }
+    }
+    sim.step(num(0.1)).unwrap();
+    assert!(sim.displacement().is_finite());
+}
+
+#[wasm_bindgen(inline_js = r#"
+export function hostileFloor() {
+  return [
+    [{ get floorContact() { throw new Error("nope"); } }, "params[\"floorContact\"]: reading its value threw Error: nope"],
+    [{ floorContact: { toString() { return "unilateral"; } } }, "floorContact must be \"fixed\" or \"unilateral\", got an object"],
+    [new Proxy({ floorContact: "unilateral" }, { get() { throw new RangeError("trap"); } }), "params[\"floorContact\"]: reading its value threw RangeError: trap"],
+  ];
+}
+"#)]
+extern "C" {
+    #[wasm_bindgen(js_name = hostileFloor)]
+    fn hostile_floor() -> js_sys::Array;
+}
+
+#[wasm_bindgen_test]
+fn hostile_floor_contact_values_are_refused() {
+    let mut sim = hopping();
+    sim.step(num(0.2)).unwrap();
+    let before = snapshot(&sim);
+    for case in hostile_floor().iter() {
+        let case: js_sys::Array = case.unchecked_into();
+        let (value, expect) = (case.get(0), case.get(1).as_string().unwrap());
+        let err = message(sim.set_params(value.clone()).unwrap_err());
+        assert!(err.starts_with(&expect), "setParams: {err:?} does not start with {expect:?}");
+        assert_eq!(snapshot(&sim), before);
+    }
+    sim.step(num(0.1)).unwrap();
 }

@@ -11,13 +11,16 @@ const wasm = initSync({ module: readFileSync(new URL("../../www/pkg/washing_mach
 
 const PARAM_KEYS = [
   "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
-  "drumSpeed", "gravity", "freeLength", "spinUpTime", "initialDisplacement", "initialVelocity",
+  "drumSpeed", "gravity", "freeLength", "spinUpTime", "initialDisplacement", "initialVelocity", "floorContact",
 ];
 const DERIVED_KEYS = [
   "totalMass", "equilibrium", "naturalFrequency", "dampingRatio", "frequencyRatio",
-  "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude",
+  "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude", "liftOffSpeed",
 ];
-const GETTERS = ["time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce", "forcing"];
+const GETTERS = [
+  "time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce", "forcing",
+  "clearance", "hopCount", "lastImpactSpeed",
+];
 
 test("the class has the documented methods and read-only getters", () => {
   const sim = new Simulation();
@@ -27,9 +30,57 @@ test("the class has the documented methods and read-only getters", () => {
     assert.ok(desc?.get, `${g} is a getter`);
     assert.equal(typeof sim[g], "number", g);
   }
+  const inContact = Object.getOwnPropertyDescriptor(Simulation.prototype, "inContact");
+  assert.ok(inContact?.get && !inContact.set, "inContact is a read-only getter");
+  assert.equal(sim.inContact, true);
   assert.deepEqual(Object.keys(sim.params()), PARAM_KEYS);
+  assert.equal(sim.params().floorContact, "fixed");
   assert.deepEqual(Object.keys(sim.derived()), DERIVED_KEYS);
   sim.free();
+});
+
+test("the TypeScript declarations list the floor API", () => {
+  const dts = readFileSync(new URL("../../www/pkg/washing_machine_sim.d.ts", import.meta.url), "utf8");
+  for (const g of ["clearance", "hopCount", "lastImpactSpeed"]) assert.match(dts, new RegExp(`readonly ${g}: number;`), g);
+  assert.match(dts, /readonly inContact: boolean;/);
+});
+
+test("floorContact: unilateral feet leave the floor; bad values are refused and change nothing", () => {
+  const hop = { clothesMass: 4, eccentricity: 0.25, drumSpeed: (1400 * 2 * Math.PI) / 60 };
+  const fixed = new Simulation(hop);
+  fixed.setParams(fixed.steadyStart());
+  fixed.reset();
+  const sim = new Simulation({ ...hop, ...fixed.steadyStart(), floorContact: "unilateral" });
+  assert.equal(sim.params().floorContact, "unilateral");
+  let lowestFixed = Infinity, highest = 0, flying = 0;
+  for (let i = 0; i < 120; i++) {
+    sim.step(1 / 120);
+    fixed.step(1 / 120);
+    lowestFixed = Math.min(lowestFixed, fixed.floorForce);
+    assert.ok(sim.floorForce >= 0, `R = ${sim.floorForce}`);
+    assert.ok(sim.clearance >= 0);
+    if (!sim.inContact) flying++;
+    highest = Math.max(highest, sim.clearance);
+  }
+  assert.ok(lowestFixed < 0, "the fixed floor pulls");
+  assert.ok(flying > 20 && highest > 0.005, `${flying} frames in flight, highest ${highest} m`);
+  assert.ok(sim.hopCount >= 10 && Number.isInteger(sim.hopCount), `${sim.hopCount} hops`);
+  assert.ok(sim.lastImpactSpeed > 1 && sim.lastImpactSpeed < 5, `${sim.lastImpactSpeed} m/s`);
+  const d = sim.derived();
+  assert.ok(d.liftOffSpeed > 0 && d.liftOffSpeed < hop.drumSpeed, `liftOffSpeed ${d.liftOffSpeed}`);
+  assert.equal(new Simulation({ eccentricity: 0 }).derived().liftOffSpeed, Infinity);
+  const state = () => [sim.time, sim.displacement, sim.velocity, sim.hopCount, sim.clearance, JSON.stringify(sim.params())];
+  const before = state();
+  for (const [value, got] of [["glued", 'the string "glued"'], [1, "the number 1"], [null, "null"], [true, "the boolean true"], [{}, "an object"]]) {
+    const message = `floorContact must be "fixed" or "unilateral", got ${got}`;
+    assert.throws(() => sim.setParams({ damping: 5, floorContact: value }), (e) => e instanceof Error && e.message === message, message);
+    assert.throws(() => new Simulation({ floorContact: value }), (e) => e.message === message);
+    assert.deepEqual(state(), before);
+  }
+  sim.setParams({ floorContact: "fixed" });
+  assert.equal(sim.params().floorContact, "fixed");
+  assert.equal(sim.clearance, 0);
+  for (const s of [sim, fixed]) s.free();
 });
 
 test("step at 60 Hz follows the closed form to 1e-9 of the amplitude", () => {
