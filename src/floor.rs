@@ -70,9 +70,12 @@
 //!   speed, and below a speed set by `g/ω_n` the machine no longer lifts).
 //! * Whatever the parameters, every evaluation and every switch is counted as
 //!   work against [`crate::simulation::WORK_LIMIT`], and a call that would
-//!   exceed it is refused with the state unchanged: no call can run long. The
-//!   longest accepted step leaves three quarters of the budget for switches,
-//!   about 10⁴ of them (a test takes a step with more than 10⁴).
+//!   exceed it is refused with the state unchanged: no call can run long,
+//!   however the machine chatters. The longest accepted step leaves nine
+//!   tenths of the budget for switches, enough for a switch every π radians
+//!   of the fastest motion; a machine that chatters faster than that gets
+//!   the refusal and takes shorter steps. (A test runs 10⁴ switches through,
+//!   and sees one call asked for all of them at once refused.)
 //!
 //! # Integration
 //!
@@ -140,15 +143,20 @@ pub const EVENT_TOLERANCE: f64 = 1e-12;
 /// Work units (see [`crate::simulation::WORK_LIMIT`]) of one evaluation of
 /// the flight closed form, of the constant-speed contact closed form (twice
 /// that when its homogeneous propagator is not the cached one of the last
-/// length), and the extra for the integrator's propagators being rebuilt for
-/// an odd length.
-const FLIGHT_COST: f64 = 1.0;
-const STEADY_COST: f64 = 1.0;
+/// length), the extra for the integrator's propagators being rebuilt for an
+/// odd length, and the bookkeeping of a switch. Measured against the fixed
+/// floor's unit (`node scripts/bench-floor.mjs`): a substep here costs 2–12
+/// units and a switch, with its six or so evaluations, 40–90.
+const FLIGHT_COST: f64 = 4.0;
+const STEADY_COST: f64 = 4.0;
 const REBUILD_COST: f64 = 8.0;
+const SWITCH_COST: f64 = 8.0;
 
 /// The share of [`crate::simulation::WORK_LIMIT`] the longest accepted call
-/// spends on its substeps; the rest is for switches.
-pub const SUBSTEP_SHARE: f64 = 0.25;
+/// spends on its substeps; the rest is for switches: enough for one switch
+/// per π radians of the fastest motion (a contact lasts at least half a
+/// natural period), about 1500 switches per call at the densest.
+pub const SUBSTEP_SHARE: f64 = 0.1;
 
 /// Which equation holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -582,8 +590,7 @@ impl<'a> Stepper<'a> {
 
     /// Books a switch out of `from` at `p`.
     fn switch(&mut self, from: Regime, p: &Point) -> Result<(), OutOfWork> {
-        // A switch itself costs a few evaluations' bookkeeping.
-        self.charge(1.0)?;
+        self.charge(SWITCH_COST)?;
         self.log.switches += 1;
         self.log.last_switch = p.t;
         let to = match from {

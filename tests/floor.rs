@@ -8,7 +8,7 @@ use washing_machine_sim::floor::{Regime, Switch};
 use washing_machine_sim::integrator::{Integrator, DISPLACEMENT};
 use washing_machine_sim::simulation::coefficients;
 use washing_machine_sim::spin::Spin;
-use washing_machine_sim::{FloorContact, Param, Params, Simulation};
+use washing_machine_sim::{FloorContact, Param, Params, Simulation, StepError};
 
 fn machine(changes: &[(Param, f64)]) -> Params {
     let mut p = Params::default();
@@ -471,15 +471,25 @@ fn chatter() -> Params {
 }
 
 #[test]
-fn ten_thousand_switches_in_one_step_return() {
+fn ten_thousand_switches_never_stall() {
+    // In steps of maxStep every call goes through, each within the work
+    // limit; one call asked for all 1e4 switches at once returns at once,
+    // refused with nothing changed.
     let p = chatter();
     let mut sim = Simulation::new(p).unwrap();
-    let dt = 3.5;
-    assert!(dt <= sim.max_step(), "max step {}", sim.max_step());
-    sim.step(dt).unwrap();
-    let (n, _) = sim.switch_count();
-    println!("one step of {dt} s: {n} switches, {} hops", sim.hop_count());
-    assert!(n >= 10_000, "{n} switches");
+    let before = (sim.time(), sim.displacement(), sim.velocity());
+    let err = sim.step(3.5).unwrap_err();
+    assert!(matches!(err, StepError::TooLong { .. } | StepError::TooManySwitches { .. }), "{err:?}");
+    assert_eq!(
+        (sim.time(), sim.displacement(), sim.velocity(), sim.switch_count().0),
+        (before.0, before.1, before.2, 0)
+    );
+    let mut calls = 0;
+    while sim.switch_count().0 < 10_000 {
+        sim.step(sim.max_step()).unwrap();
+        calls += 1;
+    }
+    println!("{} switches in {calls} calls of {} s", sim.switch_count().0, sim.max_step());
     // Elastic: still arriving at the speed of the first drop.
     let sag = p.total_mass() * p.gravity / p.stiffness;
     let want = (2.0 * p.gravity * 0.1 * sag).sqrt();
