@@ -22,6 +22,12 @@
 //!   6 ms natively and 7–14 ms in wasm under Node for the costliest accepted
 //!   calls (`cargo bench --bench worst_case`, `scripts/bench-worst-case.mjs`),
 //!   well inside the 50 ms the API promises even on a loaded machine.
+//! * **Feet that leave the floor** (`floorContact: "unilateral"`,
+//!   [`crate::floor`]): the work of each evaluation and switch is counted
+//!   as it is done, substeps may take a tenth of [`WORK_LIMIT`] at
+//!   [`Simulation::max_step`], and a call that would exceed the limit (a
+//!   machine switching faster than once per π radians of its fastest
+//!   motion) is refused with [`StepError::TooManySwitches`], nothing changed.
 //! * **Finite state.** The amplitude of the motion and its peak speed stay
 //!   within [`MAX_MAGNITUDE`], so
 //!   every getter is finite (the one exception is the steady amplitude at

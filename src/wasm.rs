@@ -399,6 +399,10 @@ impl Simulation {
     /// amplitude grows without bound and no steady motion exists, and near it,
     /// where the steady motion needs an initialDisplacement or initialVelocity
     /// that `setParams` refuses (the message names it, its value and range).
+    /// With `floorContact: "unilateral"` it is the same fixed-floor steady
+    /// motion: exact below `derived().liftOffSpeed`, and above it the start
+    /// from which the machine first leaves the floor where the steady floor
+    /// force reaches zero.
     #[wasm_bindgen(js_name = steadyStart)]
     pub fn steady_start(&self) -> Result<JsValue, JsValue> {
         let (x0, v0) = self.inner.params().steady_start().map_err(|e| js_err(&e.message(&js_num)))?;
