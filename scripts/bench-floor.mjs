@@ -49,11 +49,11 @@ function switchesPerSecond() {
   return (2 * hops) / seconds; // a touchdown and a lift-off per hop
 }
 
-/** ms for one step of 3.5 s on the chattering machine (≥ 1e4 switches). */
+/** ms for the longest accepted call (maxStep) on the chattering machine. */
 function longCall() {
   const sim = chatter();
   const t0 = performance.now();
-  sim.step(3.5);
+  sim.step(sim.maxStep);
   const ms = performance.now() - t0;
   const hops = sim.hopCount;
   sim.free();
@@ -75,7 +75,7 @@ function unitNs() {
 function substepNs() {
   const sim = new Simulation({ stiffness: 1e9, washerMass: 5, drumMass: 4.5, damping: 0, drumSpeed: 0, eccentricity: 0, floorContact: "unilateral" });
   const t0 = performance.now();
-  sim.step(2);
+  for (let i = 0; i < 4; i++) sim.step(0.5);
   const ms = performance.now() - t0;
   sim.free();
   return (ms * 1e6) / 2e4;
@@ -99,4 +99,4 @@ const rate = median(rates);
 console.log(`chattering machine: ${Math.round(rate)} switches per second of wall time, ` +
   `${((1e9 / rate - (1e3 / 316) * substep) / unit).toFixed(1)} units per switch beyond its substeps`);
 const calls = Array.from({ length: 9 }, longCall);
-console.log(`one 3.5 s step with ${calls[0][1]} switches: ${median(calls.map((c) => c[0])).toFixed(1)} ms`);
+console.log(`longest accepted call there (maxStep = 0.5 s, ${calls[0][1]} switches): ${median(calls.map((c) => c[0])).toFixed(1)} ms`);

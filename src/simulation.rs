@@ -85,7 +85,9 @@ pub enum StepError {
     /// ([`WORK_LIMIT`]): the largest value of the argument accepted now, the
     /// span from the current time that it allows (s), and the fastest rate of
     /// the motion (1/s).
-    TooLong { name: &'static str, value: f64, limit: f64, span: f64, rate: f64 },
+    /// `unilateral`: with `floorContact: "unilateral"`, whose substeps may
+    /// use only part of the budget.
+    TooLong { name: &'static str, value: f64, limit: f64, span: f64, rate: f64, unilateral: bool },
     /// The step would carry the motion beyond [`MAX_MAGNITUDE`]: the
     /// amplitude `√(Δy² + (Δẏ/ω_n)²)` (m) and peak speed (`ω_n` times that,
     /// m/s) it would have reached.
@@ -112,17 +114,28 @@ impl StepError {
             StepError::OutOfRange { name, value, range } => {
                 format!("{name} = {} is out of range: it must be a number {range}", num(value))
             }
-            StepError::TooLong { name, value, limit, span, rate } => {
+            StepError::TooLong { name, value, limit, span, rate, unilateral } => {
                 let bound = if name == "dt" {
                     format!("> 0 and ≤ {} s", num(limit))
                 } else {
                     format!("≤ {} (at most {} s past the current time)", num(limit), num(span))
                 };
+                let work = if unilateral {
+                    format!(
+                        "one call spends at most a tenth of its {WORK_LIMIT_TEXT} units of work on substeps of \
+                         about a radian each (the rest is kept for the machine's switches between standing and \
+                         flying)"
+                    )
+                } else {
+                    format!(
+                        "one call integrates at most {WORK_LIMIT_TEXT} substeps of about a radian each (a sixth of \
+                         that during a spin-up)"
+                    )
+                };
                 format!(
                     "{name} = {} is out of range: with these parameters it must be {bound}. The motion's \
-                     fastest rate (natural frequency + damping/total mass + drum speed) is {} rad/s, and one \
-                     call integrates at most {WORK_LIMIT_TEXT} substeps of about a radian each (a sixth of that \
-                     during a spin-up), so that no call runs long; take several shorter steps",
+                     fastest rate (natural frequency + damping/total mass + drum speed) is {} rad/s, and {work}, \
+                     so that no call runs long; take several shorter steps",
                     num(value),
                     num(rate)
                 )
@@ -298,7 +311,8 @@ impl Simulation {
         let dt = StepError::check_dt(dt)?;
         let (span, rate) = self.max_span();
         if dt > span {
-            return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate });
+            let unilateral = self.params.floor_contact == FloorContact::Unilateral;
+            return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate, unilateral });
         }
         let saved = self.saved();
         self.budget = budget;
@@ -400,6 +414,7 @@ impl Simulation {
                 limit: self.time + max_span,
                 span: max_span,
                 rate,
+                unilateral: self.params.floor_contact == FloorContact::Unilateral,
             });
         }
         if !(interval > 0.0 && interval.is_finite()) {
