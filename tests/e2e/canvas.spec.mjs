@@ -345,4 +345,9 @@ test("the scene shows the static sag m_T g / k and y_eq, the free length drawn a
   expect(caption).toContain(`${Number((r.yEq * 1000).toPrecision(4))} mm`);
   expect(r.free).toBeDefined();
   await page.locator("washing-machine-sim").screenshot({ path: `${SHOTS}/scene-sag.png` });
+  // In a narrower scene (Fig. 9.7 of the textbook) the label is left out rather than cut off at the edge.
+  await page.goto("/textbook.html");
+  await ready(page);
+  const boxes = await page.evaluate(() => document.querySelector("washing-machine-sim").sceneBoxes);
+  for (const b of boxes) expect(b.x, b.text).toBeGreaterThanOrEqual(0);
 });

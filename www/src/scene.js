@@ -8,7 +8,7 @@
 // Text is copied from small canvases drawn off the page (cached while it
 // stays the same), so no font is set on this canvas per frame.
 
-import { textSize, stampLabel, TextSlot } from "./label.js";
+import { textSize, stampLabel, labelWidth, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
 
 const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
@@ -86,7 +86,7 @@ export function drawScene(s, c, st) {
     const bx = left - 17;
     line(g, bx, freeY, bx, eqY);
     line(g, bx - 3, freeY, bx + 3, freeY);
-    if (h >= 220) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
+    if (h >= 220 && left - 34 - labelWidth(g, "free length", size) >= 4) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
   }
   g.setLineDash([]);
   sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
