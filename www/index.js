@@ -12,7 +12,7 @@ applyQuery(el, /** @type {HTMLElement} */ (document.getElementById("url-problems
 el.addEventListener("wms-change", (e) => {
   const { preset, params, timeScale, magnification } = /** @type {CustomEvent} */ (e).detail;
   const u = new URLSearchParams({ preset });
-  for (const [k, v] of Object.entries(params)) u.set(k, String(Number(Number(v).toPrecision(6))));
+  for (const [k, v] of Object.entries(params)) u.set(k, typeof v === "number" ? String(Number(v.toPrecision(6))) : String(v));
   u.set("timeScale", String(timeScale));
   u.set("magnification", String(magnification));
   history.replaceState(null, "", `?${u}`);

@@ -307,6 +307,13 @@ export class WashingMachineSim extends HTMLElement {
       on(range, "input", () => this.setParam(f.key, fromSlider(f, Number(range.value)), num));
       on(num, "change", () => this.typed(f.key, num, f.label, 1));
     }
+    on($('[data-act="contact"]'), "change", (e) => {
+      const free = /** @type {HTMLInputElement} */ (e.target).checked;
+      this.sim.setParams({ floorContact: free ? "unilateral" : "fixed" });
+      this.paramsChanged();
+      this.markModified();
+      this.changed(free ? "The feet may now leave the floor: they push on it but never pull." : "The feet are held to the floor, as the notebook's model assumes.");
+    });
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
     on(rpm, "change", () => this.typed("drumSpeed", rpm, RPM_LABEL, 1 / RPM));
   }
@@ -388,7 +395,7 @@ export class WashingMachineSim extends HTMLElement {
     this.problems.clear();
     const preset = attrs.readPreset(this.getAttribute("preset"), DEFAULT_PRESET);
     this.note("preset", preset.problem);
-    /** @type {Record<string, number>} */
+    /** @type {Record<string, number | string>} */
     const overrides = {};
     /** Parameter key → [attribute, as written], for messages. @type {Map<string, [string, string]>} */
     const typed = new Map();
@@ -539,7 +546,7 @@ export class WashingMachineSim extends HTMLElement {
    * Loads a preset with extra parameter overrides (restarting the run). A
    * refused set of overrides is retried one at a time, so each refusal names
    * its own attribute.
-   * @param {string} name @param {Record<string, number>} overrides
+   * @param {string} name @param {Record<string, number | string>} overrides
    * @param {Map<string, [string, string]>} [typed]
    */
   applyPreset(name, overrides, typed = new Map()) {
@@ -580,7 +587,7 @@ export class WashingMachineSim extends HTMLElement {
     const shown = scale === 1 ? labelWithUnit(key) : label;
     const r = attrs.readParam(key, input.value, shown);
     if (r.problem) return this.inputProblem(key, input, r.problem);
-    const v = r.value * scale;
+    const v = Number(r.value) * scale;
     this.setParam(key, v, input, input.value, shown, scale === 1 ? "" : ` (that is ${fmt(v)} rad/s)`);
   }
 
@@ -691,6 +698,7 @@ export class WashingMachineSim extends HTMLElement {
       const msg = this.$(`#${this.id_}-${f.key}-m`);
       if (msg.firstChild) msg.replaceChildren();
     }
+    /** @type {HTMLInputElement} */ (this.$('[data-act="contact"]')).checked = p.floorContact === "unilateral";
     const rpm = /** @type {HTMLInputElement} */ (this.$(`#${this.id_}-rpm`));
     rpm.removeAttribute("aria-invalid");
     if (this.root.activeElement !== rpm) rpm.value = String(Math.round(p.drumSpeed * RPM));

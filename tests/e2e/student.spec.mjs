@@ -332,11 +332,11 @@ test("number-box errors use the label and unit the student sees", async ({ page 
 test.describe("what an author chooses", () => {
   test("heading-level sets the panels' headings; a bad value is reported", async ({ page }) => {
     await host(page, "/h.html", `<h1>T</h1><washing-machine-sim heading-level="2"></washing-machine-sim><washing-machine-sim heading-level="7"></washing-machine-sim>`);
-    expect(await widget(page, 0).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H2", "H2"]);
-    expect(await widget(page, 1).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H3", "H3"]);
+    expect(await widget(page, 0).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H2", "H2", "H2"]);
+    expect(await widget(page, 1).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H3", "H3", "H3"]);
     await expect(widget(page, 1).locator(".error")).toContainText('heading-level="7" must be from 1 to 6');
     await widget(page, 1).evaluate((el) => el.setAttribute("heading-level", "4"));
-    expect(await widget(page, 1).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H4", "H4"]);
+    expect(await widget(page, 1).evaluate((el) => [...el.shadowRoot.querySelectorAll(".heading")].map((e) => e.tagName))).toEqual(["H4", "H4", "H4"]);
   });
 
   test("controls keeps the parts named; without a chart no overlays or CSV; optional sliders only when named", async ({ page }) => {

@@ -159,3 +159,44 @@ test("the response table downloads, with X at r = 1 as the simulation computes i
   expect(one[2]).toBe(x);
   expect(one[3]).toBeCloseTo(90, 9);
 });
+
+test("hop: the feet leave the floor, the floor force is never negative, and the flight is reported", async ({ page }) => {
+  await page.goto("/index.html?preset=hop");
+  await ready(page);
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    let airborne = 0;
+    let least = Infinity;
+    let highest = 0;
+    for (let i = 0; i < 60; i++) {
+      el.advance(1 / 60);
+      if (!el.sim.inContact) airborne++;
+      highest = Math.max(highest, el.sim.clearance);
+      const s = el.samples;
+      for (let k = 0; k < s.length; k++) least = Math.min(least, s.data.floor[s.at(k)]);
+    }
+    el.readouts(true);
+    return { airborne, least, highest, hops: el.sim.hopCount, contact: el.sim.params().floorContact, box: el.root.querySelector('[data-act="contact"]').checked };
+  });
+  expect(out.contact).toBe("unilateral");
+  expect(out.box).toBe(true);
+  expect(out.hops).toBeGreaterThan(10);
+  expect(out.airborne).toBeGreaterThan(0);
+  expect(out.highest).toBeGreaterThan(0.001);
+  expect(out.least).toBeGreaterThanOrEqual(0);
+  await expect(widget(page).locator('[data-readout="flight"]')).toBeVisible();
+  await expect(widget(page).locator('[data-out="flight"]')).toContainText("hops");
+  // Holding the feet down again is the notebook's model: no flight, the readout goes.
+  await widget(page).locator('[data-act="contact"]').uncheck();
+  expect(await widget(page).evaluate((el) => el.sim.params().floorContact)).toBe("fixed");
+  await expect(widget(page).locator('[data-readout="flight"]')).toBeHidden();
+});
+
+test("floor-contact is an attribute: a word, checked by name", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance&floorContact=unilateral");
+  await ready(page);
+  expect(await widget(page).evaluate((el) => el.sim.params().floorContact)).toBe("unilateral");
+  await widget(page).evaluate((el) => el.setAttribute("floor-contact", "glued"));
+  await expect(widget(page).locator("[data-problems]")).toContainText('Floor contact: "glued" must be fixed or unilateral');
+  expect(await widget(page).evaluate((el) => el.sim.params().floorContact)).toBe("unilateral");
+});

@@ -158,11 +158,12 @@ function render({ model, el }) {
     queued = new Set();
     const now = w.params();
     if (!now) return; // not started yet: the attributes above are read at start
-    /** @type {Record<string, number>} */
+    /** @type {Record<string, number | string>} */
     const values = {};
     for (const k of keys) {
       const v = get(k);
-      const want = v === null ? presetValue(w.preset, k) : Number(v);
+      // floorContact is a word ("fixed", "unilateral"); every other parameter a number.
+      const want = v === null ? presetValue(w.preset, k) : k === "floorContact" ? String(v) : Number(v);
       if (!Object.is(want, now[k])) values[k] = want;
     }
     if (!Object.keys(values).length) return;

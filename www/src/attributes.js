@@ -24,7 +24,11 @@ export const PARAM_LABELS = new Map([
   ["spinUpTime", "Spin-up time T_s"],
   ["initialDisplacement", "Initial displacement Δy(0)"],
   ["initialVelocity", "Initial velocity Δẏ(0)"],
+  ["floorContact", "Floor contact"],
 ]);
+
+/** The values of `floorContact`, the one parameter that is a word: the feet held to the floor, or able to leave it. */
+export const FLOOR_CONTACTS = ["fixed", "unilateral"];
 export const PARAM_KEYS = [...PARAM_LABELS.keys()];
 
 const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
@@ -147,6 +151,10 @@ export function readList(name, raw, allowed) {
  * @param {string} key @param {string} raw
  */
 export function readParam(key, raw, label = PARAM_LABELS.get(key) ?? key) {
+  if (key === "floorContact") {
+    const word = raw.trim();
+    return FLOOR_CONTACTS.includes(word) ? { value: word } : { problem: `${label}: ${quote(raw)} must be ${FLOOR_CONTACTS.join(" or ")}` };
+  }
   const n = parseNumber(raw);
   return n.ok ? { value: n.value } : { problem: `${label}: ${quote(raw)} ${n.why}` };
 }

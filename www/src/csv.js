@@ -37,7 +37,7 @@ const CHUNK = 3072;
 export const MAX_ROWS = 50 * CHUNK;
 
 /** A number as CSV reads it back: shortest round trip; infinities as `inf`, which pandas and numpy read. */
-const num = (v) => (Number.isFinite(v) ? String(v) : Number.isNaN(v) ? "nan" : v > 0 ? "inf" : "-inf");
+const num = (v) => (typeof v !== "number" || Number.isFinite(v) ? String(v) : Number.isNaN(v) ? "nan" : v > 0 ? "inf" : "-inf");
 
 /** `# key,value,unit` for each parameter in `params` (any key the unit table lacks is listed without one). */
 function paramLines(params, prefix = "# ") {

@@ -52,7 +52,7 @@ export class EquationPanel {
     this.button = h("button", { type: "button", class: "eq-toggle", "aria-pressed": "false" }, "Show the numbers");
     this.body = h("div", { class: "eq-body" });
     this.el = h("div", { class: "eq", role: "group", "aria-label": "The equation of motion and its solution" }, this.button, this.body);
-    /** The values last typeset, to re-typeset on toggle. @type {{ p: Record<string, number>, d: Record<string, number> } | null} */
+    /** The values last typeset, to re-typeset on toggle. @type {{ p: Record<string, any>, d: Record<string, number> } | null} */
     this.last = null;
     this.button.addEventListener("click", () => {
       this.numbers = !this.numbers;
@@ -64,7 +64,7 @@ export class EquationPanel {
   /**
    * Re-typesets for parameters `p` and derived values `d` (call on every
    * parameter change).
-   * @param {Record<string, number>} p @param {Record<string, number>} d
+   * @param {Record<string, any>} p parameters (numbers, and the word floorContact) @param {Record<string, number>} d
    */
   update(p, d) {
     this.last = { p, d };
@@ -114,9 +114,19 @@ export class EquationPanel {
       { display: "block" },
       m("mrow", {}, dy(), mo("→"), mi("X"), fn("sin", paren(mi("ω"), mi("t"), mo("−"), mi("φ"))), ...(n ? [mtext(",\u2003"), mi("ω"), mo("="), mn(w), mtext("\u00a0rad/s")] : [])),
     );
+    // With feet that may leave the floor: the motion with no floor force (R = 0).
+    const flight = p.floorContact === "unilateral" && [
+      h("p", { class: "eq-label" }, "While the feet are off the floor (the floor force R = 0):"),
+      m(
+        "math",
+        { display: "block" },
+        m("mrow", {}, ...(n ? [mn(mT), dot(mi("y"), "¨"), mo("="), mo("−"), mn(mT * p.gravity), mo("+"), mn(mce), mo("·")] : [sub("m", "T"), dot(mi("y"), "¨"), mo("="), mo("−"), sub("m", "T"), mi("g"), mo("+"), sub("m", "c"), mi("e")]), paren(m("msup", {}, thetaDot("˙"), m("mn", {}, "2")), fn("sin", mi("θ")), mo("−"), thetaDot("¨"), fn("cos", mi("θ")))),
+      ),
+    ];
     this.body.replaceChildren(
-      h("p", { class: "eq-label" }, "Equation of motion (Δy from static equilibrium):"),
+      h("p", { class: "eq-label" }, flight ? "While the feet press on the floor (Δy from static equilibrium):" : "Equation of motion (Δy from static equilibrium):"),
       motion,
+      ...(flight || []),
       h("p", { class: "eq-label" }, "Static equilibrium:"),
       eq,
       h("p", { class: "eq-label" }, "Steady motion at constant drum speed ω:"),

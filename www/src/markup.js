@@ -33,6 +33,8 @@ export const READOUTS = [
   ["weight", "weight m_T g"],
   ["sag", "static sag m_T g / k"],
   ["yeq", "equilibrium y_eq"],
+  ["liftoff", "steady floor force first reaches 0 at"],
+  ["flight", "the feet now"],
 ];
 
 /** The whole widget, built as DOM. @param {string} id a prefix unique to this widget */
@@ -121,7 +123,13 @@ export function widgetDom(id) {
     h(
       "div",
       { class: "panel controls", "data-panel": "controls" },
-      h("div", { class: "sliders", "data-part": "sliders" }, FIELDS.map((f) => fieldDom(f, id))),
+      h(
+        "div",
+        { class: "sliders", "data-part": "sliders" },
+        FIELDS.map((f) => fieldDom(f, id)),
+        // floorContact: "unilateral" (checked) or "fixed", the notebook's model.
+        h("label", { class: "check contact" }, h("input", { type: "checkbox", "data-act": "contact" }), " Feet may leave the floor (they push, never pull)"),
+      ),
       h(
         "div",
         { class: "view", "data-part": "view" },

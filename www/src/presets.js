@@ -6,7 +6,7 @@
 // (Simulation.steadyStart), so a lesson about steady behaviour is not
 // opened by a start-up transient.
 
-/** @typedef {{label: string, params: Record<string, number>, ratio?: number, steady?: boolean, view: {timeScale: number, magnification: number}, note: string}} Preset */
+/** @typedef {{label: string, params: Record<string, number | string>, ratio?: number, steady?: boolean, view: {timeScale: number, magnification: number}, note: string}} Preset */
 
 /** @type {Record<string, Preset>} */
 export const PRESETS = {
@@ -54,11 +54,11 @@ export const PRESETS = {
     note: "Almost no damping and a speed near ω_n: free and forced motion drift in and out of phase, so the amplitude swells and fades.",
   },
   hop: {
-    label: "Overloaded: the machine would hop",
-    params: { clothesMass: 4, eccentricity: 0.25, drumSpeed: (1400 * 2 * Math.PI) / 60 },
+    label: "Overloaded: the machine hops",
+    params: { clothesMass: 4, eccentricity: 0.25, drumSpeed: (1400 * 2 * Math.PI) / 60, floorContact: "unilateral" },
     steady: true,
     view: { timeScale: 0.05, magnification: 5 },
-    note: "A big lump at 1400 rpm: the floor force dips below zero, so the feet would leave the floor and the model no longer holds.",
+    note: "A big lump at 1400 rpm: the glued-down model's floor force would swing below zero, which feet cannot give. Here the feet may leave the floor (they push but never pull), so the machine hops on every turn of the drum and lands again.",
   },
   isolation: {
     label: "Isolation: soft feet (r = 3)",

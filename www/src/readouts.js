@@ -58,9 +58,9 @@ export function floorAmplitudeAt(sim, p, w) {
  * Writes the readouts into the widget's `[data-out]` elements (each by its
  * text node's data, so nothing is replaced).
  * @param {(sel: string) => HTMLElement} $ the widget's query function
- * @param {{drumSpeedNow: number, floorForce: number, steadyAmplitudeAt(w: number): number, phaseAt(w: number): number}} sim
- * @param {{naturalFrequency: number, dampingRatio: number, totalMass: number, forcingAmplitude: number, frequencyRatio: number, equilibrium: number}} d derived values
- * @param {Record<string, number>} p parameters
+ * @param {{drumSpeedNow: number, floorForce: number, inContact: boolean, clearance: number, hopCount: number, lastImpactSpeed: number, steadyAmplitudeAt(w: number): number, phaseAt(w: number): number}} sim
+ * @param {{naturalFrequency: number, dampingRatio: number, totalMass: number, forcingAmplitude: number, frequencyRatio: number, equilibrium: number, liftOffSpeed: number}} d derived values
+ * @param {Record<string, any>} p parameters (numbers, and the word floorContact)
  * @param {number} measured the amplitude measured from the motion, m (NaN if none yet)
  * @param {boolean} hop whether the machine hops (HopFlag)
  * @param {{phase: number, decrement: {decrement: number, peaks: number}}} [motion] measured from the motion (measure.js): the phase lag, rad, and the free vibration's decrement
@@ -98,6 +98,15 @@ export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN
   out("weight", `${whole(weight)} N`);
   out("sag", mm(weight / p.stiffness));
   out("yeq", mm(d.equilibrium));
+  out("liftoff", Number.isFinite(d.liftOffSpeed) ? `${fmt(d.liftOffSpeed)} rad/s · ${whole(d.liftOffSpeed * RPM)} rpm` : "never (no unbalance)");
+  // Only a machine whose feet may leave the floor has a flight to report.
+  const mayFly = p.floorContact === "unilateral";
+  $('[data-readout="flight"]').hidden = !mayFly;
+  if (mayFly) {
+    const where = sim.inContact ? "on the floor" : `in the air, ${mm(sim.clearance)} above it`;
+    const hops = sim.hopCount === 1 ? "1 hop" : `${whole(sim.hopCount)} hops`;
+    out("flight", `${where} · ${hops}${sim.hopCount ? `, landing at ${fmt(sim.lastImpactSpeed)} m/s` : ""}`);
+  }
   $('[data-out="floor"]').classList.toggle("hop", hop);
   const summary = $('[data-out="summary"]');
   const sum = (k, v) => setText($(`[data-sum="${k}"]`), v);
