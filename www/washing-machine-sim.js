@@ -917,6 +917,8 @@ export class WashingMachineSim extends HTMLElement {
         timeScale: this.timeScale,
         sag: (d.totalMass * p.gravity) / p.stiffness,
         equilibrium: d.equilibrium,
+        mayFly: p.floorContact === "unilateral",
+        clearance: sim.clearance,
       });
     }
     if (this.shown.chart) {

@@ -200,3 +200,57 @@ test("floor-contact is an attribute: a word, checked by name", async ({ page }) 
   await expect(widget(page).locator("[data-problems]")).toContainText('Floor contact: "glued" must be fixed or unilateral');
   expect(await widget(page).evaluate((el) => el.sim.params().floorContact)).toBe("unilateral");
 });
+
+test("hop: the feet are seen to leave the floor in the scene's pixels", async ({ page }) => {
+  await page.goto("/index.html?preset=hop");
+  await ready(page);
+  /** Ink (pixels unlike the background) in the gap between the floor and the feet's lowest point, per foot. */
+  const inkInGap = (el) => {
+    const s = el.sceneSurface;
+    const { floorY, footY, xs, half } = s.feet;
+    const ctx = s.canvas.getContext("2d");
+    const k = s.scale;
+    const bg = ctx.getImageData(2, Math.round((floorY - 30) * k), 1, 1).data; // beside the machine, above the floor
+    return xs.map((x) => {
+      const x0 = Math.round((x - half - 2) * k);
+      const y0 = Math.round((footY + 2) * k);
+      const y1 = Math.round((floorY - 2) * k);
+      if (y1 <= y0) return { gap: 0, ink: 0 };
+      const d = ctx.getImageData(x0, y0, Math.round((2 * half + 4) * k), y1 - y0).data;
+      let ink = 0;
+      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 60) ink++;
+      return { gap: (y1 - y0) / k, ink };
+    });
+  };
+  // Step to the highest point of a flight in the first second, and draw it.
+  const flying = await widget(page).evaluate((el, probe) => {
+    el.pause();
+    const f = new Function(`return (${probe})`)();
+    let best = { clearance: 0, t: 0 };
+    for (let i = 0; i < 240 && el.sim.time < 1; i++) {
+      el.advance(1 / 240);
+      if (el.sim.clearance > best.clearance) best = { clearance: el.sim.clearance, t: el.sim.time };
+    }
+    el.reset();
+    el.pause();
+    while (el.sim.time < best.t - 1e-9) el.advance(Math.min(1 / 240, best.t - el.sim.time));
+    el.draw();
+    return { clearance: el.sim.clearance, inContact: el.sim.inContact, feet: f(el) };
+  }, inkInGap.toString());
+  expect(flying.inContact).toBe(false);
+  expect(flying.clearance).toBeGreaterThan(0.002);
+  for (const foot of flying.feet) {
+    expect(foot.gap).toBeGreaterThan(4); // several CSS px of floor showing under each foot
+    expect(foot.ink).toBe(0);
+  }
+  await widget(page).locator(".scene canvas").screenshot({ path: "test-results/hop-flight.png" });
+  // The same moment with the feet held down: the feet reach the floor.
+  const held = await widget(page).evaluate((el, probe) => {
+    const f = new Function(`return (${probe})`)();
+    el.sim.setParams({ floorContact: "fixed" });
+    el.paramsChanged();
+    el.draw();
+    return { feet: el.sceneSurface.feet, gaps: f(el) };
+  }, inkInGap.toString());
+  expect(held.feet.footY).toBe(held.feet.floorY);
+});

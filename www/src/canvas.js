@@ -24,6 +24,8 @@ export class Surface {
     /** The box the observer last reported: CSS and device px. */
     this.box = /** @type {{w: number, h: number, bw: number, bh: number} | null} */ (null);
     this.raf = 0;
+    /** The scene's feet as last drawn (scene.js), CSS px. @type {{floorY: number, footY: number, xs: number[], half: number} | null} */
+    this.feet = null;
     this.onResize = onResize;
     this.observer = new ResizeObserver((entries) => {
       this.box = measure(entries[entries.length - 1]);

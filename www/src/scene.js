@@ -20,8 +20,10 @@ const textSlots = new WeakMap(); // surface → its slots for text that changes
  * @param {import("./canvas.js").Surface} s
  * @param {Record<string, string>} c colours
  * @param {{dy: number, magnification: number, theta: number, dTheta: number, eccentricity: number,
- *   floorForce: number, time: number, timeScale: number, sag: number, equilibrium: number}} st
- *   sag m_T g / k and equilibrium y_eq = y0 − sag, m
+ *   floorForce: number, time: number, timeScale: number, sag: number, equilibrium: number,
+ *   mayFly?: boolean, clearance?: number}} st
+ *   sag m_T g / k and equilibrium y_eq = y0 − sag, m; with feet that may leave the floor
+ *   (floorContact "unilateral"), clearance is the feet's height above the floor, m (0 on it)
  * @returns {{text: string, x: number, y: number, w: number, h: number}[]} label boxes, CSS px
  */
 export function drawScene(s, c, st) {
@@ -42,6 +44,10 @@ export function drawScene(s, c, st) {
   const top = bottom - bodyH;
   const left = cx - bodyW / 2;
   const hop = st.floorForce < 0;
+  // In flight the feet hang at their free length under the housing, as far
+  // above the floor as the clearance, magnified like Δy.
+  const lift = st.mayFly ? Math.max(0, st.clearance ?? 0) * st.magnification * pxPerM : 0;
+  const footY = Math.max(floorY - lift, bottom + 8);
   const eqY = floorY - feetRest;
   const footL = left + bodyW * 0.2;
   const footR = left + bodyW * 0.8;
@@ -99,8 +105,14 @@ export function drawScene(s, c, st) {
   ctx.strokeStyle = hop ? c.warn : c["machine-edge"];
   ctx.lineWidth = 2;
   ctx.lineJoin = "round";
-  spring(ctx, footL, floorY, bottom, Math.min(12, bodyW * 0.08));
-  dashpot(ctx, footR, floorY, bottom, Math.min(11, bodyW * 0.075), feetRest);
+  spring(ctx, footL, footY, bottom, Math.min(12, bodyW * 0.08));
+  dashpot(ctx, footR, footY, bottom, Math.min(11, bodyW * 0.075), feetRest);
+  if (st.mayFly) {
+    // Foot pads, so a lifted foot reads as a foot.
+    for (const x of [footL, footR]) line(ctx, x - 7, footY, x + 7, footY);
+  }
+  // Where the feet are, for descriptions and tests (CSS px).
+  s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
   // Housing.
   ctx.fillStyle = c.machine;
   ctx.strokeStyle = c["machine-edge"];
@@ -190,6 +202,7 @@ export function drawScene(s, c, st) {
   put(1, `t = ${st.time.toFixed(2)} s`, 8, size * 1.3, "left", c.fg);
   if (clipped) put(2, "(clipped)", w - 8, size * 2.6, "right", c.muted);
   if (hop) put(3, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
+  else if (lift > 0) put(3, `in the air: ${fmt((st.clearance ?? 0) * 1000, 2)} mm above the floor`, w / 2, size * 3.9, "center", c.warn, "600");
   return boxes;
 }
 
