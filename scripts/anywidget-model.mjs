@@ -7,7 +7,7 @@
 import { readFileSync, writeFileSync } from "node:fs";
 import { initSync, Simulation } from "../www/pkg/washing_machine_sim.js";
 import { PRESETS, DEFAULT_PRESET } from "../www/src/presets.js";
-import { PARAM_KEYS, PARAM_LABELS, ALL_PANELS } from "../www/src/attributes.js";
+import { NUMERIC_PARAM_KEYS, PARAM_LABELS, ALL_PANELS } from "../www/src/attributes.js";
 import { FIELDS } from "../www/src/fields.js";
 import { THEMES } from "../www/src/theme.js";
 
@@ -28,7 +28,8 @@ function rangeOf(key) {
   throw new Error(`the simulation did not refuse ${key} = NaN with a range`);
 }
 
-const params = PARAM_KEYS.map((key) => {
+// The Python widget has the numeric parameters as traits (floorContact, a word, is not one yet).
+const params = NUMERIC_PARAM_KEYS.map((key) => {
   const range = rangeOf(key);
   // "> 0 and ≤ 1e4 kg" / "≥ -1e3 and ≤ 1e3 m": six words, the unit last.
   const [op, lo, and, le, hi, ...unit] = range.split(" ");
@@ -37,7 +38,7 @@ const params = PARAM_KEYS.map((key) => {
 });
 
 function presetParams(p) {
-  const all = { ...defaults, ...p.params };
+  const all = Object.fromEntries(Object.entries({ ...defaults, ...p.params }).filter(([k]) => NUMERIC_PARAM_KEYS.includes(k)));
   if (p.ratio !== undefined) {
     const s = new Simulation(all);
     all.drumSpeed = p.ratio * s.derived().naturalFrequency;

@@ -30,6 +30,8 @@ export const PARAM_LABELS = new Map([
 /** The values of `floorContact`, the one parameter that is a word: the feet held to the floor, or able to leave it. */
 export const FLOOR_CONTACTS = ["fixed", "unilateral"];
 export const PARAM_KEYS = [...PARAM_LABELS.keys()];
+/** The parameters that are numbers (all but floorContact). */
+export const NUMERIC_PARAM_KEYS = PARAM_KEYS.filter((k) => k !== "floorContact");
 
 const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
 /** Attribute name (HTML folds `drumSpeed` to `drumspeed`; `drum-speed` works too) → parameter key. */
