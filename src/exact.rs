@@ -198,7 +198,25 @@ pub fn spin_up(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
         let (th, dth, ddth) = spin_up_law(w, ts, t);
         unbalance * (dth * dth * th.sin() - ddth * th.cos())
     };
-    duhamel(p, times, panel, (p.initial_displacement, p.initial_velocity), force)
+    duhamel(p, times, panel, (p.initial_displacement, p.initial_velocity), force, ts)
+}
+
+/// Duhamel reference for any prescribed drum law `law(t) = (θ, θ̇, θ̈)`
+/// whose `θ̈` jumps only at `kink` (a run-down's end, say): `(Δy, Δẏ)` at each
+/// of the increasing `times` from the initial conditions in `p`.
+pub fn prescribed(
+    p: &Params,
+    law: impl Fn(f64) -> (f64, f64, f64),
+    kink: f64,
+    times: &[f64],
+    panel: f64,
+) -> Vec<(f64, f64)> {
+    let unbalance = p.clothes_mass * p.eccentricity;
+    let force = |t: f64| {
+        let (th, dth, ddth) = law(t);
+        unbalance * (dth * dth * th.sin() - ddth * th.cos())
+    };
+    duhamel(p, times, panel, (p.initial_displacement, p.initial_velocity), force, kink)
 }
 
 /// [`spin_up`] by way of the centre of mass (see the module docs): the
@@ -213,7 +231,7 @@ pub fn spin_up_centre_of_mass(p: &Params, times: &[f64], panel: f64) -> Vec<(f64
     };
     let (_, dth0, _) = spin_up_law(w, ts, 0.0);
     let start = (p.initial_displacement, p.initial_velocity + u * dth0);
-    let z = duhamel(p, times, panel, start, force);
+    let z = duhamel(p, times, panel, start, force, ts);
     times
         .iter()
         .zip(z)
@@ -226,11 +244,17 @@ pub fn spin_up_centre_of_mass(p: &Params, times: &[f64], panel: f64) -> Vec<(f64
 
 /// `(x, ẋ)` of `m ẍ + c ẋ + k x = force(t)` from `start` at `t = 0`, at each
 /// of the increasing `times`, by Duhamel's integral on panels no longer than
-/// `panel` that never straddle the end of the spin-up, where `force` jumps.
-fn duhamel(p: &Params, times: &[f64], panel: f64, start: (f64, f64), force: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+/// `panel` that never straddle `ts` (the end of the ramp), where `force` jumps.
+fn duhamel(
+    p: &Params,
+    times: &[f64],
+    panel: f64,
+    start: (f64, f64),
+    force: impl Fn(f64) -> f64,
+    ts: f64,
+) -> Vec<(f64, f64)> {
     let (m, c, k) = (p.total_mass(), p.damping, p.stiffness);
     let free = Free::new(m, c, k);
-    let ts = p.spin_up_time;
     let nodes = gl5();
     // One panel [a, b] that does not straddle T_s: free motion of the state
     // plus the forced response ∫ S̃(b − τ) f(τ) dτ / m and its derivative.

@@ -100,6 +100,7 @@
 //!
 //! Nothing here allocates.
 
+use crate::energy::{self, ConstantNodes, Flow, RampNodes};
 use crate::spin::{split, two_prod, two_sum, Angle, Spin};
 use glam::{DMat2, DMat4, DVec2, DVec4};
 use std::ops::{Add, Mul};
@@ -187,7 +188,7 @@ impl Frame {
 
 /// Gauss–Legendre nodes on [0, 1] and their weights, 8 points.
 const GAUSS_NODES: usize = 8;
-const GL8: [(f64, f64); GAUSS_NODES] = {
+pub(crate) const GL8: [(f64, f64); GAUSS_NODES] = {
     const X: [f64; 4] =
         [0.183_434_642_495_649_8, 0.525_532_409_916_329, 0.796_666_477_413_626_7, 0.960_289_856_497_536_3];
     const W: [f64; 4] =
@@ -242,6 +243,8 @@ struct ConstantCache {
     omega: f64,
     frame: Frame,
     phi: DMat4,
+    /// Quadrature weights for the energy integrals ([`crate::energy`]).
+    nodes: ConstantNodes,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -252,6 +255,7 @@ struct RampCache {
     /// `w_i h Φ(h (1 − x_i)) e₂`: what a unit scaled forcing at node `i`
     /// contributes to the scaled state at the end of the substep.
     kernel: [DVec2; GAUSS_NODES],
+    nodes: RampNodes,
 }
 
 /// Advances the state of one parameter set. Create a new one when the
@@ -381,24 +385,27 @@ impl Integrator {
 
     /// Advances `q` from time `t` by `dt > 0` under the motor programme
     /// `spin` (whose `t0 ≤ t`); `q` is in [`Integrator::frame_at`] the time
-    /// it is at, before and after.
-    pub fn advance(&mut self, q: &mut State, spin: &Spin, t: f64, dt: f64) {
+    /// it is at, before and after. Returns the motor's work on the vertical
+    /// motion and the dashpot's loss over the advance ([`crate::energy`]).
+    pub fn advance(&mut self, q: &mut State, spin: &Spin, t: f64, dt: f64) -> Flow {
+        let mut flow = Flow::default();
         let end = t + dt;
         if spin.ramping_at(t) {
             let ramp_frame = self.frame_at(spin, t);
             let to = end.min(spin.ramp_end());
-            self.advance_ramp(q, ramp_frame, spin, t, to);
+            self.advance_ramp(q, ramp_frame, spin, t, to, &mut flow);
             let frame = self.frame_at(spin, to);
             if frame != ramp_frame {
                 let at = spin.state(to);
                 *q = frame.from_housing(ramp_frame.to_housing(*q, self.offset, at), self.offset, at);
             }
             if to < end {
-                self.advance_constant(q, frame, spin, to, end);
+                self.advance_constant(q, frame, spin, to, end, &mut flow);
             }
         } else {
-            self.advance_constant(q, self.frame_at(spin, t), spin, t, end);
+            self.advance_constant(q, self.frame_at(spin, t), spin, t, end, &mut flow);
         }
+        flow
     }
 
     fn substeps(rate: f64, span: f64) -> (usize, f64) {
@@ -408,18 +415,20 @@ impl Integrator {
         (n, span / n as f64)
     }
 
-    fn advance_constant(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64) {
+    fn advance_constant(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64, flow: &mut Flow) {
         let omega = spin.omega1;
         let (a, s) = self.augmented(omega, frame);
         let norm = norm1_4(a);
         let (n, h) = Self::substeps(norm, to - from);
         self.done += n as f64;
-        let phi = match self.constant {
-            Some(c) if c.h == h && c.omega == omega && c.frame == frame => c.phi,
+        let (phi, nodes) = match self.constant {
+            Some(c) if c.h == h && c.omega == omega && c.frame == frame => (c.phi, c.nodes),
             _ => {
                 let phi = expm(a * h, norm * h, DMat4::IDENTITY);
-                self.constant = Some(ConstantCache { h, omega, frame, phi });
-                phi
+                let (mass, damping) = (self.coeffs.mass, self.coeffs.damping);
+                let nodes = energy::constant_nodes(a, s, omega, h, frame, mass, damping);
+                self.constant = Some(ConstantCache { h, omega, frame, phi, nodes });
+                (phi, nodes)
             }
         };
         let u = self.offset;
@@ -445,14 +454,23 @@ impl Integrator {
             let (sh, ch) = hi.sin_cos();
             let (si, ci) = (sh + lo * ch, ch - lo * sh);
             let (sn, cs) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
-            let next = phi * DVec4::new(z.x, z.y, u * sn, u * cs);
+            let x = DVec4::new(z.x, z.y, u * sn, u * cs);
+            let (mut work, mut loss) = (0.0, 0.0);
+            for j in 0..GAUSS_NODES {
+                let v = nodes.velocity[j].dot(x);
+                work += nodes.force[j].dot(x) * v;
+                loss += nodes.loss[j] * v * v;
+            }
+            flow.work.add(work);
+            flow.loss.add(loss);
+            let next = phi * x;
             z = DVec2::new(next.x, next.y);
         }
         q[DISPLACEMENT] = z.x;
         q[VELOCITY] = z.y * s;
     }
 
-    fn advance_ramp(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64) {
+    fn advance_ramp(&mut self, q: &mut State, frame: Frame, spin: &Spin, from: f64, to: f64, flow: &mut Flow) {
         let (s, rate) = self.ramp_rate(spin);
         let (n, h) = Self::substeps(rate, to - from);
         self.done += RAMP_COST * n as f64;
@@ -466,7 +484,8 @@ impl Integrator {
                     let tau = h * (1.0 - x);
                     *k = expm(m * tau, norm1_2(m) * tau, DMat2::IDENTITY).y_axis * (w * h);
                 }
-                let c = RampCache { h, scale: s, phi, kernel };
+                let nodes = energy::ramp_nodes(m, h, self.coeffs.damping);
+                let c = RampCache { h, scale: s, phi, kernel, nodes };
                 self.ramp = Some(c);
                 c
             }
@@ -474,11 +493,16 @@ impl Integrator {
         // The forcing of the scaled velocity, per frame (see the module docs).
         let u = self.offset / s;
         let (wn2, two_sigma) = (self.omega_n * self.omega_n, self.two_sigma);
-        let forcing = |(theta, omega, accel): (Angle, f64, f64)| -> f64 {
+        let (unbalance, offset) = (self.coeffs.unbalance, self.offset);
+        // At a node: the scaled forcing of the integration state, the
+        // physical forcing f (N), and what Δẏ differs from the state's
+        // velocity by (u θ̇ cos θ in the centre-of-mass frame, m/s).
+        let forcing = |(theta, omega, accel): (Angle, f64, f64)| -> (f64, f64, f64) {
             let (sn, cs) = theta.sin_cos();
+            let f = unbalance * (omega * omega * sn - accel * cs);
             match frame {
-                Frame::Housing => u * (omega * omega * sn - accel * cs),
-                Frame::CentreOfMass => u * (wn2 * sn + two_sigma * omega * cs),
+                Frame::Housing => (u * (omega * omega * sn - accel * cs), f, 0.0),
+                Frame::CentreOfMass => (u * (wn2 * sn + two_sigma * omega * cs), f, offset * omega * cs),
             }
         };
         let mut z = DVec2::new(q[DISPLACEMENT], q[VELOCITY] / s);
@@ -492,12 +516,27 @@ impl Integrator {
             // substep instead of eight.
             let (theta, speed, _) = spin.state_after(from, two_prod(i as f64, h));
             let mut next = cache.phi * z;
-            for (k, &(x, _)) in cache.kernel.iter().zip(GL8.iter()) {
+            let mut at_nodes = [(0.0, 0.0, 0.0); GAUSS_NODES];
+            for ((k, &(x, _)), node) in cache.kernel.iter().zip(GL8.iter()).zip(at_nodes.iter_mut()) {
                 let d = x * h;
                 let (hi, e) = two_sum(theta.hi, d * (speed + 0.5 * accel * d));
                 let at = Angle { hi, lo: e + theta.lo };
-                next += *k * forcing((at, speed + accel * d, accel));
+                *node = forcing((at, speed + accel * d, accel));
+                next += *k * node.0;
             }
+            let nodes = &cache.nodes;
+            let (mut work, mut loss) = (0.0, 0.0);
+            for j in 0..GAUSS_NODES {
+                let mut v = nodes.rows[j].dot(z);
+                for (c, node) in nodes.inner[j].iter().zip(at_nodes.iter()) {
+                    v += c * node.0;
+                }
+                let dv = s * v - at_nodes[j].2;
+                work += nodes.work[j] * at_nodes[j].1 * dv;
+                loss += nodes.loss[j] * dv * dv;
+            }
+            flow.work.add(work);
+            flow.loss.add(loss);
             z = next;
         }
         q[DISPLACEMENT] = z.x;

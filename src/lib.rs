@@ -5,12 +5,15 @@
 //! * [`model`]: parameters, ranges, derived quantities (the physics and units).
 //! * [`spin`]: the prescribed drum angle, constant speed or spin-up.
 //! * [`integrator`]: exact propagation over any step.
+//! * [`energy`]: kinetic and potential energy, the motor's work and the
+//!   dashpot's loss.
 //! * [`simulation`]: the step/reset/setParams object the page drives.
 //! * [`exact`] and [`rk4`]: closed-form references and a plain RK4 baseline,
 //!   for tests and benchmarks.
 //! * `wasm` (wasm32 only): the thin `#[wasm_bindgen]` facade, the `Simulation`
 //!   class of the JS API.
 
+pub mod energy;
 pub mod exact;
 pub mod integrator;
 pub mod model;

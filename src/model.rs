@@ -70,6 +70,10 @@ pub struct Params {
     /// `T_s`, time the motor takes to bring the drum from rest to `ω`, s;
     /// 0 means the drum turns at `ω` from the start.
     pub spin_up_time: f64,
+    /// `T_r`, time the motor takes to bring the drum from its present speed
+    /// to rest when told to stop ([`crate::Simulation::stop_drum`]), s; 0
+    /// stops it at once. Changing it affects only the next stop.
+    pub run_down_time: f64,
     /// `Δy(0)`, initial displacement from static equilibrium, m.
     pub initial_displacement: f64,
     /// `Δẏ(0)`, initial velocity, m/s.
@@ -101,6 +105,7 @@ impl Default for Params {
             gravity: 9.81,
             free_length: 0.5,
             spin_up_time: 0.0,
+            run_down_time: 10.0,
             initial_displacement: 0.0,
             initial_velocity: 0.0,
         }
@@ -121,6 +126,7 @@ pub enum Param {
     Gravity,
     FreeLength,
     SpinUpTime,
+    RunDownTime,
     InitialDisplacement,
     InitialVelocity,
 }
@@ -182,7 +188,7 @@ pub fn js_number(v: f64) -> String {
 }
 
 /// The parameters in the order the API documents them.
-pub const SPECS: [Spec; 13] = {
+pub const SPECS: [Spec; 14] = {
     use Lower::*;
     use Param::*;
     const fn s(
@@ -207,6 +213,7 @@ pub const SPECS: [Spec; 13] = {
         s(Gravity, "gravity", "m/s²", AtLeast(0.0), 1e3, "≥ 0 and ≤ 1e3 m/s²"),
         s(FreeLength, "freeLength", "m", AtLeast(-1e3), 1e3, "≥ -1e3 and ≤ 1e3 m"),
         s(SpinUpTime, "spinUpTime", "s", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 s"),
+        s(RunDownTime, "runDownTime", "s", AtLeast(0.0), 1e4, "≥ 0 and ≤ 1e4 s"),
         s(InitialDisplacement, "initialDisplacement", "m", AtLeast(-1e3), 1e3, "≥ -1e3 and ≤ 1e3 m"),
         s(InitialVelocity, "initialVelocity", "m/s", AtLeast(-1e4), 1e4, "≥ -1e4 and ≤ 1e4 m/s"),
     ]
@@ -361,6 +368,7 @@ impl Params {
             Param::Gravity => self.gravity,
             Param::FreeLength => self.free_length,
             Param::SpinUpTime => self.spin_up_time,
+            Param::RunDownTime => self.run_down_time,
             Param::InitialDisplacement => self.initial_displacement,
             Param::InitialVelocity => self.initial_velocity,
         }
@@ -379,6 +387,7 @@ impl Params {
             Param::Gravity => &mut self.gravity,
             Param::FreeLength => &mut self.free_length,
             Param::SpinUpTime => &mut self.spin_up_time,
+            Param::RunDownTime => &mut self.run_down_time,
             Param::InitialDisplacement => &mut self.initial_displacement,
             Param::InitialVelocity => &mut self.initial_velocity,
         }
@@ -430,6 +439,73 @@ impl Params {
     /// `ζ = c / (2 √(k m_T))`, dimensionless.
     pub fn damping_ratio(&self) -> f64 {
         self.damping / (2.0 * (self.stiffness * self.total_mass()).sqrt())
+    }
+
+    /// `ω_d = ω_n √(1 − ζ²)`, rad/s (`1 − ζ²` formed as `(1 − ζ)(1 + ζ)`,
+    /// which keeps its digits near `ζ = 1`); 0 when `ζ ≥ 1`.
+    pub fn damped_frequency(&self) -> f64 {
+        let zeta = self.damping_ratio();
+        if zeta < 1.0 {
+            self.natural_frequency() * ((1.0 - zeta) * (1.0 + zeta)).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// `δ = 2πζ / √(1 − ζ²)`, the logarithmic decrement of the free
+    /// vibration: successive peaks, one damped period `2π/ω_d` apart, shrink
+    /// by the factor `e^δ`. `+∞` when `ζ ≥ 1` (no second peak).
+    pub fn log_decrement(&self) -> f64 {
+        let zeta = self.damping_ratio();
+        if zeta < 1.0 {
+            std::f64::consts::TAU * zeta / ((1.0 - zeta) * (1.0 + zeta)).sqrt()
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Transmissibility at drum speed `omega` (rad/s): the amplitude of the
+    /// force the feet pass to the floor, `X √(k² + (c ω)²)`, over the forcing
+    /// amplitude `F0 = m_c e ω²`,
+    ///
+    /// ```text
+    /// TR = √(k² + (c ω)²) / √((k − m_T ω²)² + (c ω)²) = √(1 + (2ζr)²) / √((1 − r²)² + (2ζr)²)
+    /// ```
+    ///
+    /// With `D = k − m_T ω²` exact ([`Params::dynamic_stiffness`]), and both
+    /// parts divided by `ω²` above 1 rad/s so nothing overflows (TR → 0 like
+    /// `c / (m_T ω)`, or `k / (m_T ω²)` undamped). 1 at `ω = 0` and at
+    /// `r = √2` for every `ζ`; `+∞` only at undamped resonance. For finite
+    /// `omega ≥ 0`.
+    pub fn transmissibility(&self, omega: f64) -> f64 {
+        if self.undamped_resonance(omega) {
+            return f64::INFINITY;
+        }
+        let (m, k, c) = (self.total_mass(), self.stiffness, self.damping);
+        let (num, re, im) = if omega >= EXACT_D_BELOW {
+            let w2 = omega * omega;
+            (k / w2, k / w2 - m, c / omega)
+        } else if omega > 1.0 {
+            let w2 = omega * omega;
+            (k / w2, self.dynamic_stiffness(omega) / w2, c / omega)
+        } else {
+            (k, self.dynamic_stiffness(omega), c * omega)
+        };
+        num.hypot(im) / re.hypot(im)
+    }
+
+    /// The amplitude of the force passed to the floor at drum speed `omega`
+    /// (rad/s), `F_T = F0 · TR = m_c e ω² TR`, N: it grows like `ω²` below
+    /// resonance and still like `c ω` (or tends to `m_c e k / m_T`, undamped)
+    /// above it, so a rotating unbalance is not isolated by a high ratio
+    /// alone. `+∞` only at undamped resonance (and where the force itself is
+    /// beyond the largest double, `c ω > 1e308`).
+    pub fn transmitted_force(&self, omega: f64) -> f64 {
+        let (x, _) = self.steady_response(omega);
+        if x == 0.0 {
+            return 0.0;
+        }
+        x * self.stiffness.hypot(self.damping * omega)
     }
 
     /// Steady response to a drum turning at `omega` (rad/s): `(X, φ)`, the
@@ -545,6 +621,8 @@ impl Params {
             steady_amplitude,
             phase,
             floor_force_amplitude: steady_amplitude * k.hypot(c * w),
+            damped_frequency: self.damped_frequency(),
+            log_decrement: self.log_decrement(),
         }
     }
 }
@@ -613,6 +691,13 @@ pub struct Derived {
     pub phase: f64,
     /// `X √(k² + (c ω)²)`, N: amplitude of the floor force about `m_T g`.
     pub floor_force_amplitude: f64,
+    /// `ω_d = ω_n √(1 − ζ²)`, rad/s: the frequency of the free vibration
+    /// (0 when `ζ ≥ 1`: no oscillation).
+    pub damped_frequency: f64,
+    /// `δ = 2πζ / √(1 − ζ²)`: the logarithmic decrement, `ln(x_n / x_{n+1})`
+    /// of successive peaks of the free vibration (`+∞` when `ζ ≥ 1`, where
+    /// there is no second peak).
+    pub log_decrement: f64,
 }
 
 #[cfg(test)]
@@ -878,6 +963,43 @@ mod tests {
             q.set(Param::InitialDisplacement, x0).unwrap();
             q.set(Param::InitialVelocity, v0).unwrap();
         }
+    }
+
+    #[test]
+    fn transmissibility_is_the_textbook_ratio_and_exact_near_resonance() {
+        // TR = √(1 + (2ζr)²) / √((1 − r²)² + (2ζr)²) and F_T = m_c e ω² TR,
+        // across r and ζ; 1 at r = 0 and r = √2; ∞ only at undamped resonance.
+        let mut p = Params::default();
+        let wn = p.natural_frequency();
+        for c in [0.0, 80.0, 800.0, 8000.0] {
+            p.set(Param::Damping, c).unwrap();
+            let zeta = p.damping_ratio();
+            for r in [0.0, 0.01, 0.3, 0.9, 1.1, 2.0_f64.sqrt(), 3.0, 50.0, 1e4] {
+                let w = r * wn;
+                let textbook =
+                    (1.0 + (2.0 * zeta * r).powi(2)).sqrt() / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+                let tr = p.transmissibility(w);
+                assert!((tr - textbook).abs() <= 1e-12 * textbook, "c = {c}, r = {r}: {tr} vs {textbook}");
+                let f0 = p.clothes_mass * p.eccentricity * w * w;
+                let ft = p.transmitted_force(w);
+                assert!((ft - f0 * tr).abs() <= 1e-13 * f0 * tr, "c = {c}, r = {r}: F_T {ft} vs {}", f0 * tr);
+                if r == 0.0 || r == 2.0_f64.sqrt() {
+                    assert!((tr - 1.0).abs() <= 1e-15, "c = {c}, r = {r}: {tr}");
+                }
+            }
+        }
+        // Undamped, a part in 1e12 off resonance: exact D (the f64 1 − r²
+        // would be 4e-5 off here), and ∞ at resonance itself.
+        p.set(Param::Damping, 0.0).unwrap();
+        let w = wn * (1.0 + 1e-12);
+        let want = p.stiffness / p.dynamic_stiffness(w).abs();
+        assert!((p.transmissibility(w) - want).abs() <= 1e-14 * want);
+        assert_eq!((p.transmissibility(wn), p.transmitted_force(wn)), (f64::INFINITY, f64::INFINITY));
+        // Far above, finite and falling like k / (m_T ω²); the force tends to m_c e k / m_T.
+        let w = 1e150;
+        assert!((p.transmissibility(w) * p.total_mass() * w * w / p.stiffness - 1.0).abs() < 1e-14);
+        let limit = p.clothes_mass * p.eccentricity * p.stiffness / p.total_mass();
+        assert!((p.transmitted_force(w) - limit).abs() <= 1e-14 * limit);
     }
 
     #[test]

@@ -41,6 +41,7 @@
 //! velocity impulse `−(m_c e / m_T)(ω' − ω) cos θ`, so `Δẏ` jumps by that (the
 //! centre of mass's `ż` stays continuous).
 
+use crate::energy::{Energy, Ledger};
 use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
 use crate::model::{js_number, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
@@ -154,6 +155,8 @@ pub struct Simulation {
     /// The state in the integrator's frame for the present time
     /// ([`Integrator::frame_at`]).
     state: State,
+    /// Motor work, damping loss and parameter jumps since the last reset.
+    ledger: Ledger,
 }
 
 /// The equation's coefficients for a parameter set.
@@ -206,7 +209,14 @@ impl Simulation {
     pub fn new(params: Params) -> Result<Simulation, ParamError> {
         params.check_rates()?;
         let integrator = Integrator::new(coefficients(&params));
-        let mut sim = Simulation { params, integrator, spin: Spin::start(0.0, 0.0), time: 0.0, state: [0.0; 2] };
+        let mut sim = Simulation {
+            params,
+            integrator,
+            spin: Spin::start(0.0, 0.0),
+            time: 0.0,
+            state: [0.0; 2],
+            ledger: Ledger::default(),
+        };
         sim.reset();
         Ok(sim)
     }
@@ -248,9 +258,9 @@ impl Simulation {
         if dt > span {
             return Err(StepError::TooLong { name: "dt", value: dt, limit: span, span, rate });
         }
-        let (time, state) = (self.time, self.state);
+        let (time, state, ledger) = (self.time, self.state, self.ledger);
         self.advance_to(self.time + dt).map_err(|(amplitude, speed)| {
-            (self.time, self.state) = (time, state);
+            (self.time, self.state, self.ledger) = (time, state, ledger);
             StepError::WouldOverflow { name: "dt", value: dt, amplitude, speed }
         })
     }
@@ -263,7 +273,8 @@ impl Simulation {
     /// beyond [`MAX_MAGNITUDE`], leaving the caller to restore the old one.
     fn advance_to(&mut self, end: f64) -> Result<(), (f64, f64)> {
         if end > self.time {
-            self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+            let flow = self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+            self.ledger.add(&flow);
             self.time = end;
             // The integration state differs from (Δy, Δẏ) by at most u ≤ 10 m
             // and u θ̇ ≤ 1e5 m/s (centre-of-mass frame), nothing against the
@@ -318,9 +329,9 @@ impl Simulation {
         if !(first_index >= 0.0 && first_index.is_finite()) {
             return Err(StepError::OutOfRange { name: "firstIndex", value: first_index, range: "≥ 0" });
         }
-        let (time, state) = (self.time, self.state);
+        let (time, state, ledger) = (self.time, self.state, self.ledger);
         let refuse = |sim: &mut Simulation, (amplitude, speed)| {
-            (sim.time, sim.state) = (time, state);
+            (sim.time, sim.state, sim.ledger) = (time, state, ledger);
             StepError::WouldOverflow { name: "until", value: until, amplitude, speed }
         };
         let mut count = 0;
@@ -362,6 +373,7 @@ impl Simulation {
         let p = self.params;
         self.spin = Spin::start(p.drum_speed, p.spin_up_time);
         self.time = 0.0;
+        self.ledger = Ledger::default();
         let mut v0 = p.initial_velocity;
         if p.spin_up_time > 0.0 && self.spin.ramp == 0.0 {
             v0 -= self.integrator.offset() * p.drum_speed;
@@ -385,6 +397,37 @@ impl Simulation {
         for &(param, value) in changes {
             next.set(param, value)?;
         }
+        self.change_to(next, changes)
+    }
+
+    /// Stops the drum: the target speed becomes 0 (`drumSpeed = 0`), reached
+    /// from the present speed over `runDownTime` seconds, a linear ramp like a
+    /// spin-up (`θ̇ = ω₀ (1 − τ/T_r)`, `θ = θ₀ + ω₀ τ − ½ (ω₀/T_r) τ²`), or at
+    /// once with the impulse of a vanishing ramp if `runDownTime = 0`.
+    /// `spinUpTime` is kept for the next start (`setParams({ drumSpeed })`).
+    /// With the target already 0 (a run-down under way, or a stopped drum) it
+    /// changes nothing.
+    ///
+    /// # Errors
+    /// [`ParamError::WouldOverflow`] as for [`Simulation::set_params`]
+    /// (slowing the drum cannot pump energy in, so only a machine already at
+    /// the limit); nothing changes then.
+    pub fn stop_drum(&mut self) -> Result<(), ParamError> {
+        if self.params.drum_speed == 0.0 {
+            return Ok(());
+        }
+        let keep = self.params.spin_up_time;
+        let mut stop = self.params;
+        stop.drum_speed = 0.0;
+        stop.spin_up_time = stop.run_down_time;
+        self.change_to(stop, &[(Param::DrumSpeed, 0.0)])?;
+        self.params.spin_up_time = keep;
+        Ok(())
+    }
+
+    /// Installs validated parameters `next` (asked for as `changes`), all or
+    /// nothing, with the energy bookkeeping of [`crate::energy`].
+    fn change_to(&mut self, next: Params, changes: &[(Param, f64)]) -> Result<(), ParamError> {
         next.check_rates()?;
         let mut candidate = self.clone();
         candidate.apply(next);
@@ -397,6 +440,19 @@ impl Simulation {
                 }
             }
             return Err(ParamError::WouldOverflow { changes: asked, amplitude, speed });
+        }
+        // E_v jumps with the parameters (its own sum) and with an instant
+        // speed change's velocity impulse (the vanishing ramp's motor work).
+        let (before, after) = (self.housing(), candidate.housing());
+        let (m, k) = (next.total_mass(), next.stiffness);
+        let e_before = crate::energy::vibration(self.params.total_mass(), self.params.stiffness, before);
+        let ledger = &mut candidate.ledger;
+        if candidate.spin.state(self.time).1 != self.spin.state(self.time).1 {
+            let (v0, v1) = (before[VELOCITY], after[VELOCITY]);
+            ledger.jumps.add(crate::energy::vibration(m, k, [after[DISPLACEMENT], v0]) - e_before);
+            ledger.work.add(0.5 * m * (v1 - v0) * (v1 + v0));
+        } else {
+            ledger.jumps.add(crate::energy::vibration(m, k, after) - e_before);
         }
         *self = candidate;
         Ok(())
@@ -477,6 +533,29 @@ impl Simulation {
     /// The forcing now, `f = m_c e (θ̇² sin θ − θ̈ cos θ)`, N.
     pub fn forcing(&self) -> f64 {
         crate::spin::forcing(self.params.clothes_mass * self.params.eccentricity, self.spin.state(self.time))
+    }
+
+    /// The energy of the machine now and the running integrals (see
+    /// [`crate::energy`]), J and W.
+    pub fn energy(&self) -> Energy {
+        let p = &self.params;
+        let [dy, dv] = self.housing();
+        let (theta, omega, _) = self.spin.state(self.time);
+        let (sn, cs) = theta.sin_cos();
+        let (m, unbalance) = (p.total_mass(), p.clothes_mass * p.eccentricity);
+        let rotor = 0.5 * (p.drum_inertia + unbalance * p.eccentricity) * omega * omega;
+        let ledger = &self.ledger;
+        Energy {
+            kinetic: 0.5 * m * dv * dv + unbalance * omega * dv * cs + rotor,
+            potential: 0.5 * p.stiffness * dy * dy + unbalance * p.gravity * sn,
+            vibration: crate::energy::vibration(m, p.stiffness, [dy, dv]),
+            motor_work: ledger.work.value(),
+            damping_loss: ledger.loss.value(),
+            parameter_work: ledger.jumps.value(),
+            motor_power: self.forcing() * dv,
+            damping_power: p.damping * dv * dv,
+            rotor_kinetic: rotor,
+        }
     }
 
     /// `F_floor = m_T g − k Δy − c Δẏ`, N: the feet's push on the floor;
