@@ -23,6 +23,7 @@
 //! `derived()` build plain objects and are meant for configuration and
 //! readouts, not for the hot path.
 
+use crate::energy::ENERGY_FIELDS;
 use crate::model::{Param, ParamError, Params, SPECS};
 use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
 use crate::{rk4, spin::Spin};
@@ -168,9 +169,9 @@ fn params_from(value: &JsValue) -> Result<Params, JsValue> {
 
 /// `params()`'s keys, in the order of SPECS (tests/web.rs checks both lists).
 const PARAM_KEYS: &str = "washerMass,drumMass,clothesMass,drumInertia,eccentricity,stiffness,damping,\
-                          drumSpeed,gravity,freeLength,spinUpTime,initialDisplacement,initialVelocity";
+                          drumSpeed,gravity,freeLength,spinUpTime,runDownTime,initialDisplacement,initialVelocity";
 const DERIVED_KEYS: &str = "totalMass,equilibrium,naturalFrequency,dampingRatio,frequencyRatio,\
-                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude";
+                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude,dampedFrequency,logDecrement";
 
 fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
     number_arg("dt", &format!("{STEP_RANGE} (simulated seconds to advance)"), dt)
@@ -186,6 +187,8 @@ pub struct Simulation {
     /// Where `advanceSampled` writes; allocated once, read by JS through a
     /// `Float64Array` view on wasm memory.
     records: Vec<f64>,
+    /// Where `energyRecord` writes.
+    energy: [f64; ENERGY_FIELDS],
 }
 
 #[wasm_bindgen]
@@ -196,7 +199,7 @@ impl Simulation {
     pub fn new(params: JsValue) -> Result<Simulation, JsValue> {
         install_panic_hook();
         let inner = crate::Simulation::new(params_from(&params)?).map_err(param_err)?;
-        Ok(Simulation { inner, records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS] })
+        Ok(Simulation { inner, records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: [0.0; ENERGY_FIELDS] })
     }
 
     /// Advances exactly `dt` simulated seconds (0 < dt ≤ 10).
@@ -253,7 +256,9 @@ impl Simulation {
 
     /// `{ totalMass, equilibrium, naturalFrequency, dampingRatio,
     /// frequencyRatio, forcingAmplitude, steadyAmplitude, phase,
-    /// floorForceAmplitude }` for the target drum speed.
+    /// floorForceAmplitude, dampedFrequency, logDecrement }` for the target
+    /// drum speed (`logDecrement` is `Infinity` and `dampedFrequency` 0 when
+    /// ζ ≥ 1).
     pub fn derived(&self) -> JsValue {
         let d = self.inner.derived();
         let values = [
@@ -266,6 +271,8 @@ impl Simulation {
             d.steady_amplitude,
             d.phase,
             d.floor_force_amplitude,
+            d.damped_frequency,
+            d.log_decrement,
         ];
         record(DERIVED_KEYS, &values)
     }
@@ -351,8 +358,112 @@ impl Simulation {
     }
 }
 
+/// Energy (issue 11): the notebook's stores, the motor's work on the vertical
+/// motion and the dashpot's loss (see `src/energy.rs`), the transmitted
+/// force, and stopping the drum.
+#[wasm_bindgen]
+impl Simulation {
+    /// T, J: the kinetic energy of housing, drum and clothes as the notebook
+    /// writes it, ½ m_T ẏ² + m_c e θ̇ ẏ cos θ + ½ (I_cd + m_c e²) θ̇².
+    #[wasm_bindgen(getter, js_name = kineticEnergy)]
+    pub fn kinetic_energy(&self) -> f64 {
+        self.inner.energy().kinetic
+    }
+
+    /// U, J: gravity plus spring about static equilibrium, ½ k Δy² + m_c g e sin θ
+    /// (0 at rest at equilibrium with the lump level with the axis).
+    #[wasm_bindgen(getter, js_name = potentialEnergy)]
+    pub fn potential_energy(&self) -> f64 {
+        self.inner.energy().potential
+    }
+
+    /// E_v = ½ m_T Δẏ² + ½ k Δy², J: the energy of the vertical vibration,
+    /// which changes by motorWork − dampingLoss (+ parameterWork).
+    #[wasm_bindgen(getter, js_name = vibrationEnergy)]
+    pub fn vibration_energy(&self) -> f64 {
+        self.inner.energy().vibration
+    }
+
+    /// W_motor = ∫ f Δẏ dt since the last reset, J: the motor's work on the
+    /// vertical motion, f = m_c e (θ̇² sin θ − θ̈ cos θ).
+    #[wasm_bindgen(getter, js_name = motorWork)]
+    pub fn motor_work(&self) -> f64 {
+        self.inner.energy().motor_work
+    }
+
+    /// D = ∫ c Δẏ² dt since the last reset, J: the energy the dashpot took.
+    #[wasm_bindgen(getter, js_name = dampingLoss)]
+    pub fn damping_loss(&self) -> f64 {
+        self.inner.energy().damping_loss
+    }
+
+    /// The jumps of vibrationEnergy at parameter changes since the last reset, J.
+    #[wasm_bindgen(getter, js_name = parameterWork)]
+    pub fn parameter_work(&self) -> f64 {
+        self.inner.energy().parameter_work
+    }
+
+    /// f Δẏ, W: the motor's power into the vertical motion now.
+    #[wasm_bindgen(getter, js_name = motorPower)]
+    pub fn motor_power(&self) -> f64 {
+        self.inner.energy().motor_power
+    }
+
+    /// c Δẏ², W: the dashpot's power now.
+    #[wasm_bindgen(getter, js_name = dampingPower)]
+    pub fn damping_power(&self) -> f64 {
+        self.inner.energy().damping_power
+    }
+
+    /// For a panel, one crossing per frame: writes `[kineticEnergy,
+    /// potentialEnergy, vibrationEnergy, motorWork, dampingLoss,
+    /// parameterWork (J), motorPower, dampingPower (W), rotorEnergy (J)]`
+    /// (rotorEnergy = ½ (I_cd + m_c e²) θ̇², the motor's part of T) and
+    /// returns its address: `new Float64Array(memory.buffer,
+    /// sim.energyRecord(), 9)`.
+    #[wasm_bindgen(js_name = energyRecord)]
+    pub fn energy_record(&mut self) -> *const f64 {
+        self.energy = self.inner.energy().record();
+        self.energy.as_ptr()
+    }
+
+    /// Stops the drum: the target drumSpeed becomes 0, reached from the
+    /// present speed over runDownTime seconds (at once if 0); spinUpTime is
+    /// kept for the next start. Nothing changes if the target is already 0.
+    #[wasm_bindgen(js_name = stopDrum)]
+    pub fn stop_drum(&mut self) -> Result<(), JsValue> {
+        self.inner.stop_drum().map_err(param_err)
+    }
+
+    /// Transmissibility TR = √(k² + (cω)²) / √((k − m_T ω²)² + (cω)²) at
+    /// `omega` rad/s: the floor force's amplitude over the forcing's. `Infinity`
+    /// only at undamped resonance. Throws unless `omega` is a finite number ≥ 0.
+    #[wasm_bindgen(js_name = transmissibilityAt)]
+    pub fn transmissibility_at(&self, omega: JsValue) -> Result<f64, JsValue> {
+        Ok(self.inner.params().transmissibility(omega_arg(&omega)?))
+    }
+
+    /// The transmitted force amplitude F_T = m_c e ω² TR at `omega` rad/s, N.
+    /// `Infinity` only at undamped resonance. Throws unless `omega` is a
+    /// finite number ≥ 0.
+    #[wasm_bindgen(js_name = transmittedForceAt)]
+    pub fn transmitted_force_at(&self, omega: JsValue) -> Result<f64, JsValue> {
+        Ok(self.inner.params().transmitted_force(omega_arg(&omega)?))
+    }
+}
+
 /// `omega`'s range in messages.
 const OMEGA_RANGE: &str = "≥ 0 and finite (rad/s)";
+
+/// A drum speed argument, or an `Error` naming it, its value and range.
+fn omega_arg(omega: &JsValue) -> Result<f64, JsValue> {
+    let omega = number_arg("omega", OMEGA_RANGE, omega)?;
+    if omega.is_finite() && omega >= 0.0 {
+        Ok(omega)
+    } else {
+        Err(js_err(&format!("omega = {} is out of range: it must be {OMEGA_RANGE}", js_num(omega))))
+    }
+}
 
 impl Simulation {
     /// `(X, φ)` at `omega`, or an `Error` naming it.

@@ -10,7 +10,7 @@ use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-const KEYS: [&str; 13] = [
+const KEYS: [&str; 14] = [
     "washerMass",
     "drumMass",
     "clothesMass",
@@ -22,6 +22,7 @@ const KEYS: [&str; 13] = [
     "gravity",
     "freeLength",
     "spinUpTime",
+    "runDownTime",
     "initialDisplacement",
     "initialVelocity",
 ];
@@ -95,7 +96,9 @@ fn derived_has_the_documented_keys() {
             "forcingAmplitude",
             "steadyAmplitude",
             "phase",
-            "floorForceAmplitude"
+            "floorForceAmplitude",
+            "dampedFrequency",
+            "logDecrement"
         ]
     );
     assert_eq!(get(&d, "totalMass"), 62.5);
@@ -317,4 +320,76 @@ fn hostile_params_objects_are_refused_in_this_engine() {
     assert_eq!(snapshot(&sim), before);
     sim.step(num(0.1)).unwrap();
     assert!(sim.displacement().is_finite());
+}
+
+/// The energy API (issue 11): getters and the one-crossing record agree, the
+/// steady cycle balances, stopDrum runs the drum down, the transmissibility
+/// is the closed form, and bad arguments throw naming themselves while the
+/// simulation stays bit-identical.
+#[wasm_bindgen_test]
+fn energy_run_down_and_transmissibility() {
+    let mut sim = Simulation::new(obj(&[("washerMass", num(47.0)), ("drumSpeed", num(108.0))])).unwrap();
+    let start = sim.steady_start().unwrap();
+    sim.set_params(start).unwrap();
+    sim.reset();
+    let e0 = sim.vibration_energy();
+    let period = std::f64::consts::TAU / 108.0;
+    for _ in 0..5 {
+        sim.step(num(period / 5.0)).unwrap();
+    }
+    let ptr = sim.energy_record();
+    let record: Vec<f64> = (0..9).map(|i| unsafe { *ptr.add(i) }).collect();
+    let getters = [
+        sim.kinetic_energy(),
+        sim.potential_energy(),
+        sim.vibration_energy(),
+        sim.motor_work(),
+        sim.damping_loss(),
+        sim.parameter_work(),
+        sim.motor_power(),
+        sim.damping_power(),
+    ];
+    assert_eq!(record[..8], getters);
+    let d = sim.derived();
+    let (c, x) = (get(&sim.params(), "damping"), get(&d, "steadyAmplitude"));
+    let cycle = std::f64::consts::PI * c * 108.0 * x * x;
+    assert!((sim.motor_work() - cycle).abs() <= 1e-9 * cycle, "W = {}, π c ω X² = {cycle}", sim.motor_work());
+    assert!((sim.damping_loss() - cycle).abs() <= 1e-9 * cycle, "D = {}", sim.damping_loss());
+    // Transmissibility: the closed form at r = 2.7, 1 at r = √2.
+    let (wn, zeta) = (get(&d, "naturalFrequency"), get(&d, "dampingRatio"));
+    let r: f64 = 2.7;
+    let want = (1.0 + (2.0 * zeta * r).powi(2)).sqrt() / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+    let tr = sim.transmissibility_at(num(r * wn)).unwrap();
+    assert!((tr - want).abs() <= 1e-12 * want, "{tr} vs {want}");
+    assert!((sim.transmissibility_at(num(2f64.sqrt() * wn)).unwrap() - 1.0).abs() < 1e-15);
+    let f0 = 0.1 * (r * wn).powi(2);
+    assert!((sim.transmitted_force_at(num(r * wn)).unwrap() - f0 * tr).abs() <= 1e-12 * f0 * tr);
+    // Hostile and out-of-range arguments: refused, nothing changes.
+    let before = snapshot(&sim);
+    for (value, expect) in [
+        ("0x10".into(), "omega must be a number ≥ 0 and finite (rad/s), got the string \"0x10\""),
+        (revoked(), "omega must be a number"),
+        (num(-1.0), "omega = -1 is out of range: it must be ≥ 0 and finite (rad/s)"),
+        (num(f64::INFINITY), "omega = Infinity is out of range"),
+    ] {
+        let err = message(sim.transmissibility_at(value.clone()).unwrap_err());
+        assert!(err.starts_with(expect), "{err}");
+        let err = message(sim.transmitted_force_at(value).unwrap_err());
+        assert!(err.starts_with(expect), "{err}");
+    }
+    let err = message(sim.set_params(obj(&[("runDownTime", num(-1.0))])).unwrap_err());
+    assert_eq!(err, "runDownTime = -1 is out of range: it must be ≥ 0 and ≤ 1e4 s");
+    assert_eq!(snapshot(&sim), before);
+    // Stop over 2 s: the drum slows linearly and stops; the target is 0.
+    sim.set_params(obj(&[("runDownTime", num(2.0))])).unwrap();
+    sim.stop_drum().unwrap();
+    assert_eq!(get(&sim.params(), "drumSpeed"), 0.0);
+    sim.step(num(1.0)).unwrap();
+    assert!((sim.drum_speed_now() - 54.0).abs() < 1e-12, "{}", sim.drum_speed_now());
+    sim.step(num(1.5)).unwrap();
+    assert_eq!(sim.drum_speed_now(), 0.0);
+    let residual = (sim.vibration_energy() - e0) - (sim.motor_work() - sim.damping_loss() + sim.parameter_work());
+    assert!(residual.abs() <= 1e-12 * sim.damping_loss(), "balance off by {residual:e} J");
+    sim.reset();
+    assert_eq!((sim.motor_work(), sim.damping_loss(), sim.parameter_work()), (0.0, 0.0, 0.0));
 }

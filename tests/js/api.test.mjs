@@ -11,12 +11,13 @@ const wasm = initSync({ module: readFileSync(new URL("../../www/pkg/washing_mach
 
 const PARAM_KEYS = [
   "washerMass", "drumMass", "clothesMass", "drumInertia", "eccentricity", "stiffness", "damping",
-  "drumSpeed", "gravity", "freeLength", "spinUpTime", "initialDisplacement", "initialVelocity",
+  "drumSpeed", "gravity", "freeLength", "spinUpTime", "runDownTime", "initialDisplacement", "initialVelocity",
 ];
 const DERIVED_KEYS = [
   "totalMass", "equilibrium", "naturalFrequency", "dampingRatio", "frequencyRatio",
-  "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude",
+  "forcingAmplitude", "steadyAmplitude", "phase", "floorForceAmplitude", "dampedFrequency", "logDecrement",
 ];
+const ENERGY_GETTERS = ["kineticEnergy", "potentialEnergy", "vibrationEnergy", "motorWork", "dampingLoss", "parameterWork", "motorPower", "dampingPower"];
 const GETTERS = ["time", "displacement", "velocity", "position", "drumAngle", "drumSpeedNow", "floorForce", "forcing"];
 
 test("the class has the documented methods and read-only getters", () => {
@@ -160,4 +161,61 @@ test("maxStep bounds the work of one call, and a longer call is refused", () => 
   assert.equal(fast.time, dt);
   assert.throws(() => fast.advanceSampled(fast.time + dt * 1.01, dt / 10, 0), /until = /);
   fast.free();
+});
+
+test("energy: getters, the record, a balanced steady cycle, and reset", () => {
+  const sim = new Simulation({ drumSpeed: 80 });
+  for (const g of ENERGY_GETTERS) {
+    assert.ok(Object.getOwnPropertyDescriptor(Simulation.prototype, g)?.get, `${g} is a getter`);
+    // At rest at equilibrium only the turning drum and lump hold energy.
+    if (g !== "kineticEnergy") assert.equal(sim[g], 0, `${g} at rest`);
+  }
+  const p0 = sim.params();
+  assert.equal(sim.kineticEnergy, 0.5 * (p0.drumInertia + p0.clothesMass * p0.eccentricity ** 2) * 80 * 80);
+  sim.setParams(sim.steadyStart());
+  sim.reset();
+  const e0 = sim.vibrationEnergy;
+  const period = (2 * Math.PI) / 80;
+  for (let i = 0; i < 6; i++) sim.step(period / 6);
+  const rec = new Float64Array(wasm.memory.buffer, sim.energyRecord(), 9);
+  assert.deepEqual([...rec.slice(0, 8)], ENERGY_GETTERS.map((g) => sim[g]));
+  const { damping: c, drumInertia, clothesMass, eccentricity } = sim.params();
+  assert.equal(rec[8], 0.5 * (drumInertia + clothesMass * eccentricity ** 2) * 80 * 80);
+  const X = sim.derived().steadyAmplitude;
+  const cycle = Math.PI * c * 80 * X * X;
+  assert.ok(Math.abs(sim.motorWork - cycle) <= 1e-9 * cycle, `W ${sim.motorWork} vs π c ω X² ${cycle}`);
+  assert.ok(Math.abs(sim.dampingLoss - cycle) <= 1e-9 * cycle);
+  assert.ok(Math.abs(sim.vibrationEnergy - e0 - (sim.motorWork - sim.dampingLoss)) <= 1e-12 * cycle);
+  sim.reset();
+  assert.deepEqual([sim.motorWork, sim.dampingLoss, sim.parameterWork], [0, 0, 0]);
+  sim.free();
+});
+
+test("stopDrum runs the drum down over runDownTime; transmissibilityAt and transmittedForceAt", () => {
+  const sim = new Simulation({ drumSpeed: 100, runDownTime: 4 });
+  sim.step(0.5);
+  sim.stopDrum();
+  assert.equal(sim.params().drumSpeed, 0);
+  assert.equal(sim.params().spinUpTime, 0);
+  sim.step(1);
+  assert.ok(Math.abs(sim.drumSpeedNow - 75) < 1e-12, `${sim.drumSpeedNow}`);
+  sim.step(3.5);
+  assert.equal(sim.drumSpeedNow, 0);
+  assert.throws(() => sim.setParams({ runDownTime: -1 }), /^Error: runDownTime = -1 is out of range: it must be ≥ 0 and ≤ 1e4 s$/);
+  const { naturalFrequency: wn, dampingRatio: z, logDecrement, dampedFrequency } = sim.derived();
+  assert.ok(Math.abs(logDecrement - (2 * Math.PI * z) / Math.sqrt(1 - z * z)) < 1e-14);
+  assert.ok(Math.abs(dampedFrequency - wn * Math.sqrt(1 - z * z)) < 1e-12);
+  for (const r of [0, 0.5, 1, Math.SQRT2, 3]) {
+    const want = Math.sqrt(1 + (2 * z * r) ** 2) / Math.sqrt((1 - r * r) ** 2 + (2 * z * r) ** 2);
+    const tr = sim.transmissibilityAt(r * wn);
+    assert.ok(Math.abs(tr - want) <= 1e-12 * want, `r = ${r}: ${tr} vs ${want}`);
+    const f0 = 0.5 * 0.2 * (r * wn) ** 2;
+    assert.ok(Math.abs(sim.transmittedForceAt(r * wn) - f0 * tr) <= 1e-12 * Math.max(f0 * tr, 1e-300));
+  }
+  for (const bad of [-1, NaN, Infinity]) {
+    assert.throws(() => sim.transmissibilityAt(bad), /^Error: omega = .* is out of range: it must be ≥ 0 and finite \(rad\/s\)$/);
+    assert.throws(() => sim.transmittedForceAt(bad), /omega = .* is out of range/);
+  }
+  assert.throws(() => sim.transmissibilityAt("3"), /omega must be a number/);
+  sim.free();
 });
