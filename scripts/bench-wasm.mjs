@@ -3,11 +3,20 @@
 // Accuracy: constant-speed cases against the closed form in tests/js; the
 // spin-up case against the exact integrator itself (which the native bench and
 // tests check against the Duhamel reference to ~1e-12).
+//
+//   node scripts/bench-wasm.mjs [pkg-dir]
+//
+// pkg-dir (default www/pkg) lets two builds be compared back to back, e.g. a
+// copy of an earlier www/pkg. The last table is the widget's own frame: one
+// advanceSampled call per 60 Hz frame at the chart's sample interval, plus
+// the energy panel's energyRecord read where the build has it.
 import { readFileSync } from "node:fs";
-import { initSync, Simulation, Rk4Baseline } from "../www/pkg/washing_machine_sim.js";
+import { pathToFileURL } from "node:url";
 import { constantSpeedDisplacement } from "../tests/js/closed-form.mjs";
 
-initSync({ module: readFileSync(new URL("../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
+const pkg = process.argv[2] ? pathToFileURL(`${process.argv[2].replace(/[/]$/, "")}/`) : new URL("../www/pkg/", import.meta.url);
+const { initSync, Simulation, Rk4Baseline } = await import(new URL("washing_machine_sim.js", pkg).href);
+const { memory } = initSync({ module: readFileSync(new URL("washing_machine_sim_bg.wasm", pkg)) });
 
 const DT = 1 / 60;
 const SPAN = 12;
@@ -64,4 +73,35 @@ for (const [name, p] of cases) {
   console.log(
     `${name.padEnd(30)} ${a.toExponential(3).padStart(10)} ${b.toExponential(3).padStart(10)} ${(a / b).toFixed(2).padStart(7)} ${exactErr.padStart(10)} ${relErr(rk4, want).toExponential(1).padStart(10)}`,
   );
+}
+
+// The widget's frame: advanceSampled to the frame's end at the chart's
+// interval (5 s window, 1200 samples), reading the records, and the energy
+// record where there is one. µs per frame, median of 9 runs of 12 s.
+const INTERVAL = 5 / 1200;
+function widgetFrames(p) {
+  const sim = new Simulation(p);
+  const energy = typeof sim.energyRecord === "function";
+  let index = 0, sink = 0;
+  for (let i = 0; i < FRAMES; i++) {
+    const until = (i + 1) * DT;
+    const n = sim.advanceSampled(until, INTERVAL, index);
+    index += n;
+    sink += new Float64Array(memory.buffer, sim.sampleRecords(), 6 * n)[1] ?? 0;
+    if (energy) sink += new Float64Array(memory.buffer, sim.energyRecord(), 9)[4];
+  }
+  sim.free();
+  return sink;
+}
+const withEnergy = typeof Simulation.prototype.energyRecord === "function";
+console.log(`\nwidget frame (advanceSampled every 1/60 s, samples every ${INTERVAL.toFixed(5)} s${withEnergy ? ", + energyRecord" : ""}): µs per frame, median of 9`);
+for (const [name, p] of cases) {
+  widgetFrames(p);
+  const runs = [];
+  for (let r = 0; r < 9; r++) {
+    const start = performance.now();
+    for (let i = 0; i < 20; i++) widgetFrames(p);
+    runs.push(((performance.now() - start) * 1000) / (20 * FRAMES));
+  }
+  console.log(`${name.padEnd(30)} ${median(runs).toFixed(2).padStart(8)} µs`);
 }

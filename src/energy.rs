@@ -75,6 +75,7 @@
 use crate::integrator::{Frame, GL8};
 use crate::spin::two_sum;
 use glam::{DMat2, DMat4, DVec2, DVec4};
+use std::sync::OnceLock;
 
 /// Values in one record of [`Energy::record`]: `T`, `U`, `E_v`, `W_motor`,
 /// `D`, parameter work (J), motor power, damping power (W), rotor energy (J).
@@ -258,6 +259,25 @@ fn lagrange(i: usize, y: f64) -> f64 {
     GL8.iter().enumerate().filter(|&(m, _)| m != i).map(|(_, &(xm, _))| (y - xm) / (xi - xm)).product()
 }
 
+/// `x_j w_m L_i(σ_m x_j)` at `[j][m][i]`: Gauss–Legendre on `[0, x_j]` of the
+/// Lagrange basis (`σ_m`, `w_m` the nodes and weights on [0, 1]), the part of
+/// [`ramp_nodes`]' inner integrals that does not depend on the substep.
+/// Computed once, on first use (as a constant it would add 4 KB to the wasm).
+fn inner_rule() -> &'static [[[f64; 8]; 8]; 8] {
+    static RULE: OnceLock<[[[f64; 8]; 8]; 8]> = OnceLock::new();
+    RULE.get_or_init(|| {
+        let mut table = [[[0.0; 8]; 8]; 8];
+        for (j, plane) in table.iter_mut().enumerate() {
+            for (m, row) in plane.iter_mut().enumerate() {
+                for (i, v) in row.iter_mut().enumerate() {
+                    *v = GL8[j].0 * GL8[m].1 * lagrange(i, GL8[m].0 * GL8[j].0);
+                }
+            }
+        }
+        table
+    })
+}
+
 /// Weights for a ramp substep of length `h` with the scaled homogeneous
 /// matrix `m` (the forcing enters the scaled velocity).
 pub(crate) fn ramp_nodes(m: DMat2, h: f64, damping: f64) -> RampNodes {
@@ -277,9 +297,11 @@ pub(crate) fn ramp_nodes(m: DMat2, h: f64, damping: f64) -> RampNodes {
     // (the integrand is a degree-7 polynomial times g: exact to round-off).
     let mut inner = [[0.0; 8]; 8];
     for (j, row) in inner.iter_mut().enumerate() {
-        let xj = GL8[j].0;
-        for (i, c) in row.iter_mut().enumerate() {
-            *c = h * xj * GL8.iter().map(|&(y, w)| w * lagrange(i, y * xj) * response(xj * (1.0 - y))).sum::<f64>();
+        for (m, rule) in inner_rule()[j].iter().enumerate() {
+            let g = h * response(GL8[j].0 * (1.0 - GL8[m].0));
+            for (c, &weight) in row.iter_mut().zip(rule.iter()) {
+                *c += weight * g;
+            }
         }
     }
     let (work, loss) = node_weights(h, damping);

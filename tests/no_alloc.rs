@@ -1,6 +1,6 @@
 //! Stepping allocates nothing: a counting global allocator watches a long
 //! run through every path (spin-up ramp, ramp end, constant speed, new step
-//! lengths, a parameter change between steps).
+//! lengths, a parameter change between steps, a run-down, the energy getters).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -42,6 +42,10 @@ fn stepping_allocates_nothing() {
         if i == 50_000 {
             sim.set_params(&[(Param::DrumSpeed, 60.0), (Param::Damping, 300.0)]).unwrap();
         }
+        if i == 70_000 {
+            sim.stop_drum().unwrap(); // the run-down ramp, with its energy quadrature
+        }
+        std::hint::black_box(sim.energy());
     }
     sim.reset();
     sim.step(1.0 / 60.0).unwrap();
