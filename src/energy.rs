@@ -57,8 +57,19 @@
 //! of `A h`, `ρh ≤ 1`), so the quadrature error is that of a smooth integrand
 //! of bandwidth `2ρ`, below round-off. During a ramp the node states also
 //! need the forcing inside the substep, which is interpolated through its
-//! eight nodes (degree 7, error about `(ωh)⁸ / 10⁹` of the forcing): about
-//! 1e-12 of the loss per substep. The running sums are compensated.
+//! eight nodes (degree 7; the interpolation error is about `(ωh)⁸/10⁹` of
+//! the forcing, and it enters only the forced part of the state within one
+//! substep). The running sums are compensated. Measured in
+//! `tests/energy.rs` and `tests/rundown.rs`: the balance closes to ~1e-14 of
+//! the larger of `E_v`, `W`, `D` at every frame of spin-ups and run-downs,
+//! and `W`, `D` agree with an RK4 of the augmented equation to 2e-11 (the
+//! reference's own level).
+//!
+//! Cost: per substep, eight 4-vector dot-product pairs at constant speed
+//! (about 80 flops against the substep's `sin_cos` and 4×4 product) and an
+//! 8×8 forcing sum during a ramp; per new substep length, the node rows (a
+//! 30-term Taylor series) and, for ramps, 64 evaluations of a 30-term
+//! polynomial.
 //!
 //! # Parameter changes
 //!
