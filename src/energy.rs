@@ -66,10 +66,11 @@
 //! reference's own level).
 //!
 //! Cost: per substep, eight 4-vector dot-product pairs at constant speed
-//! (about 80 flops against the substep's `sin_cos` and 4×4 product) and an
+//! (about 140 flops beside the substep's `sin_cos` and 4×4 product) and an
 //! 8×8 forcing sum during a ramp; per new substep length, the node rows (a
-//! 30-term Taylor series) and, for ramps, 64 evaluations of a 30-term
-//! polynomial.
+//! Taylor series of up to 30 terms) and, for ramps, 64 evaluations of the
+//! impulse response. (Folding the constant-speed nodes into two cached
+//! quadratic forms halves the per-substep flops but adds 430 gzipped bytes.)
 //!
 //! # Parameter changes
 //!
@@ -207,8 +208,10 @@ pub(crate) struct ConstantNodes {
 }
 
 /// `e₂ᵀ exp(B x_j)` for each node `x_j` (as columns), from the Taylor series
-/// of `B`; `bt` is `Bᵀ`, `e2` the second unit vector.
-fn node_rows<V>(bt: impl Fn(V) -> V, e2: V) -> [V; 8]
+/// of `B`; `bt` is `Bᵀ`, `e2` the second unit vector, `size` the largest
+/// entry. The series stops once a term is below 1e-18 (the rows are of order
+/// 1, between e^{−2} and e²): after about 20 terms at `ρh = 1`.
+fn node_rows<V>(bt: impl Fn(V) -> V, e2: V, size: impl Fn(V) -> f64) -> [V; 8]
 where
     V: Copy + std::ops::Add<Output = V> + std::ops::Mul<f64, Output = V>,
 {
@@ -217,6 +220,9 @@ where
     let mut powers = [1.0; 8];
     for n in 1..=TAYLOR_TERMS {
         term = bt(term) * (1.0 / n as f64);
+        if size(term) < 1e-18 {
+            break;
+        }
         for ((row, x), &(node, _)) in rows.iter_mut().zip(powers.iter_mut()).zip(GL8.iter()) {
             *x *= node;
             *row = *row + term * *x;
@@ -237,7 +243,7 @@ pub(crate) fn constant_nodes(
     damping: f64,
 ) -> ConstantNodes {
     let bt = (a * h).transpose();
-    let rows = node_rows(|v| bt * v, DVec4::Y);
+    let rows = node_rows(|v| bt * v, DVec4::Y, |v| v.abs().max_element());
     let (work, loss) = node_weights(h, damping);
     let mut velocity = [DVec4::ZERO; 8];
     let mut force = [DVec4::ZERO; 8];
@@ -293,16 +299,22 @@ fn inner_rule() -> &'static [[[f64; 8]; 8]; 8] {
 /// matrix `m` (the forcing enters the scaled velocity).
 pub(crate) fn ramp_nodes(m: DMat2, h: f64, damping: f64) -> RampNodes {
     let bt = (m * h).transpose();
-    let rows = node_rows(|v| bt * v, DVec2::Y);
+    let rows = node_rows(|v| bt * v, DVec2::Y, |v| v.abs().max_element());
     // g(t) = e₂ᵀ exp(M h t) e₂ = Σ g_n tⁿ: the velocity's response to a unit
     // scaled forcing impulse, t in units of h.
     let mut g = [0.0; TAYLOR_TERMS + 1];
     let mut term = DVec2::Y;
     g[0] = 1.0;
+    let mut terms = 1;
     for (n, gn) in g.iter_mut().enumerate().skip(1) {
         term = bt * term * (1.0 / n as f64);
+        if term.abs().max_element() < 1e-18 {
+            break;
+        }
         *gn = term.y;
+        terms = n + 1;
     }
+    let g = &g[..terms];
     let response = |t: f64| g.iter().rev().fold(0.0, |acc, &c| acc * t + c);
     // inner_ji = ∫₀^{τ_j} g(τ_j − σ) L_i(σ) dσ, by Gauss–Legendre on [0, τ_j]
     // (the integrand is a degree-7 polynomial times g: exact to round-off).

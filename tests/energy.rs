@@ -31,7 +31,7 @@ fn a_steady_cycle_dissipates_what_the_motor_puts_in() {
     // D = c X² ω² [t/2 + (sin 2(ωt − φ) + sin 2φ) / 4ω], which is π c ω X²
     // per period, and W equals it up to E_v(t) − E_v(0) (0 over a period).
     let mut worst: f64 = 0.0;
-    for (r, zeta) in [(0.5, 0.156), (1.0, 0.05), (2.7, 0.156), (3.0, 0.01), (0.3, 1.0), (20.0, 0.1)] {
+    for (r, zeta) in [(0.05, 0.156), (0.5, 0.156), (1.0, 0.05), (2.7, 0.156), (3.0, 0.01), (0.3, 1.0), (20.0, 0.1)] {
         let p = on_steady_motion(machine(r, zeta));
         let (w, c) = (p.drum_speed, p.damping);
         let (x, phi) = p.steady_response(w);
