@@ -47,6 +47,7 @@
 //! velocity impulse `−(m_c e / m_T)(ω' − ω) cos θ`, so `Δẏ` jumps by that (the
 //! centre of mass's `ż` stays continuous).
 
+use crate::energy::{Energy, Ledger};
 use crate::floor::{self, FloorContact, FloorLog, Regime, Switch};
 use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
 use crate::model::{js_number, Derived, Param, ParamError, Params};
@@ -185,6 +186,8 @@ pub struct Simulation {
     /// The state in the integrator's frame for the present time
     /// ([`Integrator::frame_at`]).
     state: State,
+    /// Motor work, damping loss and parameter jumps since the last reset.
+    ledger: Ledger,
     /// Hops, switches and the last touchdown (`floorContact: "unilateral"`).
     floor: FloorLog,
     /// Every switch since [`Simulation::record_switches`] turned this on.
@@ -260,6 +263,7 @@ impl Simulation {
             floor: FloorLog::default(),
             switches: None,
             budget: WORK_LIMIT,
+            ledger: Ledger::default(),
         };
         sim.reset();
         Ok(sim)
@@ -324,12 +328,12 @@ impl Simulation {
     }
 
     /// What a refused call restores.
-    fn saved(&self) -> (f64, State, FloorLog, usize) {
-        (self.time, self.state, self.floor, self.switches.as_ref().map_or(0, Vec::len))
+    fn saved(&self) -> (f64, State, FloorLog, usize, Ledger) {
+        (self.time, self.state, self.floor, self.switches.as_ref().map_or(0, Vec::len), self.ledger)
     }
 
-    fn restore(&mut self, (time, state, floor, recorded): (f64, State, FloorLog, usize)) {
-        (self.time, self.state, self.floor) = (time, state, floor);
+    fn restore(&mut self, (time, state, floor, recorded, ledger): (f64, State, FloorLog, usize, Ledger)) {
+        (self.time, self.state, self.floor, self.ledger) = (time, state, floor, ledger);
         if let Some(list) = self.switches.as_mut() {
             list.truncate(recorded);
         }
@@ -346,7 +350,8 @@ impl Simulation {
             if self.params.floor_contact == FloorContact::Unilateral {
                 self.advance_unilateral(end)?;
             } else {
-                self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+                let flow = self.integrator.advance(&mut self.state, &self.spin, self.time, end - self.time);
+                self.ledger.add(&flow);
                 self.time = end;
             }
             // The integration state differs from (Δy, Δẏ) by at most u ≤ 10 m
@@ -469,6 +474,7 @@ impl Simulation {
         let p = self.params;
         self.spin = Spin::start(p.drum_speed, p.spin_up_time);
         self.time = 0.0;
+        self.ledger = Ledger::default();
         let mut v0 = p.initial_velocity;
         if p.spin_up_time > 0.0 && self.spin.ramp == 0.0 {
             v0 -= self.integrator.offset() * p.drum_speed;
@@ -512,6 +518,37 @@ impl Simulation {
         if let Some(f) = floor_contact {
             next.floor_contact = f;
         }
+        self.change_to(next, changes)
+    }
+
+    /// Stops the drum: the target speed becomes 0 (`drumSpeed = 0`), reached
+    /// from the present speed over `runDownTime` seconds, a linear ramp like a
+    /// spin-up (`θ̇ = ω₀ (1 − τ/T_r)`, `θ = θ₀ + ω₀ τ − ½ (ω₀/T_r) τ²`), or at
+    /// once with the impulse of a vanishing ramp if `runDownTime = 0`.
+    /// `spinUpTime` is kept for the next start (`setParams({ drumSpeed })`).
+    /// With the target already 0 (a run-down under way, or a stopped drum) it
+    /// changes nothing.
+    ///
+    /// # Errors
+    /// [`ParamError::WouldOverflow`] as for [`Simulation::set_params`]
+    /// (slowing the drum cannot pump energy in, so only a machine already at
+    /// the limit); nothing changes then.
+    pub fn stop_drum(&mut self) -> Result<(), ParamError> {
+        if self.params.drum_speed == 0.0 {
+            return Ok(());
+        }
+        let keep = self.params.spin_up_time;
+        let mut stop = self.params;
+        stop.drum_speed = 0.0;
+        stop.spin_up_time = stop.run_down_time;
+        self.change_to(stop, &[(Param::DrumSpeed, 0.0)])?;
+        self.params.spin_up_time = keep;
+        Ok(())
+    }
+
+    /// Installs validated parameters `next` (asked for as `changes`), all or
+    /// nothing, with the energy bookkeeping of [`crate::energy`].
+    fn change_to(&mut self, next: Params, changes: &[(Param, f64)]) -> Result<(), ParamError> {
         next.check_rates()?;
         let mut candidate = self.clone();
         candidate.apply(next);
@@ -524,6 +561,19 @@ impl Simulation {
                 }
             }
             return Err(ParamError::WouldOverflow { changes: asked, amplitude, speed });
+        }
+        // E_v jumps with the parameters (its own sum) and with an instant
+        // speed change's velocity impulse (the vanishing ramp's motor work).
+        let (before, after) = (self.housing(), candidate.housing());
+        let (m, k) = (next.total_mass(), next.stiffness);
+        let e_before = crate::energy::vibration(self.params.total_mass(), self.params.stiffness, before);
+        let ledger = &mut candidate.ledger;
+        if candidate.spin.state(self.time).1 != self.spin.state(self.time).1 {
+            let (v0, v1) = (before[VELOCITY], after[VELOCITY]);
+            ledger.jumps.add(crate::energy::vibration(m, k, [after[DISPLACEMENT], v0]) - e_before);
+            ledger.work.add(0.5 * m * (v1 - v0) * (v1 + v0));
+        } else {
+            ledger.jumps.add(crate::energy::vibration(m, k, after) - e_before);
         }
         *self = candidate;
         Ok(())
@@ -604,6 +654,46 @@ impl Simulation {
     /// The forcing now, `f = m_c e (θ̇² sin θ − θ̈ cos θ)`, N.
     pub fn forcing(&self) -> f64 {
         crate::spin::forcing(self.params.clothes_mass * self.params.eccentricity, self.spin.state(self.time))
+    }
+
+    /// The energy of the machine now and the running integrals (see
+    /// [`crate::energy`]), J and W. With `floorContact: "unilateral"` every
+    /// value is NaN: the bookkeeping is the fixed floor's (a spring that also
+    /// pulls, work integrated along the fixed model's substeps), and it is
+    /// not kept across flights.
+    pub fn energy(&self) -> Energy {
+        let p = &self.params;
+        if p.floor_contact == FloorContact::Unilateral {
+            let n = f64::NAN;
+            return Energy {
+                kinetic: n,
+                potential: n,
+                vibration: n,
+                motor_work: n,
+                damping_loss: n,
+                parameter_work: n,
+                motor_power: n,
+                damping_power: n,
+                rotor_kinetic: n,
+            };
+        }
+        let [dy, dv] = self.housing();
+        let (theta, omega, _) = self.spin.state(self.time);
+        let (sn, cs) = theta.sin_cos();
+        let (m, unbalance) = (p.total_mass(), p.clothes_mass * p.eccentricity);
+        let rotor = 0.5 * (p.drum_inertia + unbalance * p.eccentricity) * omega * omega;
+        let ledger = &self.ledger;
+        Energy {
+            kinetic: 0.5 * m * dv * dv + unbalance * omega * dv * cs + rotor,
+            potential: 0.5 * p.stiffness * dy * dy + unbalance * p.gravity * sn,
+            vibration: crate::energy::vibration(m, p.stiffness, [dy, dv]),
+            motor_work: ledger.work.value(),
+            damping_loss: ledger.loss.value(),
+            parameter_work: ledger.jumps.value(),
+            motor_power: self.forcing() * dv,
+            damping_power: p.damping * dv * dv,
+            rotor_kinetic: rotor,
+        }
     }
 
     /// `F_floor = m_T g − k Δy − c Δẏ`, N: the feet's push on the floor;

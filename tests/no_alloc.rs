@@ -1,6 +1,7 @@
 //! Stepping allocates nothing: a counting global allocator watches a long
 //! run through every path (spin-up ramp, ramp end, constant speed, new step
-//! lengths, a parameter change between steps, feet that leave the floor).
+//! lengths, a parameter change between steps, feet that leave the floor, a
+//! run-down, the energy getters).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -42,6 +43,10 @@ fn stepping_allocates_nothing() {
         if i == 50_000 {
             sim.set_params(&[(Param::DrumSpeed, 60.0), (Param::Damping, 300.0)]).unwrap();
         }
+        if i == 70_000 {
+            sim.stop_drum().unwrap(); // the run-down ramp, with its energy quadrature
+        }
+        std::hint::black_box(sim.energy());
     }
     sim.reset();
     sim.step(1.0 / 60.0).unwrap();
@@ -52,8 +57,12 @@ fn stepping_allocates_nothing() {
         index += sim.advance_sampled(until, 0.004, index, &mut out).unwrap() as f64;
     }
     // Feet that only push: the hop machine leaves the floor every turn.
-    sim.set_params_and_floor(&[(Param::ClothesMass, 4.0), (Param::Eccentricity, 0.25)], Some(FloorContact::Unilateral))
-        .unwrap();
+    // (The drum was stopped above: it spins up again, at the hop preset's speed.)
+    sim.set_params_and_floor(
+        &[(Param::ClothesMass, 4.0), (Param::Eccentricity, 0.25), (Param::DrumSpeed, 146.6)],
+        Some(FloorContact::Unilateral),
+    )
+    .unwrap();
     for i in 0..2000u32 {
         sim.step(1.0 / 60.0 + 1e-4 * f64::from(i % 5)).unwrap();
     }
