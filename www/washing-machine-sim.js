@@ -42,7 +42,7 @@ import { FIELDS, RPM, RPM_LABEL, DEFAULT_SLIDERS, fromSlider, toSlider, labelWit
 import { widgetDom, showProblems, setHeadingLevel, TIME_SCALES } from "./src/markup.js";
 import { styleSheets } from "./src/styles.js";
 import { h, rich, plain, setText } from "./src/dom.js";
-import { fmt, amplitude, mm } from "./src/numbers.js";
+import { fmt, amplitude, mm, whole } from "./src/numbers.js";
 import { run } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
@@ -148,6 +148,8 @@ export class WashingMachineSim extends HTMLElement {
     this.derived = null;
     this.trail = null;
     this.preset = DEFAULT_PRESET;
+    /** While a run-down preset runs: the drum speed it stops from (Reset replays it). @type {{from: number} | null} */
+    this.runDown = null;
     this.frameCosts = new Float64Array(240);
     this.frameCount = 0;
     this.firstFrameAt = NaN;
@@ -282,6 +284,7 @@ export class WashingMachineSim extends HTMLElement {
       else if (act === "step") this.singleStep();
       else if (act === "reset") this.userReset();
       else if (act === "spinup") this.spinUp();
+      else if (act === "stop") this.stopDrum();
       else if (act === "csv") this.downloadCsv();
       else if (act === "csv-response") this.downloadResponseCsv();
     });
@@ -573,6 +576,8 @@ export class WashingMachineSim extends HTMLElement {
         this.note("preset", `preset "${this.preset}" cannot start on its steady motion: ${message(err)}`);
       }
     }
+    // A run-down preset: the speed it runs down from, for Reset to replay.
+    this.runDown = p.stop ? { from: this.sim.params().drumSpeed } : null;
     this.timeScale = p.view.timeScale;
     this.magnification = p.view.magnification;
     /** @type {HTMLSelectElement} */ (this.$('[data-act="preset"]')).value = this.preset;
@@ -609,6 +614,7 @@ export class WashingMachineSim extends HTMLElement {
     } catch (err) {
       return this.inputProblem(key, input, attrs.refusal(key, raw, err, label) + aside);
     }
+    if (key === "drumSpeed") this.runDown = null; // a new target speed: no run-down to replay
     input.removeAttribute("aria-invalid");
     this.$(`#${this.id_}-${key}-m`).textContent = "";
     if (key === "spinUpTime") this.showSpinUpTime(false);
@@ -665,7 +671,12 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   restart() {
-    this.sim.reset();
+    if (this.runDown) {
+      // Replayed from the speed it ran down from (stopDrum set the target to 0).
+      this.sim.setParams({ drumSpeed: this.runDown.from });
+      this.sim.reset();
+      this.sim.stopDrum();
+    } else this.sim.reset();
     this.response.clearTrail();
     this.sampling.clearTrail();
     this.dTheta = 0;
@@ -741,6 +752,7 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   spinUp() {
+    this.runDown = null;
     const set = !(this.sim.params().spinUpTime > 0);
     if (set) this.sim.setParams({ spinUpTime: 12 });
     // A spin-up is about the chart and the response curve: show it in real time.
@@ -754,6 +766,16 @@ export class WashingMachineSim extends HTMLElement {
       `Spin-up from rest to ${fmt(this.sim.params().drumSpeed * RPM)} rpm over ${fmt(this.sim.params().spinUpTime)} s, in real time.` +
         (set ? " The spin-up time T s is now 12 s, so later speed changes ramp over it too; set it to 0 for instant changes." : ""),
     );
+  }
+
+  /** "Stop the drum": the motor brings it to rest over runDownTime, from the speed now. */
+  stopDrum() {
+    this.sim.stopDrum();
+    this.paramsChanged();
+    this.markModified();
+    this.setPlaying(true);
+    const t = this.sim.params().runDownTime;
+    this.changed(t > 0 ? `The motor stops the drum over ${fmt(t)} s, from ${whole(this.sim.drumSpeedNow * RPM)} rpm.` : "The drum stops at once.");
   }
 
   singleStep() {
@@ -801,6 +823,7 @@ export class WashingMachineSim extends HTMLElement {
       return;
     }
     this.sim.setParams(values); // throws, leaving everything as it was
+    if (Object.hasOwn(values, "drumSpeed")) this.runDown = null;
     const resume = this.unhalt();
     this.problems.delete("setParams");
     this.guard(() => {

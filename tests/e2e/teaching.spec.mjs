@@ -254,3 +254,50 @@ test("hop: the feet are seen to leave the floor in the scene's pixels", async ({
   }, inkInGap.toString());
   expect(held.feet.footY).toBe(held.feet.floorY);
 });
+
+test("run-down: the drum stops over the run-down time and passes back through resonance; Reset replays it", async ({ page }) => {
+  await page.goto("/index.html?preset=rundown");
+  await ready(page);
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    el.reset(); // the page may have played a few frames already
+    const p = el.sim.params();
+    const wn = el.derived.naturalFrequency;
+    const w0 = el.sim.drumSpeedNow;
+    let peak = { x: 0, t: 0, w: 0 };
+    let speedAt3 = NaN;
+    while (el.sim.time < 10.5) {
+      el.advance(1 / 60);
+      if (Math.abs(el.sim.time - 3) < 1 / 120) speedAt3 = el.sim.drumSpeedNow;
+      if (el.sim.time > 1 && Math.abs(el.sim.displacement) > peak.x) peak = { x: Math.abs(el.sim.displacement), t: el.sim.time, w: el.sim.drumSpeedNow };
+    }
+    const end = el.sim.drumSpeedNow;
+    el.reset();
+    return { w0, wn, runDownTime: p.runDownTime, speedAt3, peak, end, again: el.sim.drumSpeedNow, target: el.sim.params().drumSpeed };
+  });
+  expect(out.w0).toBeCloseTo((1000 * 2 * Math.PI) / 60, 9);
+  // Linear: θ̇ = ω0 (1 − t / T_r).
+  expect(out.speedAt3).toBeCloseTo(out.w0 * (1 - 3 / out.runDownTime), 1);
+  expect(out.end).toBe(0);
+  // The largest shaking on the way down is near resonance (it lags a little behind r = 1).
+  expect(out.peak.w / out.wn).toBeGreaterThan(0.8);
+  expect(out.peak.w / out.wn).toBeLessThan(1.05);
+  expect(out.again).toBeCloseTo(out.w0, 9);
+  expect(out.target).toBe(0);
+});
+
+test("Stop the drum: from a steady spin the motor runs it down over runDownTime", async ({ page }) => {
+  await page.goto("/index.html?preset=spin");
+  await ready(page);
+  await widget(page).getByRole("button", { name: "Stop the drum" }).click();
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    const w0 = el.sim.drumSpeedNow;
+    const t0 = el.sim.time;
+    const T = el.sim.params().runDownTime;
+    while (el.sim.time < t0 + T / 2) el.advance(Math.min(1 / 60, t0 + T / 2 - el.sim.time));
+    return { ratio: el.sim.drumSpeedNow / w0, target: el.sim.params().drumSpeed };
+  });
+  expect(out.target).toBe(0);
+  expect(out.ratio).toBeCloseTo(0.5, 2);
+});

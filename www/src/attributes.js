@@ -22,6 +22,7 @@ export const PARAM_LABELS = new Map([
   ["gravity", "Gravity g"],
   ["freeLength", "Free length y0"],
   ["spinUpTime", "Spin-up time T_s"],
+  ["runDownTime", "Run-down time T_r"],
   ["initialDisplacement", "Initial displacement Δy(0)"],
   ["initialVelocity", "Initial velocity Δẏ(0)"],
   ["floorContact", "Floor contact"],

@@ -27,6 +27,7 @@ export const UNITS = new Map([
   ["gravity", "m/s²"],
   ["freeLength", "m"],
   ["spinUpTime", "s"],
+  ["runDownTime", "s"],
   ["initialDisplacement", "m"],
   ["initialVelocity", "m/s"],
 ]);

@@ -109,6 +109,7 @@ export function widgetDom(id) {
         button("step", "Step", { "aria-label": "Single step" }),
         button("reset", "Reset"),
         button("spinup", "Spin up from rest"),
+        button("stop", "Stop the drum"),
         h("span", { class: "ts", "data-out": "ts", hidden: true }),
       ),
       h(

@@ -4,9 +4,11 @@
 // r·ω_n for the preset's own machine, so "at resonance" stays at resonance
 // whatever the masses are. `steady` starts the machine on its steady motion
 // (Simulation.steadyStart), so a lesson about steady behaviour is not
-// opened by a start-up transient.
+// opened by a start-up transient. `stop` stops the drum at t = 0
+// (Simulation.stopDrum): it runs down from its speed over runDownTime, and
+// Reset replays that.
 
-/** @typedef {{label: string, params: Record<string, number | string>, ratio?: number, steady?: boolean, view: {timeScale: number, magnification: number}, note: string}} Preset */
+/** @typedef {{label: string, params: Record<string, number | string>, ratio?: number, steady?: boolean, stop?: boolean, view: {timeScale: number, magnification: number}, note: string}} Preset */
 
 /** @type {Record<string, Preset>} */
 export const PRESETS = {
@@ -59,6 +61,14 @@ export const PRESETS = {
     steady: true,
     view: { timeScale: 0.05, magnification: 5 },
     note: "A big lump at 1400 rpm: the glued-down model's floor force would swing below zero, which feet cannot give. Here the feet may leave the floor (they push but never pull), so the machine hops on every turn of the drum and lands again.",
+  },
+  rundown: {
+    label: "Run-down: the spin ends",
+    params: { drumSpeed: (1000 * 2 * Math.PI) / 60, runDownTime: 10 },
+    steady: true,
+    stop: true,
+    view: { timeScale: 1, magnification: 10 },
+    note: "The drum turns at 1000 rpm and the motor stops it over 10 s. On the way down it passes back through resonance, about 6 s in, and the machine shakes again: the second peak every spin cycle ends with.",
   },
   isolation: {
     label: "Isolation: soft feet (r = 3)",
