@@ -618,7 +618,9 @@ export class WashingMachineSim extends HTMLElement {
     input.removeAttribute("aria-invalid");
     this.$(`#${this.id_}-${key}-m`).textContent = "";
     if (key === "spinUpTime") this.showSpinUpTime(false);
-    this.paramsChanged();
+    // Initial conditions are where a run starts: the run starts again from them.
+    if (key === "initialDisplacement" || key === "initialVelocity") this.restart();
+    else this.paramsChanged();
     this.markModified();
     const d = this.derived;
     let jump = "";

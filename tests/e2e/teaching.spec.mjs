@@ -301,3 +301,18 @@ test("Stop the drum: from a steady spin the motor runs it down over runDownTime"
   expect(out.target).toBe(0);
   expect(out.ratio).toBeCloseTo(0.5, 2);
 });
+
+test("initial conditions: Δy(0) and Δẏ(0) are in the controls, and a change starts the run from them", async ({ page }) => {
+  await page.goto("/index.html?preset=free");
+  await ready(page);
+  const box = widget(page).locator('input[id$="-initialDisplacement-n"]');
+  await expect(box).toBeVisible();
+  await expect(widget(page).locator('input[id$="-initialVelocity-n"]')).toBeVisible();
+  await widget(page).evaluate((el) => el.pause());
+  await box.fill("0.02");
+  await box.press("Enter");
+  const out = await widget(page).evaluate((el) => ({ t: el.sim.time, dy: el.sim.displacement, v: el.sim.velocity }));
+  expect(out.t).toBe(0);
+  expect(out.dy).toBe(0.02);
+  expect(out.v).toBe(0);
+});

@@ -24,6 +24,9 @@ export const FIELDS = [
   { key: "washerMass", unit: "kg", min: 10, max: 150, step: 1 },
   { key: "drumMass", unit: "kg", min: 2, max: 50, step: 0.5 },
   { key: "spinUpTime", unit: "s", min: 0, max: 30, step: 0.5 },
+  // The initial conditions: a change starts the run again from them.
+  { key: "initialDisplacement", unit: "m", min: -0.05, max: 0.05, step: 0.0005 },
+  { key: "initialVelocity", unit: "m/s", min: -1, max: 1, step: 0.01 },
   { key: "runDownTime", unit: "s", min: 0, max: 30, step: 0.5, optional: true },
   { key: "gravity", unit: "m/s²", min: 0, max: 25, step: 0.01, optional: true },
   { key: "freeLength", unit: "m", min: 0.05, max: 1.5, step: 0.01, optional: true },
