@@ -69,7 +69,7 @@ test("overdamped: let go, the housing creeps back without crossing equilibrium",
   });
   expect(out.zeta).toBeGreaterThan(1.9);
   expect(out.least).toBeGreaterThan(0);
-  expect(out.last).toBeLessThan(0.01 * 0.5);
+  expect(out.last).toBeLessThan(0.005 * 0.5);
 });
 
 test("undamped resonance grows in proportion to t, as the note says", async ({ page }) => {

@@ -27,13 +27,13 @@ export const READOUTS = [
   ["xm", "amplitude measured"],
   ["phase", "phase lag φ"],
   ["phasem", "phase lag measured"],
-  ["delta", "log decrement δ measured"],
+  ["delta", "log decrement δ: measured · 2πζ/√(1 − ζ²)"],
   ["floor", "floor force F_floor now"],
   ["ft", "floor-force amplitude F_T"],
   ["weight", "weight m_T g"],
   ["sag", "static sag m_T g / k"],
   ["yeq", "equilibrium y_eq"],
-  ["liftoff", "steady floor force first reaches 0 at"],
+  ["liftoff", "lift-off speed (steady)"],
   ["flight", "the feet now"],
 ];
 

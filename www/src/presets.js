@@ -79,10 +79,10 @@ export const PRESETS = {
     note: "At r = 3, about 1120 rpm, the soft feet pass on only about 17 % of the unbalance force: beyond r = √2 a soft mount isolates the floor. Feet ten times stiffer would put this speed at r ≈ 0.95, next to resonance, and pass on about 7 times the force.",
   },
   free: {
-    label: "Free vibration: let go from 10 mm",
-    params: { drumSpeed: 0, damping: 200, initialDisplacement: 0.01 },
+    label: "Free vibration: let go from 5 mm",
+    params: { drumSpeed: 0, damping: 200, initialDisplacement: 0.005 },
     view: { timeScale: 0.25, magnification: 5 },
-    note: "No forcing: the drum stands still and the housing is let go 10 mm above equilibrium. Every peak is the one before divided by the same factor; its logarithm, the logarithmic decrement δ, is measured from the peaks and compared with 2πζ/√(1 − ζ²).",
+    note: "No forcing: the drum stands still and the housing is let go 5 mm above equilibrium. Every peak is the one before divided by the same factor; its logarithm, the logarithmic decrement δ, is measured from the peaks and compared with 2πζ/√(1 − ζ²).",
   },
   undamped: {
     label: "No damping at resonance",
@@ -93,9 +93,9 @@ export const PRESETS = {
   },
   overdamped: {
     label: "Overdamped (ζ = 2)",
-    params: { drumSpeed: 0, damping: 10240, initialDisplacement: 0.01 },
+    params: { drumSpeed: 0, damping: 10240, initialDisplacement: 0.005 },
     view: { timeScale: 0.25, magnification: 5 },
-    note: "Damping twice the critical value: let go 10 mm above equilibrium, the housing creeps back without ever crossing it, and no peak follows.",
+    note: "Damping twice the critical value: let go 5 mm above equilibrium, the housing creeps back without ever crossing it, and no peak follows.",
   },
 };
 

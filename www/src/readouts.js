@@ -91,9 +91,9 @@ export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN
   $('[data-readout="delta"]').hidden = !free;
   if (free) {
     const z = d.dampingRatio;
-    const theory = z < 1 ? fmt((2 * Math.PI * z) / Math.sqrt(1 - z * z), 4) : "none (ζ ≥ 1: no oscillation)";
+    const theory = z < 1 ? fmt((2 * Math.PI * z) / Math.sqrt(1 - z * z), 4) : "∞ (ζ ≥ 1)";
     const m = motion.decrement;
-    out("delta", `${Number.isFinite(m.decrement) ? `${fmt(m.decrement, 4)} over ${m.peaks - 1} periods` : "— (needs two peaks)"} · theory 2πζ/√(1 − ζ²) = ${theory}`);
+    out("delta", `${Number.isFinite(m.decrement) ? fmt(m.decrement, 4) : "—"} · ${theory}`);
   }
   out("weight", `${whole(weight)} N`);
   out("sag", mm(weight / p.stiffness));
