@@ -48,6 +48,7 @@ import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
+import { EnergyPanel } from "./src/energy-panel.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -155,7 +156,7 @@ export class WashingMachineSim extends HTMLElement {
     this.firstFrameAt = NaN;
     this.hopFlag = new HopFlag();
     this.watch = new RunWatch();
-    this.shown = { scene: true, chart: true, response: true };
+    this.shown = { scene: true, chart: true, response: true, energy: false };
     /** Attribute name → what is wrong with its value. @type {Map<string, string>} */
     this.problems = new Map();
     /** Why the frame loop stopped this widget, or "" while it is healthy. */
@@ -263,6 +264,8 @@ export class WashingMachineSim extends HTMLElement {
     this.sceneSurface = surface("scene");
     this.chartSurface = surface("chart");
     this.responseSurface = surface("response");
+    this.energySurface = surface("energy");
+    this.energy = new EnergyPanel();
     this.colors = null; // read by themeChanged once the sheets are adopted
     this.announcer = new Announcer($("[data-live]"));
     this.describer = new Describer($);
@@ -507,7 +510,8 @@ export class WashingMachineSim extends HTMLElement {
     const wms = this.$(".wms");
     wms.classList.toggle("full", attrs.DEFAULT_PANELS.every((p) => panels.includes(p)));
     wms.classList.toggle("has-equation", panels.includes("equation"));
-    this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response") };
+    wms.classList.toggle("has-energy", panels.includes("energy"));
+    this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response"), energy: panels.includes("energy") };
     // The layout by how many figures there are (so one figure fills a wide container), and whether sliders go with them.
     wms.setAttribute("data-figs", String(["scene", "chart", "response"].filter((p) => panels.includes(p)).length));
     wms.classList.toggle("has-scene", this.shown.scene);
@@ -679,6 +683,7 @@ export class WashingMachineSim extends HTMLElement {
       this.sim.reset();
       this.sim.stopDrum();
     } else this.sim.reset();
+    this.energy.reset();
     this.response.clearTrail();
     this.sampling.clearTrail();
     this.dTheta = 0;
@@ -965,6 +970,10 @@ export class WashingMachineSim extends HTMLElement {
         measured: this.measured(),
       });
     }
+    if (this.shown.energy && memory) {
+      const x = sim.steadyAmplitudeAt(speed);
+      this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * x * x });
+    }
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
@@ -989,6 +998,11 @@ export class WashingMachineSim extends HTMLElement {
     const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
     if (said.length) this.announce(said.join(" "));
     this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);
+    // The energy panel's words, at most once a second like the others'.
+    if (this.shown.energy && (force || !(now - (this.energyDescribed ?? -Infinity) < 1000))) {
+      this.energyDescribed = now;
+      setText(this.$('[data-describe="energy"]'), this.energy.describe());
+    }
   }
 
   /** Says `text` in the widget's one live region (rate-limited there). */

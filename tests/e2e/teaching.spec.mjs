@@ -316,3 +316,36 @@ test("initial conditions: Δy(0) and Δẏ(0) are in the controls, and a change 
   expect(out.dy).toBe(0.02);
   expect(out.v).toBe(0);
 });
+
+test("energy panel: the motor's work, the dashpot's loss and the stored energy balance, and over a steady cycle input equals dissipation", async ({ page }) => {
+  await page.goto("/index.html?preset=below&panels=scene%20energy%20controls");
+  await ready(page);
+  const before = await widget(page).evaluate((el) => {
+    const c = el.energySurface.canvas;
+    return c.toDataURL();
+  });
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    el.reset();
+    el.pause();
+    for (let i = 0; i < 300; i++) {
+      el.advance(1 / 60);
+      el.draw();
+    }
+    el.readouts(true);
+    const p = el.sim.params();
+    const w = el.sim.drumSpeedNow;
+    const x = el.sim.steadyAmplitudeAt(w);
+    return { last: el.energy.last, theory: 0.5 * p.damping * w * w * x * x, words: el.shadowRoot.querySelector('[data-describe="energy"]').textContent };
+  });
+  expect(Math.abs(out.last.residual)).toBeLessThan(1e-9 * Math.max(out.last.W, out.last.D));
+  expect(out.last.W).toBeGreaterThan(0);
+  expect(out.last.span).toBeGreaterThan(3);
+  // At steady state (the preset starts on it) the mean powers over whole cycles are both ½ c ω² X².
+  expect(Math.abs(out.last.pIn / out.theory - 1)).toBeLessThan(1e-4);
+  expect(Math.abs(out.last.pOut / out.theory - 1)).toBeLessThan(1e-4);
+  expect(out.words).toContain("the dashpot dissipated");
+  const after = await widget(page).evaluate((el) => el.energySurface.canvas.toDataURL());
+  expect(after).not.toBe(before);
+  await widget(page).locator(".energy").screenshot({ path: "test-results/energy-panel.png" });
+});

@@ -78,6 +78,7 @@ export function widgetDom(id) {
       h("div", { class: "sr", "data-table": "response" }),
     ),
     h("div", { class: "panel equation", "data-panel": "equation" }, heading("The equation of motion"), h("div", { "data-equation": true })),
+    h("div", { class: "panel energy", "data-panel": "energy" }, heading("Where the energy goes"), canvas("energy", "Energy of the vertical motion: motor work, dashpot loss and the energy stored")),
     h(
       "div",
       { class: "panel mini bar", "data-panel": "mini" },

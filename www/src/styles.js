@@ -110,8 +110,11 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
   .wms.full.has-equation { grid-template-areas: "error error" "scene chart" "response transport" "equation equation" "controls controls"; }
+  .wms.full.has-energy { grid-template-areas: "error error" "scene chart" "response transport" "energy energy" "controls controls"; }
+  .wms.full.has-equation.has-energy { grid-template-areas: "error error" "scene chart" "response transport" "equation energy" "controls controls"; }
   .wms.full .equation { grid-area: equation; }
-  .wms:not(.full) .equation { grid-column: 1 / -1; }
+  .wms.full .energy { grid-area: energy; }
+  .wms:not(.full) .equation, .wms:not(.full) .energy { grid-column: 1 / -1; }
   .wms:not(.full) { grid-template-columns: 1fr; }
   .wms:not(.full)[data-figs="2"], .wms:not(.full)[data-figs="3"] { grid-template-columns: 1fr 1fr; }
   .wms:not(.full).has-scene[data-figs="2"], .wms:not(.full).has-scene[data-figs="3"] { grid-template-columns: minmax(260px, 2fr) 3fr; }
@@ -125,6 +128,8 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
 .equation .eq-body { overflow-x: auto; padding: 2px 0; }
 .equation .eq-label, .equation .eq-units { margin: 8px 0 2px; font-size: 13px; color: var(--wms-muted); }
 .equation .eq-toggle { float: right; }
+.energy canvas { aspect-ratio: 4.2 / 1; min-height: 210px; }
+@container (max-width: 480px) { .energy canvas { aspect-ratio: 1.4 / 1; } }
 .bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
 button, select, input { font: inherit; color: inherit; }
 button {

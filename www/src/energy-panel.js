@@ -1,0 +1,165 @@
+// The energy panel: where the energy of the vertical motion comes from and
+// where it goes, the way the course notebook books it (T, U and the
+// dashpot's R), with the numbers the Rust core keeps (src/energy.rs; JS only
+// draws):
+//
+//   E_v = ½ m_T Δẏ² + ½ k Δy²             energy of the vertical motion, J
+//   W   = ∫ m_c e (θ̇² sin θ − θ̈ cos θ) Δẏ dt   work the motor's unbalance does on it, J
+//   D   = ∫ c Δẏ² dt                        energy the dashpot turns into heat, J
+//   E_v(t) − E_v(0) = W − D + (jumps made by parameter changes)
+//
+// E_v(0) is read at each reset here, from the state, so the balance shown is
+// a check between two independent things: the energy of the state now, and
+// the integrals the integrator accumulated on the way. Over whole cycles at
+// steady state the motor's power and the dashpot's match, both ½ c ω² X²:
+// the panel shows their means over the whole drum periods that fit in the
+// last ~4 s. That window starts between two frames; W and D there come from
+// the cubic Hermite through the frames on either side, with the powers as
+// slopes (error ~ (θ̇ h)⁴/384 for a frame of h s).
+//
+// One crossing per frame: `energyRecord()` fills nine numbers in wasm memory.
+
+import { stampLabel, textSize, TextSlot } from "./label.js";
+import { fmt } from "./numbers.js";
+
+const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
+const HISTORY = 512; // frame ends kept for the mean powers (8.5 s at 60 frames/s)
+const STRIDE = 5; // t, W, D, P_motor, P_damping
+const SPAN = 4; // s: the mean powers' window, in whole drum periods
+
+/** Joules (or watts) with 4 significant digits. */
+const j = (v, unit = "J") => `${fmt(v, 4)} ${unit}`;
+
+export class EnergyPanel {
+  constructor() {
+    this.e0 = NaN;
+    this.hist = new Float64Array(STRIDE * HISTORY);
+    this.n = 0;
+    this.slots = Array.from({ length: 8 }, () => new TextSlot());
+    /** The numbers last drawn, for the description and tests. */
+    this.last = { W: NaN, D: NaN, dE: NaN, jumps: NaN, residual: NaN, pIn: NaN, pOut: NaN, span: 0, T: NaN, U: NaN, rotor: NaN };
+  }
+
+  /** A new run: E_v(0) from its first record, and no history. */
+  reset() {
+    this.e0 = NaN;
+    this.n = 0;
+  }
+
+  /** The record now. @param {WebAssembly.Memory} memory @param {{energyRecord(): number}} sim */
+  read(memory, sim) {
+    return new Float64Array(memory.buffer, sim.energyRecord(), FIELDS);
+  }
+
+  /**
+   * Books the record at time `t` (every frame) and draws the panel.
+   * @param {import("./canvas.js").Surface} s @param {Record<string, string>} c colours
+   * @param {Float64Array} r the energy record @param {{t: number, speed: number, theory: number}} o the drum speed now, rad/s; theory: ½ c ω² X², W
+   */
+  draw(s, c, r, o) {
+    const [T, U, ev, W, D, jumps, pm, pd, rotor] = r;
+    if (Number.isNaN(this.e0) && o.t === 0) this.e0 = ev;
+    if (Number.isNaN(this.e0)) this.e0 = ev - (W - D + jumps); // joined mid-run: from the books
+    const h = this.hist;
+    const last = ((this.n - 1 + HISTORY) % HISTORY) * STRIDE;
+    if (!this.n || o.t > h[last]) {
+      const k = (this.n % HISTORY) * STRIDE;
+      h.set([o.t, W, D, pm, pd], k);
+      this.n++;
+    }
+    const [span, w0, d0] = this.window(o.t, o.speed);
+    const dE = ev - this.e0;
+    const L = (this.last = {
+      W,
+      D,
+      dE,
+      jumps,
+      residual: dE - (W - D + jumps),
+      pIn: span > 0 ? (W - w0) / span : NaN,
+      pOut: span > 0 ? (D - d0) / span : NaN,
+      span,
+      T,
+      U,
+      rotor,
+    });
+
+    const { ctx, width: w, height: hh } = s;
+    if (!(w > 0 && hh > 0)) return;
+    s.clear();
+    const size = textSize(w);
+    const put = (i, text, x, y, align = "left", color = c.fg) => this.slots[i].draw(ctx, text, x, y, s.scale, { size, align, color });
+    if (Number.isNaN(W)) {
+      stampLabel(ctx, "No energy bookkeeping while the feet may leave the floor:", 8, size * 1.6, s.scale, { size, color: c.muted });
+      stampLabel(ctx, "untick “Feet may leave the floor” to see it.", 8, size * 3.1, s.scale, { size, color: c.muted });
+      return;
+    }
+    /** @type {[string, number, string][]} */
+    const rows = [
+      ["motor work W", W, c.accent],
+      ["dashpot loss D", D, c.warn],
+      ["stored E_v − E_v(0)", dE, c.ok],
+    ];
+    const labelW = Math.min(w * 0.36, size * 11);
+    const valueW = size * 6.5;
+    const x0 = 8 + labelW;
+    const len = Math.max(20, w - x0 - valueW - 8);
+    const scale = Math.max(Math.abs(W), Math.abs(D), Math.abs(dE), 1e-300);
+    const rowH = Math.max(size * 1.7, Math.min(hh * 0.16, size * 2.4));
+    rows.forEach(([label, v, color], i) => {
+      const y = rowH * (i + 0.6);
+      stampLabel(ctx, label, 8, y + size * 0.35, s.scale, { size, color: c.fg });
+      ctx.fillStyle = color;
+      const bar = (Math.abs(v) / scale) * len;
+      ctx.fillRect(x0, y - size * 0.45, Math.max(bar, 1), size * 0.9);
+      put(i, j(v), x0 + len + valueW, y + size * 0.35, "right");
+    });
+    let y = rowH * 3.6;
+    const balance = Math.abs(L.residual) <= 1e-9 * Math.max(scale, 1e-12);
+    put(3, `E_v − E_v(0) − (W − D${jumps ? " + changes" : ""}) = ${fmt(L.residual, 2)} J${balance ? ": the books balance" : ""}`, 8, y, "left", balance ? c.muted : c.warn);
+    y += size * 1.5;
+    if (span > 0) put(4, `mean power over the last ${fmt(Math.round((span * o.speed) / (2 * Math.PI)))} cycles: motor ${j(L.pIn, "W")}, dashpot ${j(L.pOut, "W")}`, 8, y, "left", c.fg);
+    y += size * 1.5;
+    if (Number.isFinite(o.theory)) put(5, `steady state, theory: both ½ c ω² X² = ${j(o.theory, "W")}`, 8, y, "left", c.muted);
+    y += size * 1.5;
+    if (y < hh) put(6, `T = ${j(T)}, U = ${j(U)} (T includes the drum's ${j(rotor)})`, 8, y, "left", c.muted);
+  }
+
+  /**
+   * The window for the mean powers: the whole drum periods that fit in the
+   * last SPAN s of history (or in what there is), ending now. Returns its
+   * length and W, D at its start; [0, NaN, NaN] with the drum at rest or
+   * less than a period kept.
+   * @returns {[number, number, number]}
+   */
+  window(t, speed) {
+    const held = Math.min(this.n, HISTORY);
+    if (!(speed > 0) || held < 2) return [0, NaN, NaN];
+    const h = this.hist;
+    const at = (i) => ((this.n - held + i) % HISTORY) * STRIDE; // i = 0: the oldest held
+    const period = (2 * Math.PI) / speed;
+    const cycles = Math.floor(Math.min(SPAN, t - h[at(0)]) / period);
+    if (cycles < 1) return [0, NaN, NaN];
+    const start = t - cycles * period;
+    // The frames a, b around the start, and the cubic Hermite between them.
+    let b = held - 1;
+    while (b > 0 && h[at(b - 1)] > start) b--;
+    const ka = at(Math.max(0, b - 1));
+    const kb = at(b);
+    const dt = h[kb] - h[ka];
+    if (!(dt > 0)) return [t - h[kb], h[kb + 1], h[kb + 2]];
+    const u = (start - h[ka]) / dt;
+    const herm = (y0, y1, m0, m1) => {
+      const u2 = u * u;
+      const u3 = u2 * u;
+      return (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * dt * m0 + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * dt * m1;
+    };
+    return [t - start, herm(h[ka + 1], h[kb + 1], h[ka + 3], h[kb + 3]), herm(h[ka + 2], h[kb + 2], h[ka + 4], h[kb + 4])];
+  }
+
+  /** The panel in words, for its canvas's description. */
+  describe() {
+    const L = this.last;
+    if (Number.isNaN(L.W)) return "No energy bookkeeping while the feet may leave the floor.";
+    return `Since the reset the motor did ${j(L.W)} of work on the vertical motion and the dashpot dissipated ${j(L.D)}; the stored energy changed by ${j(L.dE)}. Over the last ${fmt(L.span, 3)} s of whole drum periods the motor put in ${j(L.pIn, "W")} on average and the dashpot took out ${j(L.pOut, "W")}.`;
+  }
+}
