@@ -49,6 +49,7 @@ import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
 import { EnergyPanel } from "./src/energy-panel.js";
+import { RatioPlot } from "./src/ratio-plot.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -265,6 +266,10 @@ export class WashingMachineSim extends HTMLElement {
     this.chartSurface = surface("chart");
     this.responseSurface = surface("response");
     this.energySurface = surface("energy");
+    this.trSurface = surface("transmissibility");
+    this.phaseSurface = surface("phase");
+    this.trPlot = new RatioPlot("transmissibility");
+    this.phasePlot = new RatioPlot("phase");
     this.energy = new EnergyPanel();
     this.colors = null; // read by themeChanged once the sheets are adopted
     this.announcer = new Announcer($("[data-live]"));
@@ -511,7 +516,14 @@ export class WashingMachineSim extends HTMLElement {
     wms.classList.toggle("full", attrs.DEFAULT_PANELS.every((p) => panels.includes(p)));
     wms.classList.toggle("has-equation", panels.includes("equation"));
     wms.classList.toggle("has-energy", panels.includes("energy"));
-    this.shown = { scene: panels.includes("scene"), chart: panels.includes("chart"), response: panels.includes("response"), energy: panels.includes("energy") };
+    this.shown = {
+      scene: panels.includes("scene"),
+      chart: panels.includes("chart"),
+      response: panels.includes("response"),
+      energy: panels.includes("energy"),
+      transmissibility: panels.includes("transmissibility"),
+      phase: panels.includes("phase"),
+    };
     // The layout by how many figures there are (so one figure fills a wide container), and whether sliders go with them.
     wms.setAttribute("data-figs", String(["scene", "chart", "response"].filter((p) => panels.includes(p)).length));
     wms.classList.toggle("has-scene", this.shown.scene);
@@ -661,7 +673,18 @@ export class WashingMachineSim extends HTMLElement {
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     this.equation.update(p, d);
     // What the measured-amplitude trace needs while the speed changes.
-    this.trail = { drumSpeed: p.drumSpeed, naturalFrequency: d.naturalFrequency, addTrail: (r, x, replace) => this.response.addTrail(r, x, replace) };
+    // The transmitted force and the phase are traced with it, from the same state.
+    const mce = p.clothesMass * p.eccentricity;
+    this.trail = {
+      drumSpeed: p.drumSpeed,
+      naturalFrequency: d.naturalFrequency,
+      addTrail: (r, x, replace) => {
+        this.response.addTrail(r, x, replace);
+        const w = r * d.naturalFrequency;
+        this.trPlot.addTrail(r, (x * Math.hypot(p.stiffness, p.damping * w)) / (mce * w * w), replace);
+        this.phasePlot.addTrail(r, (this.sampling.phaseNow() * 180) / Math.PI, replace);
+      },
+    };
     keepGhost(this);
     this.setCurve(this.response, p, d);
     this.describer.setCurve(this.sim, d.naturalFrequency, d.dampingRatio, Math.max(3, Math.ceil(d.frequencyRatio * 1.15 * 2) / 2));
@@ -674,6 +697,10 @@ export class WashingMachineSim extends HTMLElement {
   setCurve(plot, p, d) {
     const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
     plot.setCurve((w) => this.sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
+    if (plot === this.response) {
+      // The same r axis for the transmissibility and phase views.
+      for (const q of [this.trPlot, this.phasePlot]) q.setCurve(this.sim, d.naturalFrequency, plot.rMin, plot.rMax);
+    }
   }
 
   restart() {
@@ -685,6 +712,8 @@ export class WashingMachineSim extends HTMLElement {
     } else this.sim.reset();
     this.energy.reset();
     this.response.clearTrail();
+    this.trPlot.clearTrail();
+    this.phasePlot.clearTrail();
     this.sampling.clearTrail();
     this.dTheta = 0;
     this.hopFlag.reset();
@@ -969,6 +998,19 @@ export class WashingMachineSim extends HTMLElement {
         rTarget: d.frequencyRatio,
         measured: this.measured(),
       });
+    }
+    if (this.shown.transmissibility || this.shown.phase) {
+      const wn = d.naturalFrequency;
+      const rNow = speed / wn;
+      const measured = this.measured();
+      if (this.shown.transmissibility) {
+        const mce = p.clothesMass * p.eccentricity;
+        this.trPlot.draw(this.trSurface, c, { rNow, theory: sim.transmissibilityAt(speed), measured: (measured * Math.hypot(p.stiffness, p.damping * speed)) / (mce * speed * speed) });
+      }
+      if (this.shown.phase) {
+        const phi = this.sampling.phaseNow();
+        this.phasePlot.draw(this.phaseSurface, c, { rNow, theory: (sim.phaseAt(speed) * 180) / Math.PI, measured: Number.isFinite(measured) ? (phi * 180) / Math.PI : NaN });
+      }
     }
     if (this.shown.energy && memory) {
       const x = sim.steadyAmplitudeAt(speed);

@@ -94,6 +94,8 @@ test.describe("HiDPI", () => {
 });
 
 test("labels: a drawn dot over θ, lowered subscripts, at least 12 px", async ({ page }) => {
+  // The label module itself, from the sources (dist/ has it only bundled).
+  await page.route("**/src/label.js", (route) => route.fulfill({ path: "www/src/label.js", contentType: "text/javascript" }));
   await page.goto("/index.html");
   await ready(page);
   const r = await page.evaluate(async () => {

@@ -349,3 +349,50 @@ test("energy panel: the motor's work, the dashpot's loss and the stored energy b
   expect(after).not.toBe(before);
   await widget(page).locator(".energy").screenshot({ path: "test-results/energy-panel.png" });
 });
+
+test("transmissibility and phase panels: theory at known points, measured from the motion within 1 %, pixels drawn", async ({ page }) => {
+  await page.goto("/index.html?preset=isolation&panels=transmissibility%20phase%20controls");
+  await ready(page);
+  const out = await widget(page).evaluate((el) => {
+    el.pause();
+    el.reset();
+    el.pause();
+    for (let i = 0; i < 30; i++) el.advance(1 / 60);
+    el.draw();
+    const tr = el.trPlot;
+    const ph = el.phasePlot;
+    // The curves: every ζ passes TR = 1 at r = √2; φ = 90° at r = 1.
+    const near = (plot, r) => {
+      let best = 0;
+      for (let i = 0; i < plot.r.length; i++) if (Math.abs(plot.r[i] - r) < Math.abs(plot.r[best] - r)) best = i;
+      return { r: plot.r[best], a: plot.a[best] };
+    };
+    return {
+      z: el.derived.dampingRatio,
+      rNow: tr.now.r,
+      trNow: tr.now,
+      phNow: ph.now,
+      atRoot2: near(tr, Math.SQRT2),
+      atOne: near(ph, 1),
+      drawn: [el.trSurface, el.phaseSurface].every((surf) => {
+        const d = surf.canvas.getContext("2d").getImageData(0, 0, surf.canvas.width, surf.canvas.height).data;
+        let ink = 0;
+        for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ink++;
+        return ink > 0.02 * surf.canvas.width * surf.canvas.height;
+      }),
+    };
+  });
+  const { z, rNow: r } = out;
+  const trTheory = Math.hypot(1, 2 * z * r) / Math.hypot(1 - r * r, 2 * z * r);
+  const phTheory = (Math.atan2(2 * z * r, 1 - r * r) * 180) / Math.PI;
+  expect(r).toBeCloseTo(3, 9);
+  expect(Math.abs(out.trNow.theory / trTheory - 1)).toBeLessThan(1e-12);
+  expect(Math.abs(out.phNow.theory - phTheory)).toBeLessThan(1e-9);
+  expect(Math.abs(out.trNow.measured / trTheory - 1)).toBeLessThan(0.01);
+  expect(Math.abs(out.phNow.measured / phTheory - 1)).toBeLessThan(0.01);
+  const z2 = (rr) => Math.hypot(1, 2 * z * rr) / Math.hypot(1 - rr * rr, 2 * z * rr);
+  expect(Math.abs(out.atRoot2.a - z2(out.atRoot2.r))).toBeLessThan(1e-12);
+  expect(Math.abs(out.atRoot2.a - 1)).toBeLessThan(0.01);
+  expect(Math.abs(out.atOne.a - 90)).toBeLessThan(0.5);
+  expect(out.drawn).toBe(true);
+});

@@ -75,7 +75,8 @@ test("each preset loads", async ({ page }) => {
     expect(await w.locator("[data-note] sub").count()).toBe((preset.note.match(/_/g) ?? []).length);
     const p = await w.evaluate((el) => ({ params: el.sim.params(), d: el.sim.derived(), t: el.sim.time }));
     expect(p.t).toBeLessThan(0.2);
-    for (const [k, v] of Object.entries(preset.params)) expect(p.params[k]).toBe(v);
+    // A run-down preset has stopped the drum: its target speed is 0 from the start.
+    for (const [k, v] of Object.entries(preset.params)) expect(p.params[k]).toBe(preset.stop && k === "drumSpeed" ? 0 : v);
     if (preset.ratio !== undefined) expect(p.d.frequencyRatio).toBeCloseTo(preset.ratio, 12);
     expect(await w.locator('[data-act="timescale"]').inputValue()).toBe(String(preset.view.timeScale));
   }

@@ -38,8 +38,8 @@ const kebab = (k) => k.replace(/[A-Z]/g, (m) => "-" + m.toLowerCase());
 /** Attribute name (HTML folds `drumSpeed` to `drumspeed`; `drum-speed` works too) → parameter key. */
 export const ATTR_TO_KEY = new Map(PARAM_KEYS.flatMap((k) => [[k.toLowerCase(), k], [kebab(k), k]]));
 
-/** The panels a figure may show; without a `panels` attribute, the first four (the equation and energy panels are chosen). */
-export const ALL_PANELS = ["scene", "chart", "response", "controls", "equation", "energy"];
+/** The panels a figure may show; without a `panels` attribute, the first four (the others are chosen). */
+export const ALL_PANELS = ["scene", "chart", "response", "controls", "equation", "energy", "transmissibility", "phase"];
 export const DEFAULT_PANELS = ["scene", "chart", "response", "controls"];
 
 /**

@@ -27,7 +27,7 @@ export const READOUTS = [
   ["xm", "amplitude measured"],
   ["phase", "phase lag φ"],
   ["phasem", "phase lag measured"],
-  ["delta", "log decrement δ: measured · 2πζ/√(1 − ζ²)"],
+  ["delta", "log decrement δ"],
   ["floor", "floor force F_floor now"],
   ["ft", "floor-force amplitude F_T"],
   ["weight", "weight m_T g"],
@@ -78,6 +78,8 @@ export function widgetDom(id) {
       h("div", { class: "sr", "data-table": "response" }),
     ),
     h("div", { class: "panel equation", "data-panel": "equation" }, heading("The equation of motion"), h("div", { "data-equation": true })),
+    h("div", { class: "panel ratio transmissibility", "data-panel": "transmissibility" }, heading("Transmissibility: the force on the floor"), canvas("transmissibility", "Transmissibility and transmitted force against frequency ratio")),
+    h("div", { class: "panel ratio phase", "data-panel": "phase" }, heading("Phase lag"), canvas("phase", "Phase lag of the motion behind the forcing against frequency ratio")),
     h("div", { class: "panel energy", "data-panel": "energy" }, heading("Where the energy goes"), canvas("energy", "Energy of the vertical motion: motor work, dashpot loss and the energy stored")),
     h(
       "div",

@@ -93,7 +93,8 @@ export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN
     const z = d.dampingRatio;
     const theory = z < 1 ? fmt((2 * Math.PI * z) / Math.sqrt(1 - z * z), 4) : "∞ (ζ ≥ 1)";
     const m = motion.decrement;
-    out("delta", `${Number.isFinite(m.decrement) ? fmt(m.decrement, 4) : "—"} · ${theory}`);
+    // Measured from the peaks, then the closed form 2πζ/√(1 − ζ²).
+    out("delta", `${Number.isFinite(m.decrement) ? fmt(m.decrement, 4) : "—"} (theory ${theory})`);
   }
   out("weight", `${whole(weight)} N`);
   out("sag", mm(weight / p.stiffness));

@@ -115,6 +115,7 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .equation { grid-area: equation; }
   .wms.full .energy { grid-area: energy; }
   .wms:not(.full) .equation, .wms:not(.full) .energy { grid-column: 1 / -1; }
+  .wms.full .ratio { grid-column: 1 / -1; }
   .wms:not(.full) { grid-template-columns: 1fr; }
   .wms:not(.full)[data-figs="2"], .wms:not(.full)[data-figs="3"] { grid-template-columns: 1fr 1fr; }
   .wms:not(.full).has-scene[data-figs="2"], .wms:not(.full).has-scene[data-figs="3"] { grid-template-columns: minmax(260px, 2fr) 3fr; }
@@ -129,6 +130,8 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
 .equation .eq-label, .equation .eq-units { margin: 8px 0 2px; font-size: 13px; color: var(--wms-muted); }
 .equation .eq-toggle { float: right; }
 .energy canvas { aspect-ratio: 4.2 / 1; min-height: 210px; }
+.ratio canvas { aspect-ratio: 2.2 / 1; }
+@container (max-width: 480px) { .ratio canvas { aspect-ratio: 1.3 / 1; } }
 @container (max-width: 480px) { .energy canvas { aspect-ratio: 1.4 / 1; } }
 .bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
 button, select, input { font: inherit; color: inherit; }

@@ -1,0 +1,250 @@
+// Two more views of the steady response against the frequency ratio
+// r = ω/ω_n, for the `transmissibility` and `phase` panels:
+//
+//   TR(r)    = F_T / F0 = √(1 + (2ζr)²) / √((1 − r²)² + (2ζr)²)
+//              the floor-force amplitude over the unbalance force F0 = m_c e ω²:
+//              every damping's curve passes TR = 1 at r = √2, and below it beyond
+//              (the isolation region, shaded);
+//   F_T / (m_c e ω_n²) = r² TR(r)
+//              the same force for this rotating unbalance, whose F0 grows with
+//              r²: beyond √2 the ratio falls, the force itself need not;
+//   φ(r)     = atan2(2ζr, 1 − r²), 0 to 180°, 90° at r = 1 for every ζ.
+//
+// Curves come from the simulation (`transmissibilityAt`, `phaseAt`; exact
+// near resonance), on a log scale for TR. The live operating point is drawn
+// at the drum speed now; the measured point comes from the motion: the
+// transmitted amplitude X_measured √(k² + (cθ̇)²) over m_c e θ̇², and the phase
+// lag from one state (measure.js), traced while the speed changes.
+
+import { ticks, tickLabel, Layer } from "./canvas.js";
+import { textSize, drawLabel, labelWidth } from "./label.js";
+
+const LO = 1e-2; // TR axis, log scale
+const POINTS = 480;
+
+export class RatioPlot {
+  /** @param {"transmissibility" | "phase"} kind */
+  constructor(kind) {
+    this.kind = kind;
+    this.r = new Float64Array(0);
+    this.a = new Float64Array(0); // TR, or φ in degrees
+    this.b = new Float64Array(0); // r² TR (transmissibility only)
+    this.rMin = 0;
+    this.rMax = 3;
+    this.top = 10;
+    this.layer = new Layer();
+    this.version = 0;
+    this.trail = { r: new Float64Array(1200), v: new Float64Array(1200), n: 0 };
+    /** The live and measured values last drawn, for tests and descriptions. */
+    this.now = { r: NaN, theory: NaN, measured: NaN };
+  }
+
+  /**
+   * The curves over [rMin, rMax] for a simulation's present parameters.
+   * @param {{transmissibilityAt(w: number): number, phaseAt(w: number): number}} sim @param {number} wn @param {number} rMin @param {number} rMax
+   */
+  setCurve(sim, wn, rMin, rMax) {
+    this.rMin = rMin;
+    this.rMax = rMax;
+    const rs = [];
+    for (let i = 0; i <= POINTS; i++) rs.push(rMin + ((rMax - rMin) * i) / POINTS);
+    for (let i = 0; i <= 160; i++) {
+      const r = 0.8 + i / 400;
+      if (r > rMin && r < rMax) rs.push(r);
+    }
+    rs.sort((x, y) => x - y);
+    this.r = Float64Array.from(rs);
+    if (this.kind === "transmissibility") {
+      this.a = this.r.map((r) => sim.transmissibilityAt(r * wn));
+      this.b = this.r.map((r, i) => r * r * this.a[i]);
+      let peak = 1;
+      for (let i = 0; i < this.r.length; i++) if (Number.isFinite(this.a[i])) peak = Math.max(peak, this.a[i], this.b[i]);
+      this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
+    } else {
+      this.a = this.r.map((r) => (sim.phaseAt(r * wn) * 180) / Math.PI);
+    }
+    this.version++;
+  }
+
+  clearTrail() {
+    this.trail.n = 0;
+  }
+
+  /** A measured point (r, value) of the trace; with `replace` the latest one moves. */
+  addTrail(r, v, replace = false) {
+    const t = this.trail;
+    if (!Number.isFinite(v)) return;
+    if (replace && t.n > 0) t.n--;
+    else if (t.n >= t.r.length) return;
+    t.r[t.n] = r;
+    t.v[t.n] = v;
+    t.n++;
+  }
+
+  /**
+   * @param {import("./canvas.js").Surface} s @param {Record<string, string>} c
+   * @param {{rNow: number, theory: number, measured: number}} o the value now from theory and measured from the motion (NaN if none)
+   */
+  draw(s, c, o) {
+    const { ctx, width: w, height: h } = s;
+    if (!(w > 0 && h > 0)) return;
+    this.now = { r: o.rNow, theory: o.theory, measured: o.measured };
+    const size = textSize(w);
+    const rows = this.legendRows(size, w);
+    const pad = { l: size * 3.6, r: size * 0.8, t: size * (1.5 * rows.length + 1.8), b: size * 2.6 };
+    const pw = Math.max(10, w - pad.l - pad.r);
+    const ph = Math.max(10, h - pad.t - pad.b);
+    const xOf = (r) => pad.l + ((r - this.rMin) / (this.rMax - this.rMin)) * pw;
+    const tr = this.kind === "transmissibility";
+    const yOf = tr
+      ? (v) => pad.t + ph * (1 - (Math.log10(Math.max(v, LO)) - Math.log10(LO)) / (Math.log10(this.top) - Math.log10(LO)))
+      : (v) => pad.t + ph * (1 - v / 180);
+    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.bg}`)) this.drawStatic(this.layer.ctx, c, size, pad, pw, ph, xOf, yOf, rows);
+    s.clear();
+    this.layer.drawTo(s);
+    // The measured trace and point, then the live point on the curve.
+    const t = this.trail;
+    ctx.strokeStyle = c["accent-2"];
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    for (let i = 0; i < t.n; i++) {
+      const x = xOf(t.r[i]);
+      const y = yOf(t.v[i]);
+      if (i) ctx.lineTo(x, y);
+      else ctx.moveTo(x, y);
+    }
+    ctx.stroke();
+    if (Number.isFinite(o.measured) && o.rNow >= this.rMin && o.rNow <= this.rMax) {
+      ctx.beginPath();
+      ctx.arc(xOf(o.rNow), yOf(o.measured), 6, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    if (Number.isFinite(o.theory) && o.rNow >= this.rMin && o.rNow <= this.rMax) {
+      ctx.fillStyle = c.ok;
+      ctx.beginPath();
+      ctx.arc(xOf(o.rNow), yOf(o.theory), 4, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+  }
+
+  /** The legend's entries laid out in rows that fit width `w`: [text, colour key, x][] per row. */
+  legendRows(size, w) {
+    const entries =
+      this.kind === "transmissibility"
+        ? [
+            ["TR = F_T / F_0 (theory)", "ok"],
+            ["F_T / (m_c e ω_n²) = r² TR", "accent"],
+            ["measured", "accent-2"],
+          ]
+        : [
+            ["phase lag φ (theory)", "ok"],
+            ["measured", "accent-2"],
+          ];
+    /** @type {[string, string, number][][]} */
+    const rows = [[]];
+    let x = size * 3.6;
+    for (const [text, color] of entries) {
+      const width = 18 + labelWidth(null, text, size) + size * 1.2;
+      if (x + width > w - 4 && rows[rows.length - 1].length) {
+        rows.push([]);
+        x = size * 3.6;
+      }
+      rows[rows.length - 1].push([text, color, x]);
+      x += width;
+    }
+    return rows;
+  }
+
+  drawStatic(g, c, size, pad, pw, ph, xOf, yOf, rows) {
+    const tr = this.kind === "transmissibility";
+    const font = { size };
+    // Isolation region (TR < 1 for every damping beyond r = √2).
+    if (tr && this.rMax > Math.SQRT2) {
+      g.fillStyle = c.ok;
+      g.globalAlpha = 0.1;
+      const x0 = xOf(Math.max(Math.SQRT2, this.rMin));
+      g.fillRect(x0, pad.t, pad.l + pw - x0, ph);
+      g.globalAlpha = 1;
+      g.fillStyle = c.ok;
+      drawLabel(g, "isolation: r > √2", pad.l + pw - 4, pad.t + size * 1.1, { ...font, align: "right" });
+    }
+    g.strokeStyle = c.grid;
+    g.lineWidth = 1;
+    g.strokeRect(pad.l, pad.t, pw, ph);
+    // r ticks.
+    g.fillStyle = c.muted;
+    for (const r of ticks(this.rMin, this.rMax, 6)) {
+      const x = xOf(r);
+      g.beginPath();
+      g.moveTo(x, pad.t);
+      g.lineTo(x, pad.t + ph);
+      g.stroke();
+      drawLabel(g, tickLabel(r), x, pad.t + ph + size * 1.1, { ...font, align: "center" });
+    }
+    drawLabel(g, "frequency ratio r = θ̇ / ω_n", pad.l + pw / 2, pad.t + ph + size * 2.3, { ...font, align: "center" });
+    // Value ticks: decades for TR, 0–180° by 45° for φ.
+    const values = tr ? [] : [0, 45, 90, 135, 180];
+    if (tr) for (let v = LO; v <= this.top * 1.0001; v *= 10) values.push(v);
+    for (const v of values) {
+      const y = yOf(v);
+      g.strokeStyle = (tr && v === 1) || (!tr && v === 90) ? c.muted : c.grid;
+      g.setLineDash((tr && v === 1) || (!tr && v === 90) ? [5, 4] : []);
+      g.beginPath();
+      g.moveTo(pad.l, y);
+      g.lineTo(pad.l + pw, y);
+      g.stroke();
+      g.fillStyle = c.muted;
+      drawLabel(g, tr ? tickLabel(v) : `${v}°`, pad.l - 4, y + size * 0.35, { ...font, align: "right" });
+    }
+    g.setLineDash([]);
+    if (!tr && this.rMax > 1) {
+      g.strokeStyle = c.muted;
+      g.setLineDash([2, 3]);
+      g.beginPath();
+      g.moveTo(xOf(1), pad.t);
+      g.lineTo(xOf(1), pad.t + ph);
+      g.stroke();
+      g.setLineDash([]);
+    }
+    // Curves.
+    const curve = (vals, color, dash) => {
+      g.strokeStyle = color;
+      g.lineWidth = 2;
+      g.setLineDash(dash);
+      g.beginPath();
+      let on = false;
+      for (let i = 0; i < this.r.length; i++) {
+        const v = vals[i];
+        if (!Number.isFinite(v)) {
+          on = false;
+          continue;
+        }
+        const x = xOf(this.r[i]);
+        const y = Math.max(pad.t, Math.min(pad.t + ph, yOf(v)));
+        if (on) g.lineTo(x, y);
+        else g.moveTo(x, y);
+        on = true;
+      }
+      g.stroke();
+      g.setLineDash([]);
+    };
+    g.save();
+    g.beginPath();
+    g.rect(pad.l, pad.t, pw, ph);
+    g.clip();
+    if (tr) curve(this.b, c.accent, [6, 4]);
+    curve(this.a, c.ok, []);
+    g.restore();
+    // Legend, above the plot, then the axis caption.
+    rows.forEach((row, i) => {
+      for (const [text, color, x] of row) {
+        g.fillStyle = c[color];
+        g.fillRect(x, size * (0.9 + 1.5 * i), 14, 3);
+        g.fillStyle = c.fg;
+        drawLabel(g, text, x + 18, size * (1.3 + 1.5 * i), { size });
+      }
+    });
+    g.fillStyle = c.muted;
+    drawLabel(g, tr ? "force ratio (log scale)" : "φ (°)", pad.l, pad.t - size * 0.4, { ...font });
+  }
+}
