@@ -50,7 +50,8 @@ export class EquationPanel {
   constructor() {
     this.numbers = false;
     this.button = h("button", { type: "button", class: "eq-toggle", "aria-pressed": "false" }, "Show the numbers");
-    this.body = h("div", { class: "eq-body" });
+    // Focusable: on a narrow screen its lines scroll sideways, by keyboard too.
+    this.body = h("div", { class: "eq-body", tabindex: "0", role: "group", "aria-label": "Equations" });
     this.el = h("div", { class: "eq", role: "group", "aria-label": "The equation of motion and its solution" }, this.button, this.body);
     /** The values last typeset, to re-typeset on toggle. @type {{ p: Record<string, any>, d: Record<string, number> } | null} */
     this.last = null;
