@@ -109,10 +109,11 @@ test("choosing a preset from the menu loads it", async (page) => {
   }
 });
 
-test("the textbook page's three figures run, pause and take input independently", async (page) => {
+test("the textbook page's figures run, pause and take input independently", async (page) => {
   await page.goto("/textbook.html");
   await page.ready();
-  assert.equal(await page.eval(() => document.querySelectorAll("washing-machine-sim").length), 3);
+  // Figures 9.7 to 9.9 open the page; the later ones (9.10 onwards) follow.
+  assert.ok((await page.eval(() => document.querySelectorAll("washing-machine-sim").length)) >= 3);
   // Figure 9.7: autoplay, mini bar only.
   const mini = await play(page, 0);
   await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", mini);
