@@ -672,6 +672,7 @@ export class WashingMachineSim extends HTMLElement {
     const p = (this.current = this.sim.params());
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     this.equation.update(p, d);
+    this.syncGlued(p);
     // What the measured-amplitude trace needs while the speed changes.
     // The transmitted force and the phase are traced with it, from the same state.
     const mce = p.clothesMass * p.eccentricity;
@@ -710,6 +711,7 @@ export class WashingMachineSim extends HTMLElement {
       this.sim.reset();
       this.sim.stopDrum();
     } else this.sim.reset();
+    this.startGlued();
     this.energy.reset();
     this.response.clearTrail();
     this.trPlot.clearTrail();
@@ -804,9 +806,45 @@ export class WashingMachineSim extends HTMLElement {
     );
   }
 
+  /**
+   * With feet that may leave the floor, the same run with them glued down,
+   * from t = 0 (the chart's dashed comparison); none otherwise.
+   */
+  startGlued() {
+    this.sampling.glued?.free();
+    this.sampling.glued = null;
+    const p = this.sim.params();
+    if (p.floorContact !== "unilateral") return;
+    const g = new Simulation({ ...p, floorContact: "fixed", ...(this.runDown ? { drumSpeed: this.runDown.from } : {}) });
+    if (this.runDown) g.stopDrum();
+    this.sampling.glued = g;
+  }
+
+  /** Keeps the glued-down copy's parameters those of the run (it is dropped when the feet are held down again). */
+  syncGlued(p) {
+    const g = this.sampling.glued;
+    if (!g) return;
+    if (p.floorContact !== "unilateral") {
+      g.free();
+      this.sampling.glued = null;
+      return;
+    }
+    const q = g.params();
+    /** @type {Record<string, number>} */
+    const changes = {};
+    for (const k of attrs.NUMERIC_PARAM_KEYS) if (!Object.is(q[k], p[k])) changes[k] = p[k];
+    try {
+      if (Object.keys(changes).length) g.setParams(changes);
+    } catch {
+      g.free();
+      this.sampling.glued = null;
+    }
+  }
+
   /** "Stop the drum": the motor brings it to rest over runDownTime, from the speed now. */
   stopDrum() {
     this.sim.stopDrum();
+    this.sampling.glued?.stopDrum();
     this.paramsChanged();
     this.markModified();
     this.setPlaying(true);

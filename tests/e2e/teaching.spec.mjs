@@ -176,8 +176,26 @@ test("hop: the feet leave the floor, the floor force is never negative, and the 
       for (let k = 0; k < s.length; k++) least = Math.min(least, s.data.floor[s.at(k)]);
     }
     el.readouts(true);
-    return { airborne, least, highest, hops: el.sim.hopCount, contact: el.sim.params().floorContact, box: el.root.querySelector('[data-act="contact"]').checked };
+    el.draw();
+    // The glued-down model, stepped alongside: its floor force swings below zero where the real feet lift off.
+    const s = el.samples;
+    let glued = Infinity;
+    let gluedSamples = 0;
+    for (let k = 0; k < s.length; k++) {
+      const v = s.data.glued[s.at(k)];
+      if (Number.isFinite(v)) {
+        gluedSamples++;
+        glued = Math.min(glued, v);
+      }
+    }
+    return {
+      airborne, least, highest, glued, gluedSamples, samples: s.length, gluedShown: el.chart.gluedShown,
+      hops: el.sim.hopCount, contact: el.sim.params().floorContact, box: el.root.querySelector('[data-act="contact"]').checked,
+    };
   });
+  expect(out.gluedSamples).toBe(out.samples);
+  expect(out.glued).toBeLessThan(-1000);
+  expect(out.gluedShown).toBe(true);
   expect(out.contact).toBe("unilateral");
   expect(out.box).toBe(true);
   expect(out.hops).toBeGreaterThan(10);

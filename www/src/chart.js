@@ -24,7 +24,7 @@
 import { ticks, tickLabel, Layer } from "./canvas.js";
 import { textSize, drawLabel, stampLabel, labelWidth } from "./label.js";
 
-export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory"];
+export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory", "glued"];
 
 export class SampleBuffer {
   constructor(capacity = 3000) {
@@ -38,13 +38,18 @@ export class SampleBuffer {
     this.start = 0;
     this.length = 0;
   }
-  /** Appends one sample: t (s), Δy (m), F_floor (N), forcing (N), θ̇ (rad/s), X at θ̇ (m). */
-  push(t, dy, floor, forcing, speed, theory) {
+  /**
+   * Appends one sample: t (s), Δy (m), F_floor (N), forcing (N), θ̇ (rad/s),
+   * X at θ̇ (m), and with feet that may leave the floor the floor force the
+   * glued-down model gives at the same time (N; NaN otherwise).
+   */
+  push(t, dy, floor, forcing, speed, theory, glued = NaN) {
     const i = (this.start + this.length) % this.capacity;
     const d = this.data;
     d.t[i] = t;
     d.dy[i] = dy;
     d.floor[i] = floor;
+    d.glued[i] = glued;
     d.forcing[i] = forcing;
     d.speed[i] = speed;
     d.theory[i] = theory;
@@ -72,7 +77,7 @@ export class SampleBuffer {
     const rows = ["t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m"];
     for (let k = 0; k < this.length; k++) {
       const i = this.at(k);
-      rows.push(CHANNELS.map((c) => this.data[c][i]).join(","));
+      rows.push(CHANNELS.slice(0, 6).map((c) => this.data[c][i]).join(","));
     }
     return rows.join("\n") + "\n";
   }
@@ -104,6 +109,7 @@ export class StripChart {
     this.dyScale = new AutoScale(1e-4);
     this.forceScale = new AutoScale(1);
     this.envelopeShown = false; // whether the last frame drew the ±X envelope
+    this.gluedShown = false; // whether it drew the glued-down model's floor force
     /** Fixed axes (from attributes): Δy in mm, floor force in N, or null for automatic. */
     this.fixed = { dy: /** @type {[number, number] | null} */ (null), force: /** @type {[number, number] | null} */ (null) };
     /** The previous run's last window, drawn faintly (see keepGhost), or null. */
@@ -181,6 +187,7 @@ export class StripChart {
     let forcingMax = 0;
     let theoryMax = 0;
     let bounded = false; // some sample in view has a steady amplitude (none at undamped resonance)
+    let glued = false; // some sample in view has the glued-down model's floor force beside it
     for (let k = first; k < buf.length; k++) {
       const i = buf.at(k);
       const finite = Number.isFinite(d.theory[i]);
@@ -191,6 +198,9 @@ export class StripChart {
       if (a > dyMax) dyMax = a;
       const f = Math.abs(d.floor[i] - o.weight);
       if (f > fMax) fMax = f;
+      const fg = Math.abs(d.glued[i] - o.weight);
+      if (fg > fMax) fMax = fg; // NaN (none) never wins
+      glued ||= fg >= 0;
       const g = Math.abs(d.forcing[i]);
       if (g > forcingMax) forcingMax = g;
     }
@@ -220,7 +230,8 @@ export class StripChart {
       return d.forcing[i] * h;
     };
 
-    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && forcingMax > 0},${bounded ? 0 : fq},${me},${k},${o.window},${c.fg},${c.accent}`;
+    this.gluedShown = glued;
+    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && forcingMax > 0},${bounded ? 0 : fq},${me},${k},${o.window},${c.fg},${c.accent},${glued}`;
     const staticKey = `${scales}:${o.weight}:${size}:${!!this.fixed.dy},${!!this.fixed.force}:${ghost ? ghost.t.length + ":" + ghost.t0 : ""}`;
     const staticChanged = this.static.stale(s, staticKey);
     if (staticChanged) {
@@ -253,6 +264,7 @@ export class StripChart {
       yF: (v) => L.dev2.y + ((fHi - v) / (fHi - fLo)) * L.dev2.h,
       forcing: o.forcing && forcingMax > 0 ? forcingOf : null,
       envelope: this.envelopeShown,
+      glued,
       bg: /** @type {HTMLCanvasElement | null} */ (null),
     };
     const m = s.ctx;
@@ -506,6 +518,11 @@ export class StripChart {
     const b = label(`weight m_T g = ${Math.round(o.weight)} N`, lx, ly2, "right", c.muted);
     lx = b.x - 4;
     swatch(c.muted, ly2 - size * 0.35);
+    if (this.gluedShown) {
+      lx -= size * 0.5;
+      const gb = label("glued to the floor (dashed)", lx, ly2, "right", c.muted);
+      lx = gb.x - 4;
+    }
   }
 
   /**
@@ -567,6 +584,12 @@ export class StripChart {
     const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     ctx.restore();
     clip(spans[1]);
+    if (P.glued) {
+      // The glued-down model's floor force, dashed and faint: where it dips below 0 the real feet lift off.
+      ctx.fillStyle = c.muted;
+      const dash = Math.max(1, Math.round(5 * sc));
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.glued[i]), 1.2 * sc, (col) => col % dash < dash * 0.6);
+    }
     ctx.fillStyle = c.fg;
     const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
     ctx.restore();

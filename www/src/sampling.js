@@ -37,6 +37,7 @@ const SAMPLES_PER_WINDOW = 1200; // at most, for the default window (5 wall-cloc
 const MOST_SAMPLES = 6000; // at most, for a longer fixed window (the `window` attribute)
 /** The `window` attribute's range, s of simulated time. */
 export const WINDOW = { min: 0.005, max: 60 };
+const GLUED = 4096; // the glued-down model's floor forces kept by sample index (more than a frame's samples)
 const HISTORY = 512; // frame-end states kept for the growth rate (half a period at 60 frames/s down to θ̇ ≈ 0.4 rad/s)
 
 export class Sampling {
@@ -44,6 +45,17 @@ export class Sampling {
     this.samples = new SampleBuffer(MOST_SAMPLES + 1200); // a window and some frames more
     /** Every sample since the last reset, for the CSV (see csv.js). */
     this.record = new RunRecord();
+    /**
+     * With feet that may leave the floor: the same run with the feet glued
+     * down (floorContact "fixed"), stepped alongside on the same sample grid
+     * so the chart can show the floor force the notebook's model would give.
+     * The element owns it (creates it at a reset, keeps its parameters).
+     * @type {import("../pkg/washing_machine_sim.js").Simulation | null}
+     */
+    this.glued = null;
+    this.gluedIndex = 0;
+    this.gluedFloor = new Float64Array(GLUED);
+    this.gluedAt = new Float64Array(GLUED).fill(-1);
     /** The peaks of Δy, for the logarithmic decrement (see measure.js). */
     this.peaks = new PeakTracker();
     /** A window fixed by the page, s of simulated time, or null (5 wall-clock seconds' worth). */
@@ -88,6 +100,7 @@ export class Sampling {
     this.window = span;
     this.step = step;
     this.index = Math.ceil(now / step);
+    this.gluedIndex = this.index;
     this.samples.clear();
   }
 
@@ -126,6 +139,7 @@ export class Sampling {
   advance(sim, memory, span, trail) {
     const until = sim.time + span;
     const theta0 = sim.drumAngle;
+    if (this.glued) this.advanceGlued(memory, until);
     for (let calls = 0; calls < 64; calls++) {
       const n = sim.advanceSampled(until, this.step, this.index);
       if (n) this.consume(sim, memory, n);
@@ -138,10 +152,32 @@ export class Sampling {
     return end.theta - theta0;
   }
 
+  /** Steps the glued-down copy to `until` on the chart's grid, keeping its floor force by sample index; a refusal drops it. */
+  advanceGlued(memory, until) {
+    const g = /** @type {import("../pkg/washing_machine_sim.js").Simulation} */ (this.glued);
+    try {
+      for (let calls = 0; calls < 64; calls++) {
+        const n = g.advanceSampled(until, this.step, this.gluedIndex);
+        const rec = new Float64Array(memory.buffer, g.sampleRecords(), n * RECORD);
+        for (let k = 0; k < n; k++) {
+          const j = (this.gluedIndex + k) % GLUED;
+          this.gluedAt[j] = this.gluedIndex + k;
+          this.gluedFloor[j] = rec[k * RECORD + 2];
+        }
+        this.gluedIndex += n;
+        if (g.time >= until) break;
+      }
+    } catch {
+      this.glued = null; // the comparison stops; the run itself is untouched
+    }
+  }
+
   consume(sim, memory, n) {
     const rec = new Float64Array(memory.buffer, sim.sampleRecords(), n * RECORD);
-    for (let o = 0; o < rec.length; o += RECORD) {
-      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
+    for (let o = 0, idx = this.index; o < rec.length; o += RECORD, idx++) {
+      const j = idx % GLUED;
+      const glued = this.glued && this.gluedAt[j] === idx ? this.gluedFloor[j] : NaN;
+      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], glued);
       this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
       this.peaks.push(rec[o], rec[o + 1]);
     }
