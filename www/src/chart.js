@@ -519,9 +519,10 @@ export class StripChart {
     lx = b.x - 4;
     swatch(c.muted, ly2 - size * 0.35);
     if (this.gluedShown) {
+      // The dashed comparison's name, shorter where the row is narrow (never off the canvas).
       lx -= size * 0.5;
-      const gb = label("glued to the floor (dashed)", lx, ly2, "right", c.muted);
-      lx = gb.x - 4;
+      const text = ["glued to the floor (dashed)", "glued (dashed)"].find((t) => lx - labelWidth(null, t, size) >= 2);
+      if (text) lx = label(text, lx, ly2, "right", c.muted).x - 4;
     }
   }
 
