@@ -26,7 +26,7 @@ export class ResponsePlot {
     this.layer = new Layer();
     this.lastFrame = "";
     this.version = 0;
-    /** What the canvas shows of the trail and markers (for partial repaints). @type {{key: string, n: number, marks: {x: number, y: number, w: number, h: number}[]} | null} */
+    /** What the canvas shows of the trail and markers (for partial repaints). @type {{key: string, n: number, lastR: number, lastX: number, marks: {x: number, y: number, w: number, h: number}[]} | null} */
     this.drawn = null;
   }
 
@@ -98,7 +98,12 @@ export class ResponsePlot {
     // a new layer, or a cleared trail, all of it.
     const t = this.trail;
     const d = this.drawn;
-    const whole = !d || d.key !== this.layer.key || t.n < d.n;
+    // A trail that grew or moved is painted whole (a partial repaint left stale
+    // pixels of its moved end now and then); only markers moving over an
+    // unchanged trail are patched.
+    const lastR = t.n ? t.r[t.n - 1] : NaN;
+    const lastX = t.n ? t.x[t.n - 1] : NaN;
+    const whole = !d || d.key !== this.layer.key || t.n !== d.n || !Object.is(lastR, d.lastR) || !Object.is(lastX, d.lastX);
     const trail = (from, clipRect) => {
       if (t.n - from < 2) return;
       ctx.save();
@@ -194,7 +199,7 @@ export class ResponsePlot {
         mark(X(o.rNow), Y(o.measured), 11);
       }
     }
-    this.drawn = { key: this.layer.key, n: t.n, marks };
+    this.drawn = { key: this.layer.key, n: t.n, lastR, lastX, marks };
   }
 
   /** Axes, grid, the theory curve (and its ghost) and the legend; returns the mapping. */
