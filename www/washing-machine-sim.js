@@ -49,7 +49,7 @@ import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
 import { EnergyPanel } from "./src/energy-panel.js";
-import { RatioPlot } from "./src/ratio-plot.js";
+import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -675,14 +675,12 @@ export class WashingMachineSim extends HTMLElement {
     this.syncGlued(p);
     // What the measured-amplitude trace needs while the speed changes.
     // The transmitted force and the phase are traced with it, from the same state.
-    const mce = p.clothesMass * p.eccentricity;
     this.trail = {
       drumSpeed: p.drumSpeed,
       naturalFrequency: d.naturalFrequency,
       addTrail: (r, x, replace) => {
         this.response.addTrail(r, x, replace);
-        const w = r * d.naturalFrequency;
-        this.trPlot.addTrail(r, (x * Math.hypot(p.stiffness, p.damping * w)) / (mce * w * w), replace);
+        this.trPlot.addTrail(r, transmissibilityOf(p, x, r * d.naturalFrequency), replace);
         this.phasePlot.addTrail(r, (this.sampling.phaseNow() * 180) / Math.PI, replace);
       },
     };
@@ -1029,21 +1027,16 @@ export class WashingMachineSim extends HTMLElement {
         stiffness: p.stiffness,
       });
     }
+    // Read once for the panels that show them (each is a few crossings).
+    const rNow = speed / d.naturalFrequency;
+    const measured = this.shown.response || this.shown.transmissibility || this.shown.phase ? this.measured() : NaN;
+    const xNow = this.shown.response || this.shown.energy ? sim.steadyAmplitudeAt(speed) : NaN;
     if (this.shown.response) {
-      this.response.draw(this.responseSurface, c, {
-        rNow: speed / d.naturalFrequency,
-        xNow: sim.steadyAmplitudeAt(speed),
-        rTarget: d.frequencyRatio,
-        measured: this.measured(),
-      });
+      this.response.draw(this.responseSurface, c, { rNow, xNow, rTarget: d.frequencyRatio, measured });
     }
     if (this.shown.transmissibility || this.shown.phase) {
-      const wn = d.naturalFrequency;
-      const rNow = speed / wn;
-      const measured = this.measured();
       if (this.shown.transmissibility) {
-        const mce = p.clothesMass * p.eccentricity;
-        this.trPlot.draw(this.trSurface, c, { rNow, theory: sim.transmissibilityAt(speed), measured: (measured * Math.hypot(p.stiffness, p.damping * speed)) / (mce * speed * speed) });
+        this.trPlot.draw(this.trSurface, c, { rNow, theory: sim.transmissibilityAt(speed), measured: transmissibilityOf(p, measured, speed) });
       }
       if (this.shown.phase) {
         const phi = this.sampling.phaseNow();
@@ -1051,8 +1044,7 @@ export class WashingMachineSim extends HTMLElement {
       }
     }
     if (this.shown.energy && memory) {
-      const x = sim.steadyAmplitudeAt(speed);
-      this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * x * x });
+      this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow });
     }
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();

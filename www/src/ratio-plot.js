@@ -20,6 +20,15 @@ import { ticks, tickLabel, Layer } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
 
 const LO = 1e-2; // TR axis, log scale
+
+/**
+ * The transmissibility of a motion of amplitude `x` (m) at drum speed `w`
+ * (rad/s): the floor-force amplitude x √(k² + (cω)²) over m_c e ω².
+ * @param {Record<string, any>} p parameters
+ */
+export function transmissibilityOf(p, x, w) {
+  return (x * Math.hypot(p.stiffness, p.damping * w)) / (p.clothesMass * p.eccentricity * w * w);
+}
 const POINTS = 480;
 
 export class RatioPlot {
