@@ -31,7 +31,7 @@ import { Surface, readColors } from "./src/canvas.js";
 import { drawScene } from "./src/scene.js";
 import { StripChart } from "./src/chart.js";
 import { Sampling, WINDOW } from "./src/sampling.js";
-import { writeReadouts, growthRate, HopFlag, minFloorOver, floorAmplitudeAt } from "./src/readouts.js";
+import { writeReadouts, writePace, growthRate, HopFlag, minFloorOver, floorAmplitudeAt } from "./src/readouts.js";
 import { Announcer, RunWatch } from "./src/live.js";
 import { Describer } from "./src/describe.js";
 import { ResponsePlot } from "./src/response.js";
@@ -43,7 +43,7 @@ import { widgetDom, showProblems, setHeadingLevel, TIME_SCALES } from "./src/mar
 import { styleSheets } from "./src/styles.js";
 import { h, rich, plain, setText } from "./src/dom.js";
 import { fmt, amplitude, mm, whole } from "./src/numbers.js";
-import { run } from "./src/loop.js";
+import { run, pace } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
@@ -157,6 +157,7 @@ export class WashingMachineSim extends HTMLElement {
     this.firstFrameAt = NaN;
     this.hopFlag = new HopFlag();
     this.watch = new RunWatch();
+    this.paceShown = { slow: false }; // whether the "slower than real time" note is up
     this.shown = { scene: true, chart: true, response: true, energy: false };
     /** Attribute name → what is wrong with its value. @type {Map<string, string>} */
     this.problems = new Map();
@@ -776,6 +777,7 @@ export class WashingMachineSim extends HTMLElement {
     for (const b of this.root.querySelectorAll('[data-act="play"]')) b.setAttribute("aria-pressed", String(on));
     this.showProblems();
     this.updateRunning();
+    if (!on) writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), false, this.paceShown); // paused: nothing is behind
   }
 
   updateRunning() {
@@ -1068,6 +1070,8 @@ export class WashingMachineSim extends HTMLElement {
     const hop = this.hopFlag.update(ft, weight, minFloorOver(this.samples, Math.min(twoPeriods, this.sampling.window)), now);
     writeReadouts(this.$, sim, d, p, measured, hop, { phase: this.sampling.phaseNow(), decrement: this.sampling.peaks.decrement() });
     const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
+    const slow = writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing, this.paceShown);
+    if (slow) said.push(slow);
     if (said.length) this.announce(said.join(" "));
     this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);
     // The energy panel's words, at most once a second like the others'.

@@ -2,8 +2,25 @@
 // frame runs guarded: if it throws, that widget is stopped and told why
 // (`halt`), and every other widget keeps running. The next frame is asked
 // for before any widget runs, so nothing a widget does can end the loop.
+//
+// Frame pacing. Each frame integrates the wall time since the last one, so
+// simulated time keeps up with real time however often the engine draws, up
+// to a cap per frame that absorbs stalls (a modal dialog, a debugger, a
+// swapping machine). The cap is MAX_FRAME while the page is visible: a
+// software-rendered engine that manages 3 frames/s still runs in real time
+// (the integrator is exact, so a long step is as accurate as a short one). A
+// hidden page gets no frames, and its first frame back is a normal one. Below
+// 1 / MAX_FRAME frames/s, or after a stall, simulated time falls behind; the
+// loop keeps the fraction of real time kept (`pace`) over the last few
+// seconds, and the widget says so while it is under PACE_OK.
+//
+// Not the page's focus: a student watching the textbook in one window while
+// writing in another expects real time, and an LMS iframe never has focus
+// while its parent page does.
 
-const MAX_FRAME = 0.1; // s of wall time integrated per frame at most (tab switches, stalls)
+const MAX_FRAME = 0.5; // s of wall time integrated per frame at most
+const PACE_TIME = 3; // s, the memory of the pace averages
+export const PACE_OK = 0.95; // below this fraction of real time the widget says it is slow
 
 /** @typedef {{ frame(dt: number): void, halt(err: unknown): void }} Runner */
 
@@ -11,9 +28,28 @@ const MAX_FRAME = 0.1; // s of wall time integrated per frame at most (tab switc
 const running = new Set();
 let rafHandle = 0;
 let lastFrame = 0;
+// Exponentially weighted sums of wall time, simulated (integrated) time and frames.
+let wall = 0;
+let kept = 0;
+let frames = 0;
+
+/**
+ * The loop's pace over the last few seconds: `ratio` the fraction of real time
+ * that was integrated (1 when it keeps up), `fps` the frames per second drawn.
+ */
+export function pace() {
+  return wall > 0.5 ? { ratio: kept / wall, fps: frames / wall } : { ratio: 1, fps: NaN };
+}
 
 function tick(now) {
-  const dt = lastFrame ? Math.min((now - lastFrame) / 1000, MAX_FRAME) : 1 / 60;
+  const raw = lastFrame ? (now - lastFrame) / 1000 : 1 / 60;
+  const dt = Math.min(raw, MAX_FRAME);
+  if (lastFrame && raw > 0) {
+    const keep = Math.exp(-raw / PACE_TIME);
+    wall = wall * keep + raw;
+    kept = kept * keep + dt;
+    frames = frames * keep + 1;
+  }
   lastFrame = now;
   rafHandle = requestAnimationFrame(tick);
   for (const w of running) {
@@ -31,8 +67,14 @@ function tick(now) {
   if (!running.size) {
     cancelAnimationFrame(rafHandle);
     rafHandle = 0;
-    lastFrame = 0;
+    restartPace();
   }
+}
+
+/** A fresh start (nothing playing, or the page hidden): no frame since, no pace to report. */
+function restartPace() {
+  lastFrame = 0;
+  wall = kept = frames = 0;
 }
 
 /** Adds a widget to the loop or takes it out. @param {Runner} w @param {boolean} on */
@@ -40,11 +82,9 @@ export function run(w, on) {
   if (on) running.add(w);
   else running.delete(w);
   if (running.size && !rafHandle) {
-    lastFrame = 0;
+    restartPace();
     rafHandle = requestAnimationFrame(tick);
   }
 }
 
-document.addEventListener("visibilitychange", () => {
-  lastFrame = 0; // a hidden tab resumes where it was, not with one huge step
-});
+document.addEventListener("visibilitychange", restartPace); // a hidden tab resumes where it was, not with one huge step

@@ -101,6 +101,7 @@ export function widgetDom(id) {
         " ",
         h("span", { "data-sum": "floor" }, "—"),
       ),
+      h("span", { class: "pace", "data-out": "pace", hidden: true }),
     ),
     h(
       "div",
@@ -114,6 +115,7 @@ export function widgetDom(id) {
         button("spinup", "Spin up from rest"),
         button("stop", "Stop the drum"),
         h("span", { class: "ts", "data-out": "ts", hidden: true }),
+        h("span", { class: "pace", "data-out": "pace", hidden: true }),
       ),
       h(
         "div",

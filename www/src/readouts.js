@@ -13,6 +13,7 @@
 import { fmt, amplitude, mm, whole } from "./numbers.js";
 import { RPM } from "./fields.js";
 import { setText } from "./dom.js";
+import { PACE_OK } from "./loop.js";
 
 const OFF_DELAY = 1000; // ms
 
@@ -117,6 +118,27 @@ export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN
   sum("floor", `${whole(ff)} N${hop ? " (hops!)" : ""}`);
   summary.classList.toggle("hop", hop);
   return { ft, weight };
+}
+
+/**
+ * Says, beside the transport buttons, when the page draws too few frames for
+ * the simulation to keep real time (see loop.js), and returns the sentence to
+ * announce when that first happens ("" otherwise).
+ * @param {(sel: string) => Element[]} all the widget's elements matching a selector
+ * @param {{ratio: number, fps: number}} p the loop's pace
+ * @param {boolean} playing
+ * @param {{slow: boolean}} state what was shown last (updated)
+ */
+export function writePace(all, p, playing, state) {
+  const slow = playing && p.ratio < PACE_OK;
+  const text = slow ? `Slower than real time: ${whole(p.ratio * 100)} % (this browser draws ${fmt(p.fps)} frames/s)` : "";
+  for (const el of all('[data-out="pace"]')) {
+    /** @type {HTMLElement} */ (el).hidden = !slow;
+    if (slow) setText(el, text);
+  }
+  const said = slow && !state.slow ? `${text}.` : "";
+  state.slow = slow;
+  return said;
 }
 
 /**

@@ -1,0 +1,64 @@
+// Issue 10, item 4: frame pacing. An engine that draws only a few frames per
+// second still runs the simulation in real time, and below what the loop can
+// make up the widget says how far behind it is. The page's
+// requestAnimationFrame is replaced by a timer at a chosen interval, so
+// "a slow engine" is reproducible in any browser.
+import { test, expect } from "@playwright/test";
+
+/** Loads index.html with frames every `ms` milliseconds of wall time. */
+async function slowFrames(page, ms) {
+  await page.addInitScript((interval) => {
+    let next = 0;
+    const timers = new Map();
+    window.requestAnimationFrame = (cb) => {
+      const id = ++next;
+      timers.set(id, setTimeout(() => (timers.delete(id), cb(performance.now())), interval));
+      return id;
+    };
+    window.cancelAnimationFrame = (id) => (clearTimeout(timers.get(id)), timers.delete(id));
+  }, ms);
+  await page.goto("/index.html?preset=resonance");
+  await page.waitForFunction(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return el?.sim && Number.isFinite(el.firstFrameAt) && el.sim.time > 0;
+  });
+}
+
+/** Simulated seconds per wall second (per time-scale second) over `span` ms, and the pace note. */
+async function measure(page, span) {
+  return page.evaluate(async (span) => {
+    const el = document.querySelector("washing-machine-sim");
+    const t0 = el.sim.time;
+    const w0 = performance.now();
+    await new Promise((r) => setTimeout(r, span));
+    // Of the chosen time scale (the preset plays in slow motion).
+    const ratio = (el.sim.time - t0) / (((performance.now() - w0) / 1000) * el.timeScale);
+    const note = el.shadowRoot.querySelector('.transport [data-out="pace"]');
+    return { ratio, shown: !note.hidden, text: note.textContent, timeScale: el.timeScale, said: el.shadowRoot.querySelector("[aria-live]")?.textContent ?? "" };
+  }, span);
+}
+
+test("at 3 frames/s the simulation keeps real time and says nothing", async ({ page }) => {
+  await slowFrames(page, 330);
+  const m = await measure(page, 3000);
+  expect(m.timeScale).toBeGreaterThan(0);
+  // One frame's worth either side (the window starts and ends between frames).
+  expect(m.ratio).toBeGreaterThan(0.85);
+  expect(m.ratio).toBeLessThan(1.15);
+  expect(m.shown).toBe(false);
+});
+
+test("at 1 frame/s it falls behind, and the note says by how much; paused, the note goes", async ({ page }) => {
+  await slowFrames(page, 1000);
+  await page.waitForTimeout(2500); // the pace is averaged over a few seconds
+  const m = await measure(page, 3000);
+  // Half a second integrated per second of wall time.
+  expect(m.ratio).toBeGreaterThan(0.35);
+  expect(m.ratio).toBeLessThan(0.65);
+  expect(m.shown).toBe(true);
+  const pct = Number(/(\d+) %/.exec(m.text)?.[1]);
+  expect(Math.abs(pct / 100 - 0.5)).toBeLessThan(0.1);
+  expect(m.text).toMatch(/Slower than real time: \d+ % \(this browser draws 1(\.0)? frames\/s\)/);
+  await page.locator("washing-machine-sim").locator('.transport [data-act="play"]').click();
+  await expect(page.locator("washing-machine-sim").locator('.transport [data-out="pace"]')).toBeHidden();
+});
