@@ -44,6 +44,8 @@ const live = new WeakMap();
 const busy = new WeakSet();
 /** Methods that read user objects (getters, Proxies) and so may be re-entered. */
 const REENTRANT = new Set(["setParams"]);
+/** Methods that return a new object of the same class (`copy`). */
+const MAKERS = new Set(["copy"]);
 /** How deeply constructors and setParams may nest inside one another's getters. */
 const MAX_NESTING = 16;
 let nesting = 0;
@@ -140,6 +142,20 @@ function guarded(cls, name) {
             } finally {
               busy.delete(this);
             }
+          },
+        }[member];
+      } else if (MAKERS.has(member)) {
+        d.value = {
+          [member]() {
+            check(this, member);
+            let made;
+            try {
+              made = fn.apply(this, arguments);
+            } catch (e) {
+              throw escaped(what, e);
+            }
+            live.set(made, made.__wbg_ptr); // made in wasm, not through the constructor: record it here
+            return made;
           },
         }[member];
       } else {

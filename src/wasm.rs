@@ -223,6 +223,16 @@ impl Simulation {
         Ok(Simulation { inner, records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: [0.0; ENERGY_FIELDS] })
     }
 
+    /// An independent machine in the same state, with the same parameters and
+    /// energy books: a run to compare against from this instant on.
+    pub fn copy(&self) -> Simulation {
+        Simulation {
+            inner: self.inner.clone(),
+            records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS],
+            energy: self.energy,
+        }
+    }
+
     /// Advances exactly `dt` simulated seconds (0 < dt ≤ 10).
     pub fn step(&mut self, dt: JsValue) -> Result<(), JsValue> {
         self.inner.step(step_length(&dt)?).map_err(step_err)

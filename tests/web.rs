@@ -120,6 +120,30 @@ fn derived_has_the_documented_keys() {
 }
 
 #[wasm_bindgen_test]
+fn a_copy_is_the_same_machine_and_independent() {
+    let mut sim = Simulation::new(obj(&[
+        ("drumSpeed", num(55.0)),
+        ("spinUpTime", num(3.0)),
+        ("floorContact", JsValue::from_str("unilateral")),
+        ("clothesMass", num(4.0)),
+    ]))
+    .unwrap();
+    sim.step(num(1.3)).unwrap();
+    let mut twin = sim.copy();
+    assert_eq!(snapshot(&twin), snapshot(&sim));
+    // Stepped alike, they stay bit-identical (the ramp and the floor state came along).
+    sim.step(num(0.7)).unwrap();
+    twin.step(num(0.7)).unwrap();
+    assert_eq!(snapshot(&twin), snapshot(&sim));
+    // Changing one leaves the other as it was.
+    let before = snapshot(&sim);
+    twin.set_params(obj(&[("damping", num(1600.0))])).unwrap();
+    twin.step(num(0.5)).unwrap();
+    assert_eq!(snapshot(&sim), before);
+    assert_ne!(twin.displacement(), sim.displacement());
+}
+
+#[wasm_bindgen_test]
 fn step_advances_time_by_exactly_dt() {
     let mut sim = Simulation::new(JsValue::UNDEFINED).unwrap();
     let mut t = 0.0;

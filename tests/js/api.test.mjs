@@ -270,3 +270,25 @@ test("stopDrum runs the drum down over runDownTime; transmissibilityAt and trans
   assert.throws(() => sim.transmissibilityAt("3"), /omega must be a number/);
   sim.free();
 });
+
+test("copy(): a guarded, independent machine in the same state", () => {
+  const sim = new Simulation({ drumSpeed: 50, spinUpTime: 4 });
+  sim.step(1.1);
+  const twin = sim.copy();
+  assert.ok(twin instanceof Simulation);
+  assert.deepEqual([twin.time, twin.displacement, twin.velocity, twin.drumAngle, twin.drumSpeedNow], [sim.time, sim.displacement, sim.velocity, sim.drumAngle, sim.drumSpeedNow]);
+  assert.deepEqual(twin.params(), sim.params());
+  twin.setParams({ damping: 1600 });
+  twin.step(0.5);
+  sim.step(0.5);
+  assert.equal(twin.time, sim.time);
+  assert.notEqual(twin.displacement, sim.displacement);
+  // The copy is checked like any Simulation: freed, it refuses calls; the original goes on.
+  twin.free();
+  assert.throws(() => twin.time, /this Simulation has been freed/);
+  assert.throws(() => twin.copy(), /this Simulation has been freed/);
+  sim.step(0.1);
+  const fromFreed = () => Simulation.prototype.copy.call({});
+  assert.throws(fromFreed, /Simulation\.copy called on something that is not a Simulation/);
+  sim.free();
+});
