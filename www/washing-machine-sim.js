@@ -50,6 +50,7 @@ import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
 import { EnergyPanel } from "./src/energy-panel.js";
 import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
+import { Comparison, DESIGN_KEYS } from "./src/compare.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -139,6 +140,9 @@ export class WashingMachineSim extends HTMLElement {
     this.magnification = 10;
     this.overlays = { forcing: true, envelope: true };
     this.sampling = new Sampling();
+    /** A second design run alongside, drawn in the same axes (see src/compare.js). */
+    this.comparison = new Comparison(this.sampling.compare);
+    this.compareLabel = "";
     this.samples = this.sampling.samples;
     this.chart = new StripChart();
     this.response = new ResponsePlot();
@@ -205,6 +209,7 @@ export class WashingMachineSim extends HTMLElement {
     this.guard(() => {
       if (name === "preset") this.configure();
       else if (ATTR_TO_KEY.has(name)) this.paramAttribute(name);
+      else if (attrs.COMPARE_ATTRIBUTES.includes(name)) this.readCompare();
       else if (name !== "autoplay") this.viewAttribute(name);
       this.showProblems();
       if (resume) this.setPlaying(true);
@@ -296,6 +301,7 @@ export class WashingMachineSim extends HTMLElement {
       else if (act === "stop") this.stopDrum();
       else if (act === "csv") this.downloadCsv();
       else if (act === "csv-response") this.downloadResponseCsv();
+      else if (act === "pin") this.togglePin();
     });
     this.wirePresetMenu(on);
     on($('[data-act="mag"]'), "input", (e) => {
@@ -423,6 +429,7 @@ export class WashingMachineSim extends HTMLElement {
       }
     }
     this.applyPreset(preset.value, overrides, typed);
+    this.readCompare();
     for (const name of attrs.VIEW_ATTRIBUTES) this.viewAttribute(name);
   }
 
@@ -674,6 +681,8 @@ export class WashingMachineSim extends HTMLElement {
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     this.equation.update(p, d);
     this.syncGlued(p);
+    const lost = this.comparison.sync(p);
+    if (lost) this.note("compare", lost);
     // What the measured-amplitude trace needs while the speed changes.
     // The transmitted force and the phase are traced with it, from the same state.
     this.trail = {
@@ -698,6 +707,7 @@ export class WashingMachineSim extends HTMLElement {
     const rMax = Math.max(3, Math.ceil((d.frequencyRatio * 1.15) * 2) / 2);
     plot.setCurve((w) => this.sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
     if (plot === this.response) {
+      this.showCompare(); // over the new r axis
       // The same r axis for the transmissibility and phase views.
       for (const q of [this.trPlot, this.phasePlot]) q.setCurve(this.sim, d.naturalFrequency, plot.rMin, plot.rMax);
     }
@@ -711,6 +721,7 @@ export class WashingMachineSim extends HTMLElement {
       this.sim.stopDrum();
     } else this.sim.reset();
     this.startGlued();
+    this.note("compare", this.comparison.start(this.sim, this.runDown));
     this.energy.reset();
     this.response.clearTrail();
     this.trPlot.clearTrail();
@@ -811,22 +822,21 @@ export class WashingMachineSim extends HTMLElement {
    * from t = 0 (the chart's dashed comparison); none otherwise.
    */
   startGlued() {
-    this.sampling.glued?.free();
-    this.sampling.glued = null;
+    const glued = this.sampling.glued;
+    glued.drop();
     const p = this.sim.params();
     if (p.floorContact !== "unilateral") return;
     const g = new Simulation({ ...p, floorContact: "fixed", ...(this.runDown ? { drumSpeed: this.runDown.from } : {}) });
     if (this.runDown) g.stopDrum();
-    this.sampling.glued = g;
+    glued.sim = g;
   }
 
   /** Keeps the glued-down copy's parameters those of the run (it is dropped when the feet are held down again). */
   syncGlued(p) {
-    const g = this.sampling.glued;
+    const g = this.sampling.glued.sim;
     if (!g) return;
     if (p.floorContact !== "unilateral") {
-      g.free();
-      this.sampling.glued = null;
+      this.sampling.glued.drop();
       return;
     }
     const q = g.params();
@@ -836,15 +846,74 @@ export class WashingMachineSim extends HTMLElement {
     try {
       if (Object.keys(changes).length) g.setParams(changes);
     } catch {
-      g.free();
-      this.sampling.glued = null;
+      this.sampling.glued.drop();
+    }
+  }
+
+  /** The compare attributes (none: no comparison unless one is pinned): see src/compare.js. */
+  readCompare() {
+    for (const a of attrs.COMPARE_ATTRIBUTES) this.problems.delete(a);
+    const { overrides, problems, names } = Comparison.fromAttributes(this, this.sim.params());
+    for (const [a, m] of problems) this.note(a, m);
+    if (overrides || this.comparison.source !== "pin") {
+      this.comparison.names = names;
+      this.note("compare", this.comparison.set(overrides, "attributes", this.sim, this.runDown, this.sampling.index));
+      // At t = 0 the first sample was taken without it: take it again.
+      if (this.comparison.sim && this.sim.time === 0) this.setTimeScale(this.timeScale, false);
+    }
+    if (!this.comparison.sim) this.forgetCompare();
+    this.showCompare();
+    this.draw();
+  }
+
+  /** No comparison (removed, or refused): none of its trace stays on the chart. */
+  forgetCompare() {
+    this.sampling.forgetCompare();
+    this.chart.reset();
+  }
+
+  /** "Pin this run": keep this design to compare against, or (pressed again) drop the comparison. */
+  togglePin() {
+    const cmp = this.comparison;
+    this.problems.delete("compare");
+    if (cmp.on) {
+      cmp.clear();
+      this.forgetCompare();
+      this.changed("The comparison is gone.");
+    } else {
+      const p = this.sim.params();
+      /** @type {Record<string, number | string>} */
+      const design = {};
+      for (const k of DESIGN_KEYS) design[k] = p[k];
+      cmp.names = new Map();
+      this.note("compare", cmp.set(design, "pin", this.sim, this.runDown, this.sampling.index));
+      this.changed("This run's design is pinned: change a parameter and both machines run on, the pinned one drawn thinner in violet.");
+    }
+    this.showCompare();
+    this.showProblems();
+    this.draw();
+  }
+
+  /** The comparison's curve on the response plot, its name, and the pin button's words. */
+  showCompare() {
+    const cmp = this.comparison;
+    const g = cmp.sim;
+    this.compareLabel = g && this.current ? cmp.label(this.current) : "";
+    if (this.derived) this.response.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, this.derived.naturalFrequency, this.compareLabel);
+    for (const b of this.root.querySelectorAll('[data-act="pin"]')) setText(b, cmp.on ? "Remove the comparison" : "Pin this run");
+    const caption = this.$('[data-out="compare"]');
+    caption.hidden = !this.compareLabel;
+    if (this.compareLabel) {
+      const [lead, how] = this.compareLabel.split(": ");
+      setText(caption, ` Violet, thinner: the ${lead === "pinned" ? "pinned run" : "comparison"} (${how}) at the same drum speeds; in the chart, its Δy and floor force.`);
     }
   }
 
   /** "Stop the drum": the motor brings it to rest over runDownTime, from the speed now. */
   stopDrum() {
     this.sim.stopDrum();
-    this.sampling.glued?.stopDrum();
+    this.sampling.glued.sim?.stopDrum();
+    this.comparison.stopDrum();
     this.paramsChanged();
     this.markModified();
     this.setPlaying(true);
@@ -1025,6 +1094,7 @@ export class WashingMachineSim extends HTMLElement {
         weight: d.totalMass * p.gravity,
         forcing: this.overlays.forcing,
         envelope: this.overlays.envelope,
+        compare: this.compareLabel,
         unbalance: p.clothesMass * p.eccentricity,
         stiffness: p.stiffness,
       });

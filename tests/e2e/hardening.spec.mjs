@@ -350,6 +350,9 @@ test("churn: attributes changed at random on several widgets for 20 s", async ({
       initialdisplacement: ["0", "0.01", "-0.2"],
       gravity: ["0", "9.81", "100"],
       washermass: ["1", "50", "1000"],
+      compare: ["", "compare"],
+      "compare-damping": ["200", "1600", "0"],
+      "compare-stiffness": ["4e4", "1e9"],
     };
     const names = Object.keys(valid);
     const all = [...document.querySelectorAll("washing-machine-sim")];

@@ -56,8 +56,10 @@ export const CONTROL_PARTS = ["preset", "transport", "view", "sliders", "readout
 
 /** Attributes that only change how the widget looks; they never restart the run. */
 export const VIEW_ATTRIBUTES = ["panels", "sliders", "time-scale", "magnification", "theme", "heading-level", "controls", "y-range", "force-range", "r-range", "ghost", "window"];
+/** A second machine to compare against (see compare.js): `compare`, and `compare-` before any parameter attribute. */
+export const COMPARE_ATTRIBUTES = ["compare", ...[...ATTR_TO_KEY.keys()].map((a) => `compare-${a}`)];
 /** Every attribute the element reads (its observedAttributes). */
-export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys()];
+export const ELEMENT_ATTRIBUTES = ["preset", "autoplay", ...VIEW_ATTRIBUTES, ...ATTR_TO_KEY.keys(), ...COMPARE_ATTRIBUTES];
 const KNOWN = new Set(ELEMENT_ATTRIBUTES);
 
 /**

@@ -134,7 +134,7 @@ export class Layer {
   }
 }
 
-const COLOR_KEYS = ["fg", "muted", "grid", "accent", "accent-2", "ok", "warn", "machine", "machine-edge", "drum", "clothes", "panel", "bg"];
+const COLOR_KEYS = ["fg", "muted", "grid", "accent", "accent-2", "ok", "warn", "compare", "machine", "machine-edge", "drum", "clothes", "panel", "bg"];
 
 /** The theme's colours, read from the host's CSS custom properties. */
 export function readColors(host) {

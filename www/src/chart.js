@@ -24,7 +24,7 @@
 import { ticks, tickLabel, Layer } from "./canvas.js";
 import { textSize, drawLabel, stampLabel, labelWidth } from "./label.js";
 
-export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory", "glued"];
+export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory", "glued", "cmpDy", "cmpFloor"];
 
 export class SampleBuffer {
   constructor(capacity = 3000) {
@@ -41,15 +41,18 @@ export class SampleBuffer {
   /**
    * Appends one sample: t (s), Δy (m), F_floor (N), forcing (N), θ̇ (rad/s),
    * X at θ̇ (m), and with feet that may leave the floor the floor force the
-   * glued-down model gives at the same time (N; NaN otherwise).
+   * glued-down model gives at the same time (N; NaN otherwise), and with a
+   * comparison its Δy (m) and floor force (N) at the same time (NaN otherwise).
    */
-  push(t, dy, floor, forcing, speed, theory, glued = NaN) {
+  push(t, dy, floor, forcing, speed, theory, glued = NaN, cmpDy = NaN, cmpFloor = NaN) {
     const i = (this.start + this.length) % this.capacity;
     const d = this.data;
     d.t[i] = t;
     d.dy[i] = dy;
     d.floor[i] = floor;
     d.glued[i] = glued;
+    d.cmpDy[i] = cmpDy;
+    d.cmpFloor[i] = cmpFloor;
     d.forcing[i] = forcing;
     d.speed[i] = speed;
     d.theory[i] = theory;
@@ -110,6 +113,7 @@ export class StripChart {
     this.forceScale = new AutoScale(1);
     this.envelopeShown = false; // whether the last frame drew the ±X envelope
     this.gluedShown = false; // whether it drew the glued-down model's floor force
+    this.compareShown = ""; // the name of the comparison it drew, or ""
     /** Fixed axes (from attributes): Δy in mm, floor force in N, or null for automatic. */
     this.fixed = { dy: /** @type {[number, number] | null} */ (null), force: /** @type {[number, number] | null} */ (null) };
     /** The previous run's last window, drawn faintly (see keepGhost), or null. */
@@ -163,7 +167,7 @@ export class StripChart {
    * @param {import("./canvas.js").Surface} s
    * @param {Record<string, string>} c
    * @param {SampleBuffer} buf
-   * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean, unbalance: number, stiffness: number}} o
+   * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean, unbalance: number, stiffness: number, compare?: string}} o
    *   unbalance m_c e (kg m), stiffness k (N/m): for the forcing's scale
    */
   draw(s, c, buf, o) {
@@ -188,6 +192,7 @@ export class StripChart {
     let theoryMax = 0;
     let bounded = false; // some sample in view has a steady amplitude (none at undamped resonance)
     let glued = false; // some sample in view has the glued-down model's floor force beside it
+    let compared = false; // some sample in view has the comparison's beside it
     for (let k = first; k < buf.length; k++) {
       const i = buf.at(k);
       const finite = Number.isFinite(d.theory[i]);
@@ -201,6 +206,11 @@ export class StripChart {
       const fg = Math.abs(d.glued[i] - o.weight);
       if (fg > fMax) fMax = fg; // NaN (none) never wins
       glued ||= fg >= 0;
+      const cd = Math.abs(d.cmpDy[i]);
+      if (cd > dyMax) dyMax = cd; // NaN (no comparison) never wins
+      const cf = Math.abs(d.cmpFloor[i] - o.weight);
+      if (cf > fMax) fMax = cf;
+      compared ||= cd >= 0;
       const g = Math.abs(d.forcing[i]);
       if (g > forcingMax) forcingMax = g;
     }
@@ -231,7 +241,8 @@ export class StripChart {
     };
 
     this.gluedShown = glued;
-    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && forcingMax > 0},${bounded ? 0 : fq},${me},${k},${o.window},${c.fg},${c.accent},${glued}`;
+    this.compareShown = compared ? o.compare ?? "comparison" : "";
+    const scales = `${dyLo},${dyHi},${fLo},${fHi},${this.envelopeShown},${o.forcing && forcingMax > 0},${bounded ? 0 : fq},${me},${k},${o.window},${c.fg},${c.accent},${glued},${this.compareShown}`;
     const staticKey = `${scales}:${o.weight}:${size}:${!!this.fixed.dy},${!!this.fixed.force}:${ghost ? ghost.t.length + ":" + ghost.t0 : ""}`;
     const staticChanged = this.static.stale(s, staticKey);
     if (staticChanged) {
@@ -265,6 +276,7 @@ export class StripChart {
       forcing: o.forcing && forcingMax > 0 ? forcingOf : null,
       envelope: this.envelopeShown,
       glued,
+      compared,
       bg: /** @type {HTMLCanvasElement | null} */ (null),
     };
     const m = s.ctx;
@@ -496,6 +508,11 @@ export class StripChart {
     if (this.envelopeShown) legend("±X steady", c.ok);
     if (o.forcing) legend("forcing (scaled to X)", c["accent-2"]);
     if (g) legend("previous run", c.muted);
+    if (this.compareShown) {
+      // The comparison's name (how it differs), shortened where the row has no room for it.
+      const text = [this.compareShown, this.compareShown.split(":")[0]].find((t) => lx - labelWidth(ctx, t, size) >= pane1.x);
+      if (text) legend(text, c.compare);
+    }
     if (this.fixed.dy || this.fixed.force) legend("▮ off scale", c.warn);
     // The force pane's lines, named between the panes (the time axis is labelled once, below).
     lx = pane2.x + pane2.w - 2;
@@ -581,6 +598,11 @@ export class StripChart {
       ctx.fillStyle = c["accent-2"];
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(P.forcing(i)), 1.2 * sc, null);
     }
+    if (P.compared) {
+      // The comparison's Δy, thinner and in its own colour, under the run's.
+      ctx.fillStyle = c.compare;
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.cmpDy[i]), 1.3 * sc, null);
+    }
     ctx.fillStyle = c.accent;
     const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     ctx.restore();
@@ -590,6 +612,10 @@ export class StripChart {
       ctx.fillStyle = c.muted;
       const dash = Math.max(1, Math.round(5 * sc));
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.glued[i]), 1.2 * sc, (col) => col % dash < dash * 0.6);
+    }
+    if (P.compared) {
+      ctx.fillStyle = c.compare;
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.cmpFloor[i]), 1.2 * sc, null);
     }
     ctx.fillStyle = c.fg;
     const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);

@@ -74,6 +74,7 @@ export function widgetDom(id) {
         rich(
           "Green line: theory X(r), the steady amplitude at each speed; green dot: theory at the speed now. Blue: the amplitude measured from the motion, traced while the speed changes, with a ring at the speed now. Small grey ring: the target speed. Dashed: X = m_c e / m_T, the amplitude approached far above resonance (1 on the right-hand scale, X m_T / (m_c e)).",
         ),
+        h("span", { "data-out": "compare", hidden: true }),
       ),
       h("div", { class: "sr", "data-table": "response" }),
     ),
@@ -160,6 +161,8 @@ export function widgetDom(id) {
         ),
         check("forcing", "forcing overlay"),
         check("envelope", "±X envelope"),
+        // Its words say what it will do ("Remove the comparison" once one is shown).
+        button("pin", "Pin this run", { title: "Keep this design to compare against: change a parameter and both run on" }),
         button("csv", "Download run (CSV)", { "data-needs": "chart" }),
         button("csv-response", "Download response (CSV)", { "data-needs": "response" }),
       ),

@@ -17,6 +17,8 @@ export class ResponsePlot {
     this.rRange = null;
     /** The previous run's curve, drawn faintly, or null. @type {{r: Float64Array, x: Float64Array} | null} */
     this.ghost = null;
+    /** The comparison's curve (see compare.js), or null. @type {{r: Float64Array, x: Float64Array, label: string} | null} */
+    this.compare = null;
     /** Label boxes of the static layer (CSS px), for tests. @type {{text: string, x: number, y: number, w: number, h: number}[]} */
     this.boxes = [];
     this.unit = 1; // m_c e / m_T, m
@@ -49,6 +51,17 @@ export class ResponsePlot {
     rs.sort((a, b) => a - b);
     this.r = Float64Array.from(rs);
     this.x = this.r.map((r) => amplitudeAt(r * wn));
+    this.version++;
+  }
+
+  /**
+   * The comparison's curve over the same r axis (null: none), `amplitudeAt`
+   * its steady amplitude at drum speed ω, `wn` the student's machine's ω_n
+   * (the axis's), and its name for the legend.
+   * @param {((omega: number) => number) | null} amplitudeAt @param {number} wn @param {string} label
+   */
+  setCompare(amplitudeAt, wn, label) {
+    this.compare = amplitudeAt ? { r: this.r, x: this.r.map((r) => amplitudeAt(r * wn)), label } : null;
     this.version++;
   }
 
@@ -228,6 +241,11 @@ export class ResponsePlot {
       ["dash", "X → m_c e / m_T as r → ∞", c.muted],
     ];
     if (this.ghost) items.push(["ghost", "previous run", c.muted]);
+    if (this.compare) {
+      // Its name says how it differs; where that is wider than the plot, just "pinned" or "compare".
+      const full = this.compare.label;
+      items.push(["compare", size * 1.5 + 4 + labelWidth(ctx, full, size) <= w - 8 ? full : full.split(":")[0], c.compare]);
+    }
     const sw = size * 1.5; // swatch width
     const gapX = size * 0.9;
     const avail = w - 8;
@@ -331,6 +349,11 @@ export class ResponsePlot {
       curve(this.ghost.r, this.ghost.x);
       ctx.setLineDash([]);
     }
+    if (this.compare) {
+      ctx.strokeStyle = c.compare;
+      ctx.lineWidth = 1.5;
+      curve(this.compare.r, this.compare.x);
+    }
     ctx.strokeStyle = c.ok;
     ctx.lineWidth = 2;
     curve(this.r, this.x);
@@ -350,9 +373,9 @@ export class ResponsePlot {
         ctx.lineWidth = it.kind === "ring" ? 2 : 1.5;
         ctx.beginPath();
         const mx = x + sw / 2;
-        if (it.kind === "line" || it.kind === "ghost" || it.kind === "dash") {
-          ctx.lineWidth = it.kind === "line" ? 2 : it.kind === "ghost" ? 1.5 : 1;
-          if (it.kind !== "line") ctx.setLineDash(it.kind === "ghost" ? [4, 3] : [4, 4]);
+        if (it.kind === "line" || it.kind === "ghost" || it.kind === "dash" || it.kind === "compare") {
+          ctx.lineWidth = it.kind === "line" ? 2 : it.kind === "dash" ? 1 : 1.5;
+          if (it.kind === "ghost" || it.kind === "dash") ctx.setLineDash(it.kind === "ghost" ? [4, 3] : [4, 4]);
           ctx.moveTo(x, y);
           ctx.lineTo(x + sw, y);
           ctx.stroke();

@@ -37,7 +37,7 @@ const SAMPLES_PER_WINDOW = 1200; // at most, for the default window (5 wall-cloc
 const MOST_SAMPLES = 6000; // at most, for a longer fixed window (the `window` attribute)
 /** The `window` attribute's range, s of simulated time. */
 export const WINDOW = { min: 0.005, max: 60 };
-const GLUED = 4096; // the glued-down model's floor forces kept by sample index (more than a frame's samples)
+const SHADOW = 4096; // a shadow machine's samples kept by index (more than a frame's samples)
 const HISTORY = 512; // frame-end states kept for the growth rate (half a period at 60 frames/s down to θ̇ ≈ 0.4 rad/s)
 
 export class Sampling {
@@ -49,13 +49,11 @@ export class Sampling {
      * With feet that may leave the floor: the same run with the feet glued
      * down (floorContact "fixed"), stepped alongside on the same sample grid
      * so the chart can show the floor force the notebook's model would give.
-     * The element owns it (creates it at a reset, keeps its parameters).
-     * @type {import("../pkg/washing_machine_sim.js").Simulation | null}
+     * The element owns its machine (creates it at a reset, keeps its parameters).
      */
-    this.glued = null;
-    this.gluedIndex = 0;
-    this.gluedFloor = new Float64Array(GLUED);
-    this.gluedAt = new Float64Array(GLUED).fill(-1);
+    this.glued = new Shadow();
+    /** The machine compared against (see compare.js), stepped the same way. */
+    this.compare = new Shadow();
     /** The peaks of Δy, for the logarithmic decrement (see measure.js). */
     this.peaks = new PeakTracker();
     /** A window fixed by the page, s of simulated time, or null (5 wall-clock seconds' worth). */
@@ -100,7 +98,7 @@ export class Sampling {
     this.window = span;
     this.step = step;
     this.index = Math.ceil(now / step);
-    this.gluedIndex = this.index;
+    this.glued.index = this.compare.index = this.index;
     this.samples.clear();
   }
 
@@ -118,6 +116,13 @@ export class Sampling {
       this.fixedWindow = was;
       throw err;
     }
+  }
+
+  /** The comparison is gone: its samples too, so the chart shows none of it. */
+  forgetCompare() {
+    this.compare.drop();
+    this.samples.data.cmpDy.fill(NaN);
+    this.samples.data.cmpFloor.fill(NaN);
   }
 
   /** A new run (a reset): the trace, the growth history and the run's record start afresh. */
@@ -139,7 +144,8 @@ export class Sampling {
   advance(sim, memory, span, trail) {
     const until = sim.time + span;
     const theta0 = sim.drumAngle;
-    if (this.glued) this.advanceGlued(memory, until);
+    this.glued.advance(memory, until, this.step);
+    this.compare.advance(memory, until, this.step);
     for (let calls = 0; calls < 64; calls++) {
       const n = sim.advanceSampled(until, this.step, this.index);
       if (n) this.consume(sim, memory, n);
@@ -152,32 +158,11 @@ export class Sampling {
     return end.theta - theta0;
   }
 
-  /** Steps the glued-down copy to `until` on the chart's grid, keeping its floor force by sample index; a refusal drops it. */
-  advanceGlued(memory, until) {
-    const g = /** @type {import("../pkg/washing_machine_sim.js").Simulation} */ (this.glued);
-    try {
-      for (let calls = 0; calls < 64; calls++) {
-        const n = g.advanceSampled(until, this.step, this.gluedIndex);
-        const rec = new Float64Array(memory.buffer, g.sampleRecords(), n * RECORD);
-        for (let k = 0; k < n; k++) {
-          const j = (this.gluedIndex + k) % GLUED;
-          this.gluedAt[j] = this.gluedIndex + k;
-          this.gluedFloor[j] = rec[k * RECORD + 2];
-        }
-        this.gluedIndex += n;
-        if (g.time >= until) break;
-      }
-    } catch {
-      this.glued = null; // the comparison stops; the run itself is untouched
-    }
-  }
-
   consume(sim, memory, n) {
     const rec = new Float64Array(memory.buffer, sim.sampleRecords(), n * RECORD);
     for (let o = 0, idx = this.index; o < rec.length; o += RECORD, idx++) {
-      const j = idx % GLUED;
-      const glued = this.glued && this.gluedAt[j] === idx ? this.gluedFloor[j] : NaN;
-      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], glued);
+      const j = this.compare.slot(idx);
+      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], this.glued.floorAt(idx), j < 0 ? NaN : this.compare.dy[j], j < 0 ? NaN : this.compare.floor[j]);
       this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
       this.peaks.push(rec[o], rec[o + 1]);
     }
@@ -263,5 +248,62 @@ export class Sampling {
     const fresh = t - this.lastTrail >= this.window / 100;
     if (fresh) this.lastTrail = t;
     trail.addTrail(speed / trail.naturalFrequency, x, !fresh);
+  }
+}
+
+/**
+ * A second machine stepped alongside the run on the same sample grid (the
+ * glued-down model, the comparison): its Δy and floor force kept by sample
+ * index for the chart's channels. A refusal to step drops it; the run itself
+ * is untouched.
+ */
+export class Shadow {
+  constructor() {
+    /** @type {import("../pkg/washing_machine_sim.js").Simulation | null} */
+    this.sim = null;
+    this.index = 0; // its next sample index
+    this.at = new Float64Array(SHADOW).fill(-1); // the sample index each slot holds
+    this.dy = new Float64Array(SHADOW);
+    this.floor = new Float64Array(SHADOW);
+  }
+
+  /** Steps the machine to `until` on the grid of `step` s, keeping its samples. @param {WebAssembly.Memory} memory */
+  advance(memory, until, step) {
+    const g = this.sim;
+    if (!g) return;
+    try {
+      for (let calls = 0; calls < 64; calls++) {
+        const n = g.advanceSampled(until, step, this.index);
+        const rec = new Float64Array(memory.buffer, g.sampleRecords(), n * RECORD);
+        for (let k = 0; k < n; k++) {
+          const j = (this.index + k) % SHADOW;
+          this.at[j] = this.index + k;
+          this.dy[j] = rec[k * RECORD + 1];
+          this.floor[j] = rec[k * RECORD + 2];
+        }
+        this.index += n;
+        if (g.time >= until) break;
+      }
+    } catch {
+      this.drop();
+    }
+  }
+
+  /** The slot holding sample `idx`, or -1. */
+  slot(idx) {
+    const j = idx % SHADOW;
+    return this.sim && this.at[j] === idx ? j : -1;
+  }
+
+  /** Its floor force at sample `idx`, N (NaN if it has none). */
+  floorAt(idx) {
+    const j = this.slot(idx);
+    return j < 0 ? NaN : this.floor[j];
+  }
+
+  /** Frees the machine: no more samples. */
+  drop() {
+    this.sim?.free();
+    this.sim = null;
   }
 }

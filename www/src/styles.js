@@ -16,6 +16,7 @@ export const CSS = `
   --wms-grid: #d9dde5;
   --wms-accent: #1f6feb;
   --wms-accent-2: #c2410c;
+  --wms-compare: #7c3aed;
   --wms-ok: #15803d;
   --wms-warn: #b91c1c;
   --wms-machine: #e8ebf0;
@@ -216,6 +217,7 @@ export const DARK = `
     --wms-grid: #363e4a;
     --wms-accent: #58a6ff;
     --wms-accent-2: #f0883e;
+    --wms-compare: #c4b5fd;
     --wms-ok: #3fb950;
     --wms-warn: #ff7b72;
     --wms-machine: #2b3440;

@@ -1,0 +1,147 @@
+// Issue 11, item 8: compare two designs. A second machine, fixed by
+// `compare-*` attributes or pinned with "Pin this run", runs beside the
+// student's on the same sample grid; the chart draws its Δy and floor force
+// and the response plot its X(r) in the same axes, in the comparison colour.
+// Every expected value is computed here from an independent Simulation.
+import { test, expect } from "@playwright/test";
+
+async function host(page, attrs) {
+  const html = `<!doctype html><html lang="en"><meta charset="utf-8"><title>compare</title><main><washing-machine-sim autoplay ${attrs}></washing-machine-sim></main><script type="module" src="/washing-machine-sim.js"></script>`;
+  await page.route("**/compare-host.html", (route) => route.fulfill({ contentType: "text/html", body: html }));
+  await page.goto("/compare-host.html");
+  await page.waitForFunction(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return el?.sim && Number.isFinite(el.firstFrameAt);
+  });
+}
+const widget = (page) => page.locator("washing-machine-sim");
+
+/** Chart pixels near the comparison colour, in the chart canvas. */
+function comparePixels(page) {
+  return page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    const cv = el.shadowRoot.querySelector('canvas[data-canvas="chart"]') ?? el.shadowRoot.querySelector(".chart canvas");
+    const want = getComputedStyle(el).getPropertyValue("--wms-compare").trim();
+    const probe = document.createElement("canvas").getContext("2d");
+    probe.fillStyle = want;
+    probe.fillRect(0, 0, 1, 1);
+    const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
+    const { data } = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height);
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) < 40) n++;
+    return n;
+  });
+}
+
+test("compare-damping: the second machine's trace is an independent run with c = 1600, sample for sample, and its X(r) is drawn", async ({ page }) => {
+  await host(page, 'preset="resonance" compare-damping="1600"');
+  await page.waitForTimeout(1500);
+  const out = await page.evaluate(async () => {
+    const el = document.querySelector("washing-machine-sim");
+    el.pause();
+    const { Simulation } = await import("/pkg/washing_machine_sim.js");
+    const ref = new Simulation({ ...el.params(), damping: 1600 });
+    const s = el.samples;
+    let worst = 0;
+    let biggest = 0;
+    let n = 0;
+    for (let k = 0; k < s.length; k++) {
+      const i = s.at(k);
+      const t = s.data.t[i];
+      if (t > ref.time) ref.step(t - ref.time);
+      if (Math.abs(ref.time - t) > 1e-12) continue;
+      worst = Math.max(worst, Math.abs(s.data.cmpDy[i] - ref.displacement), Math.abs(s.data.cmpFloor[i] - ref.floorForce) * 1e-5);
+      biggest = Math.max(biggest, Math.abs(ref.displacement));
+      n++;
+    }
+    const wn = el.derived.naturalFrequency;
+    const c = el.response.compare;
+    let curve = 0;
+    for (let j = 1; j < c.r.length; j += 37) curve = Math.max(curve, Math.abs(c.x[j] - ref.steadyAmplitudeAt(c.r[j] * wn)) / ref.steadyAmplitudeAt(c.r[j] * wn));
+    ref.free();
+    return { worst, biggest, n, samples: s.length, curve, label: el.compareLabel, legend: el.chart.compareShown, mainDamping: el.params().damping };
+  });
+  expect(out.n).toBeGreaterThan(50);
+  expect(out.n).toBe(out.samples);
+  expect(out.worst).toBeLessThan(1e-9 * out.biggest + 1e-15);
+  expect(out.curve).toBeLessThan(1e-12);
+  expect(out.mainDamping).toBe(800);
+  expect(out.label).toBe("compare: c = 1600 N·s/m");
+  expect(out.legend).toBe(out.label);
+  expect(await comparePixels(page)).toBeGreaterThan(200);
+  await expect(widget(page).locator('[data-out="compare"]')).toContainText("c = 1600 N·s/m");
+  await expect(widget(page).locator('[data-act="pin"]')).toHaveText("Remove the comparison");
+});
+
+test("without a comparison nothing is drawn in its colour; a bad compare attribute names itself, the value and the range", async ({ page }) => {
+  await host(page, 'preset="resonance"');
+  await page.waitForTimeout(800);
+  expect(await comparePixels(page)).toBe(0);
+  const w = widget(page);
+  await w.evaluate((el) => el.setAttribute("compare-damping", "-5"));
+  const problem = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim }));
+  expect(problem.on).toBe(false);
+  expect(problem.text).toContain("compare-damping");
+  expect(problem.text).toContain("-5");
+  expect(problem.text).toMatch(/≥ 0|0 to|range/);
+  // Fixed: the comparison starts mid-run from the run's own state.
+  await w.evaluate((el) => el.setAttribute("compare-damping", "200"));
+  const s = await w.evaluate((el) => ({ on: !!el.comparison.sim, t: el.comparison.sim.time, tMain: el.sim.time, problems: el.shadowRoot.querySelector("[data-problems]").textContent }));
+  expect(s.on).toBe(true);
+  expect(s.t).toBe(s.tMain);
+  expect(s.problems).not.toContain("compare-damping");
+});
+
+test("Pin this run: the pinned copy starts in the run's state, keeps its design while the student changes c, follows the drum, and goes on Remove", async ({ page }) => {
+  await host(page, 'preset="resonance"');
+  await page.waitForTimeout(600);
+  const w = widget(page);
+  const pin = w.locator('[data-act="pin"]');
+  await expect(pin).toHaveText("Pin this run");
+  await pin.click();
+  const at = await w.evaluate((el) => ({ t: el.sim.time, tc: el.comparison.sim.time, y: el.sim.displacement, yc: el.comparison.sim.displacement, label: el.compareLabel }));
+  expect(at.tc).toBe(at.t);
+  expect(at.yc).toBe(at.y);
+  expect(at.label).toBe("pinned: the same design");
+  await expect(pin).toHaveText("Remove the comparison");
+  // The student's change: damping 800 → 3000 through the number box.
+  const box = w.locator('.field[data-key="damping"] .num input');
+  await box.fill("3000");
+  await box.press("Enter");
+  // And a new drum speed: the pinned machine follows it (an operating parameter).
+  await w.evaluate((el) => el.setParams({ drumSpeed: 30 }));
+  await page.waitForTimeout(1000);
+  const after = await w.evaluate((el) => ({ c: el.params().damping, cc: el.comparison.sim.params().damping, w: el.comparison.sim.params().drumSpeed, label: el.compareLabel, y: el.sim.displacement, yc: el.comparison.sim.displacement, said: el.shadowRoot.querySelector("[aria-live]").textContent }));
+  expect(after.c).toBe(3000);
+  expect(after.cc).toBe(800);
+  expect(after.w).toBe(30);
+  expect(after.label).toBe("pinned: c = 800 N·s/m");
+  expect(after.yc).not.toBe(after.y);
+  // Reset: both from t = 0, the pin kept.
+  await w.locator('.transport [data-act="reset"]').click();
+  const reset = await w.evaluate((el) => ({ t: el.comparison.sim?.time, tMain: el.sim.time, cc: el.comparison.sim?.params().damping, y0: el.samples.data.cmpDy[el.samples.at(0)], t0: el.samples.data.t[el.samples.at(0)] }));
+  expect(reset.t).toBe(reset.tMain);
+  expect(reset.t).toBeLessThan(0.5);
+  expect(reset.cc).toBe(800);
+  expect([reset.t0, reset.y0]).toEqual([0, 0]); // the chart starts again at t = 0, the pinned machine with it
+  await pin.click();
+  await expect(pin).toHaveText("Pin this run");
+  const gone = await w.evaluate((el) => ({ sim: el.comparison.sim, curve: el.response.compare, caption: el.shadowRoot.querySelector('[data-out="compare"]').hidden }));
+  expect(gone).toEqual({ sim: null, curve: null, caption: true });
+  await page.waitForTimeout(1200); // a window's worth of new samples without it
+  expect(await comparePixels(page)).toBe(0);
+});
+
+test("a bare compare attribute keeps the loaded design; Stop the drum stops both", async ({ page }) => {
+  await host(page, 'preset="resonance" compare');
+  const w = widget(page);
+  await w.evaluate((el) => el.setParams({ stiffness: 60000 }));
+  await w.locator('[data-act="stop"]').click();
+  await page.waitForTimeout(500);
+  const s = await w.evaluate((el) => ({ k: el.comparison.sim.params().stiffness, kMain: el.params().stiffness, target: el.comparison.sim.params().drumSpeed, label: el.compareLabel, w: el.comparison.sim.drumSpeedNow, wMain: el.sim.drumSpeedNow }));
+  expect(s.k).toBe(100000);
+  expect(s.kMain).toBe(60000);
+  expect(s.target).toBe(0);
+  expect(s.w).toBeCloseTo(s.wMain, 12);
+  expect(s.label).toBe("compare: k = 100000 N/m");
+});
