@@ -161,7 +161,6 @@ export class WashingMachineSim extends HTMLElement {
     this.firstFrameAt = NaN;
     this.hopFlag = new HopFlag();
     this.watch = new RunWatch();
-    this.paceShown = { slow: false }; // whether the "slower than real time" note is up
     this.shown = { scene: true, chart: true, response: true, energy: false };
     /** Attribute name → what is wrong with its value. @type {Map<string, string>} */
     this.problems = new Map();
@@ -788,7 +787,7 @@ export class WashingMachineSim extends HTMLElement {
     for (const b of this.root.querySelectorAll('[data-act="play"]')) b.setAttribute("aria-pressed", String(on));
     this.showProblems();
     this.updateRunning();
-    if (!on) writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), false, this.paceShown); // paused: nothing is behind
+    if (!on) writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), false); // paused: nothing is behind
   }
 
   updateRunning() {
@@ -1140,8 +1139,7 @@ export class WashingMachineSim extends HTMLElement {
     const hop = this.hopFlag.update(ft, weight, minFloorOver(this.samples, Math.min(twoPeriods, this.sampling.window)), now);
     writeReadouts(this.$, sim, d, p, measured, hop, { phase: this.sampling.phaseNow(), decrement: this.sampling.peaks.decrement() });
     const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
-    const slow = writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing, this.paceShown);
-    if (slow) said.push(slow);
+    writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing);
     if (said.length) this.announce(said.join(" "));
     this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);
     // The energy panel's words, at most once a second like the others'.

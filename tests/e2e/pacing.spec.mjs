@@ -39,7 +39,7 @@ async function measure(page, span) {
 }
 
 test("at 3 frames/s the simulation keeps real time and says nothing", async ({ page }) => {
-  await slowFrames(page, 330);
+  await slowFrames(page, 300);
   const m = await measure(page, 3000);
   expect(m.timeScale).toBeGreaterThan(0);
   // One frame's worth either side (the window starts and ends between frames).
@@ -58,7 +58,28 @@ test("at 1 frame/s it falls behind, and the note says by how much; paused, the n
   expect(m.shown).toBe(true);
   const pct = Number(/(\d+) %/.exec(m.text)?.[1]);
   expect(Math.abs(pct / 100 - 0.5)).toBeLessThan(0.1);
-  expect(m.text).toMatch(/Slower than real time: \d+ % \(this browser draws 1(\.0)? frames\/s\)/);
+  expect(m.text).toMatch(/Slower than real time: \d+ % \(this browser draws 1\.0 frames\/s\)/);
   await page.locator("washing-machine-sim").locator('.transport [data-act="play"]').click();
   await expect(page.locator("washing-machine-sim").locator('.transport [data-out="pace"]')).toBeHidden();
+});
+
+test("a long frame is stepped in calls the simulation accepts, even where maxStep is short", async ({ page }) => {
+  await slowFrames(page, 700);
+  const out = await page.evaluate(async () => {
+    const el = document.querySelector("washing-machine-sim");
+    el.setAttribute("time-scale", "1");
+    // Stiff, light and fast, spinning up: maxStep ≈ 0.34 s, under the 0.5 s a frame may integrate.
+    el.setParams({ stiffness: 1e9, washerMass: 0.1, drumMass: 0.02, clothesMass: 0.004, damping: 0, drumSpeed: 9000, spinUpTime: 1e4 });
+    const maxStep = el.sim.maxStep;
+    const t0 = el.sim.time;
+    const w0 = performance.now();
+    await new Promise((r) => setTimeout(r, 3500));
+    return { maxStep, ratio: (el.sim.time - t0) / ((performance.now() - w0) / 1000), halted: el.halted, problems: el.shadowRoot.querySelector("[data-problems]").textContent };
+  });
+  expect(out.maxStep).toBeLessThan(0.5);
+  expect(out.halted).toBeFalsy();
+  expect(out.problems).toBe("");
+  // 0.5 s of every 0.7 s frame.
+  expect(out.ratio).toBeGreaterThan(0.55);
+  expect(out.ratio).toBeLessThan(0.85);
 });

@@ -12,7 +12,7 @@
 // hidden page gets no frames, and its first frame back is a normal one. Below
 // 1 / MAX_FRAME frames/s, or after a stall, simulated time falls behind; the
 // loop keeps the fraction of real time kept (`pace`) over the last few
-// seconds, and the widget says so while it is under PACE_OK.
+// seconds, and the widget says so beside its buttons while it is under PACE_OK.
 //
 // Not the page's focus: a student watching the textbook in one window while
 // writing in another expects real time, and an LMS iframe never has focus
@@ -20,7 +20,7 @@
 
 const MAX_FRAME = 0.5; // s of wall time integrated per frame at most
 const PACE_TIME = 3; // s, the memory of the pace averages
-export const PACE_OK = 0.95; // below this fraction of real time the widget says it is slow
+export const PACE_OK = 0.9; // below this fraction of real time the widget says it is slow
 
 /** @typedef {{ frame(dt: number): void, halt(err: unknown): void }} Runner */
 

@@ -122,23 +122,18 @@ export function writeReadouts($, sim, d, p, measured, hop, motion = { phase: NaN
 
 /**
  * Says, beside the transport buttons, when the page draws too few frames for
- * the simulation to keep real time (see loop.js), and returns the sentence to
- * announce when that first happens ("" otherwise).
+ * the simulation to keep real time (see loop.js). Not announced: it would
+ * take the live region from what the motion does, and it is there to read.
  * @param {(sel: string) => Element[]} all the widget's elements matching a selector
  * @param {{ratio: number, fps: number}} p the loop's pace
  * @param {boolean} playing
- * @param {{slow: boolean}} state what was shown last (updated)
  */
-export function writePace(all, p, playing, state) {
+export function writePace(all, p, playing) {
   const slow = playing && p.ratio < PACE_OK;
-  const text = slow ? `Slower than real time: ${whole(p.ratio * 100)} % (this browser draws ${fmt(p.fps)} frames/s)` : "";
   for (const el of all('[data-out="pace"]')) {
     /** @type {HTMLElement} */ (el).hidden = !slow;
-    if (slow) setText(el, text);
+    if (slow) setText(el, `Slower than real time: ${whole(p.ratio * 100)} % (this browser draws ${p.fps.toFixed(p.fps < 10 ? 1 : 0)} frames/s)`);
   }
-  const said = slow && !state.slow ? `${text}.` : "";
-  state.slow = slow;
-  return said;
 }
 
 /**

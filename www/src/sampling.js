@@ -146,8 +146,9 @@ export class Sampling {
     const theta0 = sim.drumAngle;
     this.glued.advance(memory, until, this.step);
     this.compare.advance(memory, until, this.step);
+    const most = reach(sim, span);
     for (let calls = 0; calls < 64; calls++) {
-      const n = sim.advanceSampled(until, this.step, this.index);
+      const n = sim.advanceSampled(Math.min(until, sim.time + most), this.step, this.index);
       if (n) this.consume(sim, memory, n);
       this.index += n;
       if (sim.time >= until) break;
@@ -252,6 +253,16 @@ export class Sampling {
 }
 
 /**
+ * How far one call may step `sim`, s: its `maxStep` (10 s for every ordinary
+ * machine, down to about 0.33 s for the fastest ones) when a frame is long (a
+ * slow engine, see loop.js), unlimited for an ordinary frame, which is far
+ * shorter than any maxStep (no crossing to ask).
+ */
+function reach(sim, span) {
+  return span > 0.1 ? sim.maxStep : Infinity;
+}
+
+/**
  * A second machine stepped alongside the run on the same sample grid (the
  * glued-down model, the comparison): its Δy and floor force kept by sample
  * index for the chart's channels. A refusal to step drops it; the run itself
@@ -272,8 +283,9 @@ export class Shadow {
     const g = this.sim;
     if (!g) return;
     try {
+      const most = reach(g, until - g.time);
       for (let calls = 0; calls < 64; calls++) {
-        const n = g.advanceSampled(until, step, this.index);
+        const n = g.advanceSampled(Math.min(until, g.time + most), step, this.index);
         const rec = new Float64Array(memory.buffer, g.sampleRecords(), n * RECORD);
         for (let k = 0; k < n; k++) {
           const j = (this.index + k) % SHADOW;

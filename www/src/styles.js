@@ -177,7 +177,7 @@ input[type="range"] { height: 24px; margin: 0; }
 .readouts dt { color: var(--wms-muted); white-space: nowrap; }
 .readouts dd { margin: 0 0 0 auto; font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; max-width: 100%; }
 .ts { font-size: 12px; color: var(--wms-muted); }
-.pace { font-size: 12px; color: var(--wms-warn); }
+.pace { font-size: 12px; color: var(--wms-warn); flex: 1 1 100%; min-width: 0; white-space: normal; }
 .mini .summary { font-size: 13px; font-variant-numeric: tabular-nums; color: var(--wms-muted); }
 .mini .summary.hop { color: var(--wms-warn); font-weight: 600; }
 .view { display: flex; flex-wrap: wrap; gap: 6px 16px; align-items: center; font-size: 13px; }
