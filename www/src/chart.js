@@ -500,20 +500,23 @@ export class StripChart {
     // Legend above the top pane, right-aligned, in the order drawn.
     let lx = pane1.x + pane1.w - 2;
     const ly = pane1.y - size * 0.55;
-    const legend = (text, color) => {
-      const b = label(text, lx, ly, "right", color);
-      lx = b.x - size * 0.9;
-    };
-    legend("Δy", c.accent);
-    if (this.envelopeShown) legend("±X steady", c.ok);
-    if (o.forcing) legend("forcing (scaled to X)", c["accent-2"]);
-    if (g) legend("previous run", c.muted);
-    if (this.compareShown) {
-      // The comparison's name (how it differs), shortened where the row has no room for it.
-      const text = [this.compareShown, this.compareShown.split(":")[0]].find((t) => lx - labelWidth(ctx, t, size) >= pane1.x);
-      if (text) legend(text, c.compare);
+    // The names in the longest forms that all fit the row (every name shortened alike, then any that
+    // still does not fit left out, last first).
+    /** @type {[string[], string][]} */
+    const names = [[["Δy"], c.accent]];
+    if (this.envelopeShown) names.push([["±X steady", "±X"], c.ok]);
+    if (this.compareShown) names.push([[this.compareShown, this.compareShown.split(":")[0]], c.compare]);
+    if (o.forcing) names.push([["forcing (scaled to X)", "forcing"], c["accent-2"]]);
+    if (g) names.push([["previous run", "previous"], c.muted]);
+    if (this.fixed.dy || this.fixed.force) names.push([["▮ off scale", "▮"], c.warn]);
+    const form = (texts, level) => texts[Math.min(level, texts.length - 1)];
+    const rowWidth = (level) => names.reduce((w, [texts]) => w + labelWidth(ctx, form(texts, level), size) + size * 0.9, 0);
+    const level = rowWidth(0) <= lx - pane1.x ? 0 : 1;
+    for (const [texts, color] of names) {
+      const text = form(texts, level);
+      if (lx - labelWidth(ctx, text, size) < pane1.x) continue;
+      lx = label(text, lx, ly, "right", color).x - size * 0.9;
     }
-    if (this.fixed.dy || this.fixed.force) legend("▮ off scale", c.warn);
     // The force pane's lines, named between the panes (the time axis is labelled once, below).
     lx = pane2.x + pane2.w - 2;
     const ly2 = L.ticks1.base;
