@@ -1180,7 +1180,8 @@ export class WashingMachineSim extends HTMLElement {
 
   /** The whole run since the last reset, with its parameters (see src/csv.js). */
   downloadCsv() {
-    download(this.sampling.record.csv(), "washing-machine-run.csv");
+    const g = this.comparison.sim;
+    download(this.sampling.record.csv(g ? { label: this.compareLabel, params: g.params() } : null), "washing-machine-run.csv");
   }
 
   /** The frequency-response curve over the response plot's range of r (see src/csv.js). */

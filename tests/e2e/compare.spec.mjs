@@ -145,3 +145,32 @@ test("a bare compare attribute keeps the loaded design; Stop the drum stops both
   expect(s.w).toBeCloseTo(s.wMain, 12);
   expect(s.label).toBe("compare: k = 100000 N/m");
 });
+
+test("the run's CSV gains the comparison's columns, the same values as the chart's samples", async ({ page }) => {
+  await host(page, 'preset="resonance" compare-stiffness="4e4"');
+  await page.waitForTimeout(800);
+  const w = widget(page);
+  await w.evaluate((el) => el.pause());
+  const [download] = await Promise.all([page.waitForEvent("download"), w.locator('[data-act="csv"]').click()]);
+  const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
+  expect(text).toMatch(/^# compare_dy_m, compare_floor_force_N: the machine compared against.*compare: k = 40000 N\/m$/m);
+  expect(text).toMatch(/^# stiffness,40000,N\/m$/m); // among its parameters
+  const rows = text.trim().split("\n").filter((l) => !l.startsWith("#"));
+  expect(rows[0]).toBe("t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m,compare_dy_m,compare_floor_force_N");
+  const fromChart = await w.evaluate((el) => {
+    const s = el.samples;
+    const out = new Map();
+    for (let k = 0; k < s.length; k++) out.set(s.data.t[s.at(k)], [s.data.cmpDy[s.at(k)], s.data.cmpFloor[s.at(k)]]);
+    return [...out];
+  });
+  const byT = new Map(fromChart);
+  let matched = 0;
+  for (const row of rows.slice(1)) {
+    const v = row.split(",").map(Number);
+    const want = byT.get(v[0]);
+    if (!want) continue;
+    expect([v[6], v[7]]).toEqual(want);
+    matched++;
+  }
+  expect(matched).toBeGreaterThan(50);
+});

@@ -33,7 +33,9 @@ export const UNITS = new Map([
 ]);
 
 const COLUMNS = ["t_s", "dy_m", "floor_force_N", "forcing_N", "drum_speed_rad_s", "steady_amplitude_m"];
-const WIDTH = COLUMNS.length;
+/** Written only for a run that had a comparison (see compare.js) beside it. */
+const COMPARE_COLUMNS = ["compare_dy_m", "compare_floor_force_N"];
+const WIDTH = COLUMNS.length + COMPARE_COLUMNS.length;
 const CHUNK = 3072;
 export const MAX_ROWS = 50 * CHUNK;
 
@@ -55,9 +57,11 @@ export class RunRecord {
     this.initial = /** @type {Record<string, number> | null} */ (null);
     /** @type {[number, Record<string, number>][]} */ this.changes = [];
     this.latest = /** @type {Record<string, number> | null} */ (null);
+    this.compared = false; // some row has the comparison's values
   }
 
   clear() {
+    this.compared = false;
     this.rows = 0;
     this.dropped = 0;
     this.lastT = -Infinity;
@@ -71,8 +75,18 @@ export class RunRecord {
    * present instant) is the same row, kept once; an earlier time is a new
    * run, which starts a new record.
    */
-  push(t, dy, floor, forcing, speed, theory) {
-    if (t === this.lastT) return;
+  push(t, dy, floor, forcing, speed, theory, cmpDy = NaN, cmpFloor = NaN) {
+    if (t === this.lastT) {
+      // Taken again (a comparison that started at this instant may come with it).
+      if (cmpDy === cmpDy && this.rows) {
+        const k = this.rows - 1;
+        const c = this.chunks[Math.floor(k / CHUNK)];
+        c[(k % CHUNK) * WIDTH + 6] = cmpDy;
+        c[(k % CHUNK) * WIDTH + 7] = cmpFloor;
+        this.compared = true;
+      }
+      return;
+    }
     if (!(t > this.lastT)) this.restart();
     this.lastT = t;
     const k = this.rows % CHUNK;
@@ -85,6 +99,9 @@ export class RunRecord {
     c[o + 3] = forcing;
     c[o + 4] = speed;
     c[o + 5] = theory;
+    c[o + 6] = cmpDy;
+    c[o + 7] = cmpFloor;
+    this.compared ||= cmpDy === cmpDy; // not NaN
     this.rows++;
   }
 
@@ -134,8 +151,13 @@ export class RunRecord {
     return this.chunks[Math.floor(k / CHUNK)][(k % CHUNK) * WIDTH + c];
   }
 
-  /** The whole record as CSV text, with its commented header. */
-  csv() {
+  /**
+   * The whole record as CSV text, with its commented header; `compare` names
+   * the machine compared against (how it differs, and its parameters), for
+   * a run that had one.
+   * @param {{label: string, params: Record<string, number>} | null} [compare]
+   */
+  csv(compare = null) {
     const first = this.rows ? this.value(0, 0) : NaN;
     const last = this.rows ? this.value(this.rows - 1, 0) : NaN;
     const lines = [
@@ -150,11 +172,19 @@ export class RunRecord {
       ...paramLines(this.initial ?? {}),
     ];
     for (const [t, diff] of this.changes) lines.push(`# changed at t = ${num(t)} s:`, ...paramLines(diff));
-    lines.push(COLUMNS.join(","));
+    const both = this.compared;
+    if (both) {
+      lines.push(
+        `# compare_dy_m, compare_floor_force_N: the machine compared against, on the same samples (nan where it was not running)${compare ? `; ${compare.label}` : ""}`,
+      );
+      if (compare) lines.push("# its parameters at the download (name,value,unit):", ...paramLines(compare.params));
+    }
+    lines.push((both ? [...COLUMNS, ...COMPARE_COLUMNS] : COLUMNS).join(","));
     for (let k = 0; k < this.rows; k++) {
       const c = this.chunks[Math.floor(k / CHUNK)];
       const o = (k % CHUNK) * WIDTH;
-      lines.push(`${num(c[o])},${num(c[o + 1])},${num(c[o + 2])},${num(c[o + 3])},${num(c[o + 4])},${num(c[o + 5])}`);
+      const row = `${num(c[o])},${num(c[o + 1])},${num(c[o + 2])},${num(c[o + 3])},${num(c[o + 4])},${num(c[o + 5])}`;
+      lines.push(both ? `${row},${num(c[o + 6])},${num(c[o + 7])}` : row);
     }
     return lines.join("\n") + "\n";
   }

@@ -163,8 +163,10 @@ export class Sampling {
     const rec = new Float64Array(memory.buffer, sim.sampleRecords(), n * RECORD);
     for (let o = 0, idx = this.index; o < rec.length; o += RECORD, idx++) {
       const j = this.compare.slot(idx);
-      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], this.glued.floorAt(idx), j < 0 ? NaN : this.compare.dy[j], j < 0 ? NaN : this.compare.floor[j]);
-      this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5]);
+      const cd = j < 0 ? NaN : this.compare.dy[j];
+      const cf = j < 0 ? NaN : this.compare.floor[j];
+      this.samples.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], this.glued.floorAt(idx), cd, cf);
+      this.record.push(rec[o], rec[o + 1], rec[o + 2], rec[o + 3], rec[o + 4], rec[o + 5], cd, cf);
       this.peaks.push(rec[o], rec[o + 1]);
     }
   }
