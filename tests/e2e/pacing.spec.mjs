@@ -12,7 +12,7 @@ async function slowFrames(page, ms) {
     const timers = new Map();
     window.requestAnimationFrame = (cb) => {
       const id = ++next;
-      timers.set(id, setTimeout(() => (timers.delete(id), cb(performance.now())), interval));
+      timers.set(id, setTimeout(() => { timers.delete(id); const now = performance.now(); window.__frameAt = now; cb(now); }, interval));
       return id;
     };
     window.cancelAnimationFrame = (id) => (clearTimeout(timers.get(id)), timers.delete(id));
@@ -24,15 +24,15 @@ async function slowFrames(page, ms) {
   });
 }
 
-/** Simulated seconds per wall second (per time-scale second) over `span` ms, and the pace note. */
+/** Simulated seconds per second of the time scale between two frames `span` ms apart, and the pace note. */
 async function measure(page, span) {
   return page.evaluate(async (span) => {
     const el = document.querySelector("washing-machine-sim");
     const t0 = el.sim.time;
-    const w0 = performance.now();
+    const w0 = window.__frameAt;
     await new Promise((r) => setTimeout(r, span));
-    // Of the chosen time scale (the preset plays in slow motion).
-    const ratio = (el.sim.time - t0) / (((performance.now() - w0) / 1000) * el.timeScale);
+    // Between two frames, by their own timestamps (timer jitter does not count), of the chosen time scale (the preset plays in slow motion).
+    const ratio = (el.sim.time - t0) / (((window.__frameAt - w0) / 1000) * el.timeScale);
     const note = el.shadowRoot.querySelector('.transport [data-out="pace"]');
     return { ratio, shown: !note.hidden, text: note.textContent, timeScale: el.timeScale, said: el.shadowRoot.querySelector("[aria-live]")?.textContent ?? "" };
   }, span);
@@ -42,9 +42,8 @@ test("at 3 frames/s the simulation keeps real time and says nothing", async ({ p
   await slowFrames(page, 300);
   const m = await measure(page, 3000);
   expect(m.timeScale).toBeGreaterThan(0);
-  // One frame's worth either side (the window starts and ends between frames).
-  expect(m.ratio).toBeGreaterThan(0.85);
-  expect(m.ratio).toBeLessThan(1.15);
+  // Every frame's wall time integrated, none lost.
+  expect(Math.abs(m.ratio - 1)).toBeLessThan(1e-6);
   expect(m.shown).toBe(false);
 });
 
@@ -53,8 +52,8 @@ test("at 1 frame/s it falls behind, and the note says by how much; paused, the n
   await page.waitForTimeout(2500); // the pace is averaged over a few seconds
   const m = await measure(page, 3000);
   // Half a second integrated per second of wall time.
-  expect(m.ratio).toBeGreaterThan(0.35);
-  expect(m.ratio).toBeLessThan(0.65);
+  expect(m.ratio).toBeGreaterThan(0.4);
+  expect(m.ratio).toBeLessThan(0.6);
   expect(m.shown).toBe(true);
   const pct = Number(/(\d+) %/.exec(m.text)?.[1]);
   expect(Math.abs(pct / 100 - 0.5)).toBeLessThan(0.1);

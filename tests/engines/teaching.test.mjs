@@ -1,0 +1,87 @@
+// Issues 10 and 11 in every engine: frame pacing in an engine that draws
+// only a few frames per second, and a second design compared in the same
+// axes (compare-* attributes, "Pin this run").
+import assert from "node:assert/strict";
+import { test, sleep } from "./harness.mjs";
+
+/**
+ * Simulated seconds per second of the time scale between two frames `ms`
+ * apart (the frames' own timestamps, so timer jitter does not count), and
+ * the pace note.
+ */
+function pace(page, ms) {
+  return page.evalAsync(async (ms) => {
+    const el = document.querySelector("washing-machine-sim");
+    const t0 = el.sim.time;
+    const w0 = window.__frameAt;
+    await new Promise((r) => setTimeout(r, ms));
+    const note = el.shadowRoot.querySelector('.transport [data-out="pace"]');
+    return { ratio: (el.sim.time - t0) / (((window.__frameAt - w0) / 1000) * el.timeScale), shown: !note.hidden, text: note.textContent };
+  }, ms);
+}
+
+test("at 3 frames/s simulated time keeps up with real time; at 1 frame/s the widget says how far behind it is", async (page) => {
+  await page.goto("/__engines/slow.html?interval=300");
+  await page.ready();
+  await sleep(1000); // past the start (its first frame is a nominal 1/60 s)
+  const frames = await page.eval(() => typeof window.__frameAt);
+  assert.equal(frames, "number", "the page's frames come from the slow timer");
+  let m = await pace(page, 3000);
+  assert.ok(Math.abs(m.ratio - 1) < 1e-6, `ratio ${m.ratio} at 3 frames/s`);
+  assert.equal(m.shown, false, "no note while it keeps up");
+  await page.goto("/__engines/slow.html?interval=1000");
+  await page.ready();
+  await sleep(2500);
+  m = await pace(page, 3000);
+  assert.ok(m.ratio > 0.4 && m.ratio < 0.6, `ratio ${m.ratio} at 1 frame/s`);
+  assert.equal(m.shown, true, "the note is up");
+  assert.match(m.text, /^Slower than real time: \d+ % \(this browser draws 1\.0 frames\/s\)$/);
+});
+
+test("compare-damping: the comparison is an independent machine with c = 1600 in its own colour; Pin and Remove", async (page) => {
+  await page.goto("/index.html?preset=resonance&compare-damping=1600&timeScale=1");
+  await page.ready();
+  await page.until(() => document.querySelector("washing-machine-sim").sim.time > 0.6, { what: "0.6 s of the run" });
+  const out = await page.widget((el) => {
+    el.pause();
+    // The same machine, rebuilt: a copy of the run with c = 1600, back at t = 0.
+    const ref = el.sim.copy();
+    ref.setParams({ damping: 1600 });
+    ref.reset();
+    const s = el.samples;
+    let worst = 0;
+    let n = 0;
+    for (let k = 1; k < s.length; k++) {
+      const i = s.at(k);
+      const t = s.data.t[i];
+      if (t > ref.time) ref.step(t - ref.time);
+      worst = Math.max(worst, Math.abs(s.data.cmpDy[i] - ref.displacement));
+      n++;
+    }
+    ref.free();
+    // Pixels of the comparison's colour in the chart.
+    const cv = el.shadowRoot.querySelector('[data-panel="chart"] canvas');
+    const probe = document.createElement("canvas").getContext("2d");
+    probe.fillStyle = el.colors.compare;
+    probe.fillRect(0, 0, 1, 1);
+    const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
+    const px = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height).data;
+    let colored = 0;
+    for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - r0) + Math.abs(px[i + 1] - g0) + Math.abs(px[i + 2] - b0) < 40) colored++;
+    return { worst, n, colored, label: el.compareLabel, curve: !!el.response.compare };
+  });
+  assert.ok(out.n > 30, `${out.n} samples`);
+  assert.ok(out.worst < 1e-12, `comparison Δy off by ${out.worst} m`);
+  assert.ok(out.colored > 100, `${out.colored} pixels in the comparison colour`);
+  assert.equal(out.label, "compare: c = 1600 N·s/m");
+  assert.ok(out.curve, "its X(r) on the response plot");
+  const pin = await page.part('[data-act="pin"]');
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", pin);
+  await pin.click(); // Remove the comparison
+  assert.equal(await page.widget((el) => el.comparison.sim), null);
+  await pin.click(); // Pin this run
+  const pinned = await page.widget((el) => ({ t: el.comparison.sim.time, tMain: el.sim.time, label: el.compareLabel, text: el.shadowRoot.querySelector('[data-act="pin"]').textContent }));
+  assert.equal(pinned.t, pinned.tMain);
+  assert.equal(pinned.label, "pinned: the same design");
+  assert.equal(pinned.text, "Remove the comparison");
+});
