@@ -50,6 +50,7 @@ import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
 import { EnergyPanel } from "./src/energy-panel.js";
 import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
+import { HousingDrag } from "./src/drag.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -278,6 +279,7 @@ export class WashingMachineSim extends HTMLElement {
     $("[data-equation]").replaceWith(this.equation.el);
     this.problemText = "";
     this.wire();
+    this.wireDrag();
   }
 
   /** The element's own inputs; each handler is guarded like a frame. */
@@ -327,6 +329,11 @@ export class WashingMachineSim extends HTMLElement {
     });
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
     on(rpm, "change", () => this.typed("drumSpeed", rpm, RPM_LABEL, 1 / RPM));
+  }
+
+  /** The housing in the scene can be dragged to where a run starts (src/drag.js). */
+  wireDrag() {
+    this.drag = new HousingDrag(this, this.sceneSurface, this.$(".panel.scene"), this.id_);
   }
 
   /**
@@ -1002,7 +1009,7 @@ export class WashingMachineSim extends HTMLElement {
     const d = this.derived;
     if (this.shown.scene) {
       this.sceneBoxes = drawScene(this.sceneSurface, c, {
-        dy: sim.displacement,
+        dy: this.drag?.held ?? sim.displacement,
         magnification: this.magnification,
         theta: sim.drumAngle,
         dTheta: this.dTheta,

@@ -15,6 +15,18 @@ const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
 const textSlots = new WeakMap(); // surface → its slots for text that changes
+const housings = new WeakMap(); // surface → where its housing was last drawn
+
+/**
+ * Where drawScene last drew the housing on surface `s`, CSS px, with what
+ * maps it to metres (for dragging it, drag.js): Δy = (eqY − bottom) /
+ * (pxPerM × magnification) while |eqY − bottom| ≤ limit (beyond, it is drawn clipped).
+ * @param {import("./canvas.js").Surface} s
+ * @returns {{left: number, top: number, width: number, height: number, eqY: number, pxPerM: number, magnification: number, limit: number} | null}
+ */
+export function housingOf(s) {
+  return housings.get(s) ?? null;
+}
 
 /**
  * @param {import("./canvas.js").Surface} s
@@ -113,6 +125,7 @@ export function drawScene(s, c, st) {
   }
   // Where the feet are, for descriptions and tests (CSS px).
   s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
+  housings.set(s, { left, top, width: bodyW, height: bodyH, eqY, pxPerM, magnification: st.magnification, limit });
   // Housing.
   ctx.fillStyle = c.machine;
   ctx.strokeStyle = c["machine-edge"];

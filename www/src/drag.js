@@ -1,0 +1,211 @@
+// Dragging the housing in the scene to where a run should start (issue 11,
+// item 7): press on it with a mouse, pen or finger, move it up or down, let
+// go, and the run starts again from there, a free vibration with the drum at
+// rest or a forced one with it turning.
+//
+// While held, the run is paused and the housing follows the pointer: its
+// bottom's height above the equilibrium line, in CSS px, over the scene's
+// pixels per metre times the magnification, is the Δy(0) being set (shown in
+// the caption under the scene). It is clamped to what the simulation accepts
+// for initialDisplacement (read from its own refusal, so the range is the
+// API's) and to what the scene draws unclipped, so the housing never leaves
+// the pointer's grip. Let go: initialDisplacement becomes that Δy (to 4
+// significant digits, well under a pixel at any magnification) and
+// initialVelocity 0, released from rest: the notebook's free-vibration start,
+// and one that a student can repeat (a fling's speed estimated from the last
+// few pointer moves would differ every time; the Δẏ(0) slider sets one on
+// purpose). The run then restarts and plays through the element's own
+// restart path, so sliders, the CSV's parameter log, the live region and
+// `wms-change` follow as for any change. Escape, a pointercancel, or a
+// press that never moved (a click) puts everything back as it was.
+//
+// Touch: the page keeps scrolling when a touch starts anywhere but on the
+// housing. One that starts on it cancels its touchstart (the drag's gesture
+// only; the listener is the scene canvas's own, not passive), and the canvas
+// has touch-action: none while held.
+
+import { housingOf } from "./scene.js";
+import { mm } from "./numbers.js";
+import { h, setText } from "./dom.js";
+
+/** CSS px a press must move before it is a drag rather than a click. */
+const SLOP = { mouse: 3, touch: 6 };
+/** CSS px around the housing that still grab it with a finger or pen. */
+const TOUCH_MARGIN = 8;
+const HINT = "Drag the housing and let go: the run starts from there.";
+
+/** @type {Map<string, {min: number, max: number} | null>} */
+const ranges = new Map();
+
+/**
+ * The range the simulation accepts for `key`, read from its refusal of a
+ * non-finite value ("… it must be ≥ -1e3 and ≤ 1e3 m"); a refused set changes
+ * nothing. Null if the message does not say.
+ * @param {{ setParams(v: Record<string, number>): void }} sim @param {string} key
+ */
+export function acceptedRange(sim, key) {
+  if (!ranges.has(key)) {
+    let range = null;
+    try {
+      sim.setParams({ [key]: NaN });
+    } catch (err) {
+      const m = /≥ (\S+) and ≤ (\S+)/.exec(err instanceof Error ? err.message : String(err));
+      const min = Number(m?.[1]);
+      const max = Number(m?.[2]);
+      if (min < max) range = { min, max };
+    }
+    ranges.set(key, range);
+  }
+  return ranges.get(key) ?? null;
+}
+
+export class HousingDrag {
+  /**
+   * @param {import("../washing-machine-sim.js").WashingMachineSim} el the widget
+   * @param {import("./canvas.js").Surface} surface the scene's
+   * @param {HTMLElement} panel the scene's panel, which gets the caption
+   * @param {string} id the widget's id prefix
+   */
+  constructor(el, surface, panel, id) {
+    this.el = el;
+    this.surface = surface;
+    this.canvas = surface.canvas;
+    /** The Δy being set while the housing is held, m; null otherwise (draw() shows it). @type {number | null} */
+    this.held = null;
+    /** The press in progress: its pointer, where it grabbed, whether it moved, and how to undo the pause. */
+    this.press = /** @type {{id: number, y0: number, grip: number, moved: boolean, slop: number, wasPlaying: boolean} | null} */ (null);
+    this.caption = h("p", { class: "caption", id: `${id}-scene-drag`, "data-drag": true }, HINT);
+    panel.append(this.caption);
+    // The scene's description names the drag too (read after what the scene shows).
+    this.canvas.setAttribute("aria-describedby", `${this.canvas.getAttribute("aria-describedby") ?? ""} ${this.caption.id}`.trim());
+    this.onKey = this.onKey.bind(this);
+    const on = (type, fn, opts) => this.canvas.addEventListener(type, (e) => el.sim && el.guard(() => fn.call(this, e)), opts);
+    on("pointerdown", this.down);
+    on("pointermove", this.move);
+    on("pointerup", this.up);
+    on("pointercancel", this.cancel);
+    on("lostpointercapture", this.cancel);
+    on("pointerleave", () => this.press || (this.canvas.style.cursor = ""));
+    // A touch that starts on the housing is the drag's, not the page's scroll.
+    this.canvas.addEventListener("touchstart", (e) => this.press && e.cancelable && e.preventDefault(), { passive: false });
+  }
+
+  /** Where the housing was last drawn, and its scale (scene.js housingOf), for tests and pages. */
+  get box() {
+    return housingOf(this.surface);
+  }
+
+  /** Whether a drag may start now: a running widget showing its scene, not stopped or printing. */
+  usable() {
+    const el = this.el;
+    return !!el.sim && el.shown.scene && !el.halted && !el.live;
+  }
+
+  /** The pointer's height in the scene, CSS px from its top. @param {PointerEvent} e */
+  y(e) {
+    const r = this.canvas.getBoundingClientRect();
+    return ((e.clientY - r.top) * this.surface.height) / (r.height || 1);
+  }
+
+  /** Whether `e` is over the housing as last drawn. @param {PointerEvent} e */
+  over(e) {
+    const g = housingOf(this.surface);
+    if (!g || !this.usable()) return false;
+    const r = this.canvas.getBoundingClientRect();
+    const x = ((e.clientX - r.left) * this.surface.width) / (r.width || 1);
+    const y = this.y(e);
+    const m = e.pointerType === "mouse" ? 0 : TOUCH_MARGIN;
+    return x >= g.left - m && x <= g.left + g.width + m && y >= g.top - m && y <= g.top + g.height + m;
+  }
+
+  /** @param {PointerEvent} e */
+  down(e) {
+    if (this.press || !e.isPrimary || (e.pointerType === "mouse" && e.button !== 0) || !this.over(e)) return;
+    const g = /** @type {NonNullable<ReturnType<typeof housingOf>>} */ (housingOf(this.surface));
+    e.preventDefault(); // no text selection, no focus moved
+    this.canvas.setPointerCapture(e.pointerId);
+    this.canvas.style.touchAction = "none";
+    this.canvas.style.cursor = "grabbing";
+    const y = this.y(e);
+    // The housing's bottom as drawn, and how far above it the pointer took hold.
+    const bottom = g.top + g.height;
+    this.press = { id: e.pointerId, y0: y, grip: bottom - y, moved: false, slop: e.pointerType === "mouse" ? SLOP.mouse : SLOP.touch, wasPlaying: this.el.playing };
+    this.el.setPlaying(false);
+    this.hold(y);
+    window.addEventListener("keydown", this.onKey, true);
+  }
+
+  /** @param {PointerEvent} e */
+  move(e) {
+    if (!this.press) {
+      if (e.pointerType === "mouse") this.canvas.style.cursor = this.over(e) ? "grab" : "";
+      return;
+    }
+    if (e.pointerId !== this.press.id) return;
+    const y = this.y(e);
+    if (Math.abs(y - this.press.y0) >= this.press.slop) this.press.moved = true;
+    this.hold(y);
+  }
+
+  /** Holds the housing with its grip at pointer height `y` (CSS px), clamped; shows the Δy. @param {number} y */
+  hold(y) {
+    const g = housingOf(this.surface);
+    const press = this.press;
+    if (!g || !press) return;
+    const perM = g.pxPerM * g.magnification;
+    const api = acceptedRange(this.el.sim, "initialDisplacement");
+    const lo = Math.max(-g.limit / perM, api?.min ?? -Infinity);
+    const hi = Math.min(g.limit / perM, api?.max ?? Infinity);
+    const dy = (g.eqY - (y + press.grip)) / perM;
+    this.held = Math.min(hi, Math.max(lo, dy));
+    setText(this.caption, `Δy(0) = ${mm(this.held)}: let go to start, Esc cancels`);
+    this.el.draw();
+  }
+
+  /** @param {PointerEvent} e */
+  up(e) {
+    const press = this.press;
+    if (!press || e.pointerId !== press.id) return;
+    if (!press.moved) return this.cancel();
+    this.move(e);
+    const dy = Number(/** @type {number} */ (this.held).toPrecision(4));
+    this.end(this.over(e) ? "grab" : "");
+    const el = this.el;
+    el.sim.setParams({ initialDisplacement: dy, initialVelocity: 0 }); // within range: clamped above
+    el.restart();
+    el.markModified();
+    el.setPlaying(true);
+    const p = el.sim.params();
+    const forced = p.drumSpeed > 0 && p.eccentricity > 0;
+    el.changed(`Released from Δy(0) = ${mm(dy)} at rest: ${forced ? "a forced vibration, the drum turning" : "a free vibration, the drum at rest"}.`);
+  }
+
+  /** Escape, a pointercancel, lost capture or a click: everything as it was before the press. */
+  cancel() {
+    const press = this.press;
+    if (!press) return;
+    this.end("");
+    this.el.setPlaying(press.wasPlaying);
+    this.el.draw();
+  }
+
+  /** @param {KeyboardEvent} e */
+  onKey(e) {
+    if (e.key !== "Escape" || !this.press) return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.el.guard(() => this.cancel());
+  }
+
+  /** Lets go of the housing (the run's state is the caller's). @param {string} cursor */
+  end(cursor) {
+    const id = this.press?.id ?? -1;
+    this.press = null;
+    this.held = null;
+    window.removeEventListener("keydown", this.onKey, true);
+    if (this.canvas.hasPointerCapture(id)) this.canvas.releasePointerCapture(id);
+    this.canvas.style.touchAction = "";
+    this.canvas.style.cursor = cursor;
+    setText(this.caption, HINT);
+  }
+}
