@@ -20,9 +20,12 @@
 // press that never moved (a click) puts everything back as it was.
 //
 // Touch: the page keeps scrolling when a touch starts anywhere but on the
-// housing. One that starts on it cancels its touchstart (the drag's gesture
-// only; the listener is the scene canvas's own, not passive), and the canvas
-// has touch-action: none while held.
+// housing. One that starts on it cancels its touchstart (that gesture only;
+// the listener is the scene canvas's own, not passive). That is what keeps
+// the drag from scrolling: the browser settles a touch's panning when it
+// starts, so touch-action set in pointerdown comes too late for it (tested
+// in Chromium: the page scrolled and the drag was cancelled). While held the
+// canvas still has touch-action: none, so a second finger does not zoom.
 
 import { housingOf } from "./scene.js";
 import { mm } from "./numbers.js";
