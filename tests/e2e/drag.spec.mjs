@@ -53,6 +53,22 @@ const recordChanges = (page) =>
       window.__changes.push({ time: el.sim.time, displacement: el.sim.displacement, velocity: el.sim.velocity, params: el.sim.params(), playing: el.playing }),
     );
   });
+/** Waits until the page has not scrolled for 10 frames. */
+const settle = (page) =>
+  page.evaluate(
+    () =>
+      new Promise((done) => {
+        let last = scrollY;
+        let still = 0;
+        const f = () => {
+          still = scrollY === last ? still + 1 : 0;
+          last = scrollY;
+          if (still >= 10) done(null);
+          else requestAnimationFrame(f);
+        };
+        requestAnimationFrame(f);
+      }),
+  );
 const changes = (page) => page.evaluate(() => window.__changes);
 
 /** The state a cancelled or ignored drag must leave exactly as it was. */
@@ -64,7 +80,7 @@ const state = (page) =>
       params: el.sim.params(),
       playing: el.playing,
       held: el.drag.held,
-      caption: el.shadowRoot.querySelector("[data-drag]").textContent,
+      label: el.shadowRoot.querySelector("[data-drag]").hidden ? null : el.shadowRoot.querySelector("[data-drag]").textContent,
       touchAction: getComputedStyle(canvas).touchAction,
       cursor: getComputedStyle(canvas).cursor,
     };
@@ -131,7 +147,7 @@ for (const c of CASES) {
       await frames(page, 3);
       const held = await page.evaluate(() => {
         const el = document.querySelector("washing-machine-sim");
-        return { held: el.drag.held, top: el.drag.box.top, time: el.sim.time, playing: el.playing, caption: el.shadowRoot.querySelector("[data-drag]").textContent };
+        return { held: el.drag.held, top: el.drag.box.top, time: el.sim.time, playing: el.playing, label: el.shadowRoot.querySelector("[data-drag]").textContent, labelShown: el.shadowRoot.querySelector("[data-drag]").checkVisibility() };
       });
       // Held: paused, the housing drawn where the pointer took it, the value shown.
       expect(held.playing).toBe(false);
@@ -139,7 +155,8 @@ for (const c of CASES) {
       // Pointer coordinates are single precision in Chromium: to a thousandth of a CSS px.
       expect(Math.abs(held.held - expected)).toBeLessThan(1e-3 * h.perPx);
       expect(Math.abs(held.top - (h.top - n))).toBeLessThan(1e-3);
-      const shownMm = Number(/Δy\(0\) = (-?[\d.]+) mm/.exec(held.caption)?.[1]);
+      expect(held.labelShown).toBe(true);
+      const shownMm = Number(/^Δy\(0\) = (-?[\d.]+) mm$/.exec(held.label)?.[1]);
       expect(Math.abs(shownMm - expected * 1000)).toBeLessThanOrEqual(0.05);
 
       // Clamped where the scene would start clipping it (far inside the API's ±1e3 m), either way; then back.
@@ -207,7 +224,7 @@ test("a drag that starts outside the housing does nothing; the cursor offers gra
   await page.evaluate(() => document.querySelector("washing-machine-sim").play());
   await recordChanges(page);
   const canvas = page.locator("washing-machine-sim .scene canvas");
-  await expect(canvas).toHaveAccessibleDescription(/Drag the housing/);
+  await expect(canvas).toHaveAccessibleDescription(/The housing can be dragged up or down/);
   const h = await housing(page);
   const before = await state(page);
   expect(before.playing).toBe(true);
@@ -223,7 +240,7 @@ test("a drag that starts outside the housing does nothing; the cursor offers gra
   expect(during.playing).toBe(true);
   await page.mouse.up();
   await frames(page, 3);
-  expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null, caption: before.caption });
+  expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null, label: null });
   expect(await changes(page)).toEqual([]);
   expect(errors).toEqual([]);
 });
@@ -244,9 +261,9 @@ test("Escape while dragging, and a click that never moved, put everything back a
   expect(during.playing).toBe(false);
   expect(during.touchAction).toBe("none");
   expect(during.cursor).toBe("grabbing");
-  expect(during.caption).toMatch(/^Δy\(0\) = /);
+  expect(during.label).toMatch(/^Δy\(0\) = /);
   await page.keyboard.press("Escape");
-  expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null, caption: before.caption, touchAction: before.touchAction });
+  expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null, label: null, touchAction: before.touchAction });
   await page.mouse.move(h.x, h.y + 30, { steps: 2 });
   await page.mouse.up();
   expect((await state(page)).params).toEqual(before.params);
@@ -296,7 +313,8 @@ test.describe("touch", () => {
     expect(away.held).toBeNull();
     await expect.poll(() => page.evaluate(() => scrollY)).toBeGreaterThan(y0);
     expect((await state(page)).params).toEqual(before.params);
-    // Room to scroll either way, so a drag that let the page scroll would show.
+    // Room to scroll either way, so a drag that let the page scroll would show (after the fling has settled).
+    await settle(page);
     await page.evaluate(() => scrollTo(0, 120));
     await frames(page, 2);
     expect(await page.evaluate(() => scrollY)).toBe(120);
@@ -305,7 +323,7 @@ test.describe("touch", () => {
     const h1 = await housing(page);
     const cancelled = await swipe(cdp, page, h1.x, [h1.y, h1.y + 60, h1.y - travel(h1)], "touchCancel");
     expect(cancelled.held).not.toBeNull();
-    expect(await state(page)).toMatchObject({ params: before.params, playing: false, held: null, caption: before.caption });
+    expect(await state(page)).toMatchObject({ params: before.params, playing: false, held: null, label: null });
 
     // On the housing: it follows the finger, the page stays put, and the release sets Δy(0).
     const h = await housing(page);

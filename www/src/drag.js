@@ -6,7 +6,7 @@
 // While held, the run is paused and the housing follows the pointer: its
 // bottom's height above the equilibrium line, in CSS px, over the scene's
 // pixels per metre times the magnification, is the Δy(0) being set (shown in
-// the caption under the scene). It is clamped to what the simulation accepts
+// a label beside the housing, over the canvas, so nothing below moves). It is clamped to what the simulation accepts
 // for initialDisplacement (read from its own refusal, so the range is the
 // API's) and to what the scene draws unclipped, so the housing never leaves
 // the pointer's grip. Let go: initialDisplacement becomes that Δy (to 4
@@ -35,7 +35,8 @@ import { h, setText } from "./dom.js";
 const SLOP = { mouse: 3, touch: 6 };
 /** CSS px around the housing that still grab it with a finger or pen. */
 const TOUCH_MARGIN = 8;
-const HINT = "Drag the housing and let go: the run starts from there.";
+/** The scene's description says the housing can be dragged (the Δy(0) slider is the keyboard's way). */
+const HINT = "The housing can be dragged up or down with a mouse, pen or finger; letting go starts the run again from there, at rest. From the keyboard, the initial displacement Δy(0) slider does the same.";
 
 /** @type {Map<string, {min: number, max: number} | null>} */
 const ranges = new Map();
@@ -66,7 +67,7 @@ export class HousingDrag {
   /**
    * @param {import("../washing-machine-sim.js").WashingMachineSim} el the widget
    * @param {import("./canvas.js").Surface} surface the scene's
-   * @param {HTMLElement} panel the scene's panel, which gets the caption
+   * @param {HTMLElement} panel the scene's panel, which gets the hint and the label
    * @param {string} id the widget's id prefix
    */
   constructor(el, surface, panel, id) {
@@ -77,10 +78,16 @@ export class HousingDrag {
     this.held = null;
     /** The press in progress: its pointer, where it grabbed, whether it moved, and how to undo the pause. */
     this.press = /** @type {{id: number, y0: number, grip: number, moved: boolean, slop: number, wasPlaying: boolean} | null} */ (null);
-    this.caption = h("p", { class: "caption", id: `${id}-scene-drag`, "data-drag": true }, HINT);
-    panel.append(this.caption);
+    this.panel = panel;
+    const hint = h("p", { class: "sr", id: `${id}-scene-drag` }, HINT);
+    // The Δy being set, beside the held housing; a visual echo only (the release is announced).
+    this.label = h("span", { class: "caption", "data-drag": true, "aria-hidden": "true", hidden: true });
+    const st = this.label.style; // CSSOM, not a style attribute, so a strict style-src allows it
+    Object.assign(st, { position: "absolute", margin: "0", padding: "1px 6px", whiteSpace: "nowrap", pointerEvents: "none", transform: "translateY(-50%)" });
+    Object.assign(st, { color: "var(--wms-accent)", background: "var(--wms-bg)", border: "1px solid var(--wms-accent)", borderRadius: "4px", fontVariantNumeric: "tabular-nums" });
+    panel.append(hint, this.label);
     // The scene's description names the drag too (read after what the scene shows).
-    this.canvas.setAttribute("aria-describedby", `${this.canvas.getAttribute("aria-describedby") ?? ""} ${this.caption.id}`.trim());
+    this.canvas.setAttribute("aria-describedby", `${this.canvas.getAttribute("aria-describedby") ?? ""} ${hint.id}`.trim());
     this.onKey = this.onKey.bind(this);
     const on = (type, fn, opts) => this.canvas.addEventListener(type, (e) => el.sim && el.guard(() => fn.call(this, e)), opts);
     on("pointerdown", this.down);
@@ -161,8 +168,27 @@ export class HousingDrag {
     const hi = Math.min(g.limit / perM, api?.max ?? Infinity);
     const dy = (g.eqY - (y + press.grip)) / perM;
     this.held = Math.min(hi, Math.max(lo, dy));
-    setText(this.caption, `Δy(0) = ${mm(this.held)}: let go to start, Esc cancels`);
     this.el.draw();
+    this.showLabel(`Δy(0) = ${mm(this.held)}`);
+  }
+
+  /**
+   * Shows `text` left of the housing as just drawn, at its middle height (on
+   * the housing where there is no room beside it).
+   * @param {string} text
+   */
+  showLabel(text) {
+    const g = housingOf(this.surface);
+    if (!g) return;
+    setText(this.label, text);
+    this.label.hidden = false;
+    const c = this.canvas.getBoundingClientRect();
+    const p = this.panel.getBoundingClientRect();
+    const sx = c.width / (this.surface.width || 1);
+    const sy = c.height / (this.surface.height || 1);
+    const x = Math.max(4, g.left * sx - 6 - this.label.offsetWidth);
+    this.label.style.left = `${c.left - p.left - this.panel.clientLeft + x}px`;
+    this.label.style.top = `${c.top - p.top - this.panel.clientTop + (g.top + g.height / 2) * sy}px`;
   }
 
   /** @param {PointerEvent} e */
@@ -209,6 +235,6 @@ export class HousingDrag {
     if (this.canvas.hasPointerCapture(id)) this.canvas.releasePointerCapture(id);
     this.canvas.style.touchAction = "";
     this.canvas.style.cursor = cursor;
-    setText(this.caption, HINT);
+    this.label.hidden = true;
   }
 }
