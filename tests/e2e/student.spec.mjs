@@ -61,6 +61,18 @@ test("reflow at 320 CSS px (400 % zoom): no readout clipped, no page scrolling s
     await page.goto(path);
     await ready(page);
     await page.waitForTimeout(300);
+    if (path.includes("hop")) {
+      // The longest readout is the flight's while in the air after a few hops: written then, and held.
+      await page.waitForFunction(() => {
+        const el = document.querySelector("washing-machine-sim");
+        return !el.sim.inContact && el.sim.hopCount >= 2;
+      });
+      await page.evaluate(() => {
+        const el = document.querySelector("washing-machine-sim");
+        el.pause();
+        el.readouts(true);
+      });
+    }
     const bad = await page.evaluate(() =>
       [...document.querySelectorAll("washing-machine-sim")].flatMap((el) => {
         const host = el.getBoundingClientRect();

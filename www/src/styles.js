@@ -176,6 +176,8 @@ input[type="range"] { height: 24px; margin: 0; }
 .readouts div { display: flex; flex-wrap: wrap; justify-content: space-between; gap: 0 6px; border-bottom: 1px dotted var(--wms-grid); padding: 2px 0; }
 .readouts dt { color: var(--wms-muted); white-space: nowrap; }
 .readouts dd { margin: 0 0 0 auto; font-variant-numeric: tabular-nums; text-align: right; white-space: nowrap; max-width: 100%; }
+/* The one long value (where the feet are, the hops, the landing speed) wraps: unbroken, it widened the whole grid past a 320 px widget while the machine was in the air. */
+.readouts dd[data-out="flight"] { white-space: normal; }
 .ts { font-size: 12px; color: var(--wms-muted); }
 .pace { font-size: 12px; color: var(--wms-warn); flex: 1 1 100%; min-width: 0; white-space: normal; }
 .mini .summary { font-size: 13px; font-variant-numeric: tabular-nums; color: var(--wms-muted); }
