@@ -85,3 +85,32 @@ test("compare-damping: the comparison is an independent machine with c = 1600 in
   assert.equal(pinned.label, "pinned: the same design");
   assert.equal(pinned.text, "Remove the comparison");
 });
+
+test("dragging the housing with the mouse sets Δy(0) by the pointer's travel and starts the run from there", async (page) => {
+  await page.goto("/index.html?preset=free&timeScale=1");
+  await page.ready();
+  await page.until(() => document.querySelector("washing-machine-sim").drag?.box, { what: "the housing drawn" });
+  const canvas = await page.part(".scene canvas");
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", canvas);
+  await sleep(300);
+  const g = await page.widget((el) => {
+    el.pause(); // the housing stays where it is read
+    el.draw();
+    const r = el.shadowRoot.querySelector(".scene canvas").getBoundingClientRect();
+    const b = el.drag.box;
+    return { cx: r.width / 2, cy: r.height / 2, x: b.left + b.width / 2, y: b.top + b.height * 0.35, perPx: 1 / (b.pxPerM * b.magnification), limit: b.limit / (b.pxPerM * b.magnification), shown: (b.eqY - (b.top + b.height)) / (b.pxPerM * b.magnification) };
+  });
+  const lift = 20; // CSS px up
+  // Offsets from the canvas's centre (WebDriver's origin for an element), in whole CSS px.
+  const dx = Math.round(g.x - g.cx);
+  const dy = Math.round(g.y - g.cy);
+  await page.actions().move({ origin: canvas, x: dx, y: dy }).press().move({ origin: canvas, x: dx, y: dy - 10 }).move({ origin: canvas, x: dx, y: dy - lift }).release().perform();
+  await sleep(200);
+  const after = await page.widget((el) => ({ y0: el.params().initialDisplacement, v0: el.params().initialVelocity, playing: el.playing }));
+  // Grabbed where it was drawn (Δy then, rounded to whole px by the driver), lifted by 20 px.
+  const want = Math.min(g.shown + lift * g.perPx, g.limit);
+  assert.ok(Math.abs(after.y0 - want) <= 1.01 * g.perPx, `Δy(0) ${after.y0} m, expected ${want} ± one pixel (${g.perPx} m)`);
+  assert.equal(after.v0, 0, "released at rest");
+  assert.equal(after.playing, true, "the run plays from there");
+  await page.until(() => { const el = document.querySelector("washing-machine-sim"); return el.sim.time > 0.2; }, { what: "the run to go on" });
+});
