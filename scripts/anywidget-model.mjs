@@ -7,7 +7,7 @@
 import { readFileSync, writeFileSync } from "node:fs";
 import { initSync, Simulation } from "../www/pkg/washing_machine_sim.js";
 import { PRESETS, DEFAULT_PRESET } from "../www/src/presets.js";
-import { NUMERIC_PARAM_KEYS, PARAM_LABELS, ALL_PANELS } from "../www/src/attributes.js";
+import { NUMERIC_PARAM_KEYS, PARAM_LABELS, ALL_PANELS, FLOOR_CONTACTS } from "../www/src/attributes.js";
 import { FIELDS } from "../www/src/fields.js";
 import { THEMES } from "../www/src/theme.js";
 
@@ -28,7 +28,7 @@ function rangeOf(key) {
   throw new Error(`the simulation did not refuse ${key} = NaN with a range`);
 }
 
-// The Python widget has the numeric parameters as traits (floorContact, a word, is not one yet).
+// The numeric parameters; floorContact, a word, is listed with its words (floorContacts).
 const params = NUMERIC_PARAM_KEYS.map((key) => {
   const range = rangeOf(key);
   // "> 0 and ≤ 1e4 kg" / "≥ -1e3 and ≤ 1e3 m": six words, the unit last.
@@ -59,6 +59,7 @@ const model = {
   panels: ALL_PANELS,
   sliders: FIELDS.map((f) => f.key),
   themes: THEMES,
+  floorContacts: FLOOR_CONTACTS,
   maxRate: 1e5,
 };
 writeFileSync(process.argv[2], JSON.stringify(model, null, 1) + "\n");

@@ -80,6 +80,27 @@ def test_set_params_sets_traits_in_one_message_and_is_all_or_nothing():
     assert w.stiffness is None
 
 
+def test_floor_contact_is_a_word_trait_checked_in_the_simulations_words():
+    w = WashingMachine(preset="hop", floorContact="unilateral")
+    assert w.get_state()["floorContact"] == "unilateral"
+    assert WashingMachine().floorContact is None  # the preset's
+    with pytest.raises(traitlets.TraitError, match=r'^floorContact must be "fixed" or "unilateral", got the string "glued"$'):
+        w.floorContact = "glued"
+    assert w.floorContact == "unilateral"
+    w.set_params(floorContact="fixed", damping=300)
+    assert (w.floorContact, w.damping) == ("fixed", 300.0)
+    with pytest.raises(ValueError, match="floorContact must be"):
+        w.set_params(floorContact="sticky", damping=100)
+    assert (w.floorContact, w.damping) == ("fixed", 300.0)  # all or nothing
+    # The front end writes the student's choice back.
+    w.set_state({"floorContact": None})
+    assert w.floorContact is None
+
+
+def test_the_floor_contact_message_is_the_simulations(wasm_says):
+    assert wasm_says["contact"] == 'floorContact must be "fixed" or "unilateral", got the string "glued"'
+
+
 def test_play_pause_reset_send_commands():
     w = WashingMachine()
     sent = []
@@ -115,7 +136,9 @@ const out = cases.map((params) => {
   try { new Simulation(params).free(); return null; } catch (e) { return e.message; }
 });
 const numbers = JSON.parse(process.argv[2]).map((v) => String(v));
-console.log(JSON.stringify({ out, numbers }));
+let contact = null;
+try { new Simulation({ floorContact: "glued" }).free(); } catch (e) { contact = e.message; }
+console.log(JSON.stringify({ out, numbers, contact }));
 """
 
 CASES = [

@@ -40,6 +40,8 @@ DEFAULT_PRESET: str = MODEL["defaultPreset"]
 PANELS = list(MODEL["panels"])
 SLIDERS = list(MODEL["sliders"])
 THEMES = list(MODEL["themes"])
+#: The words of ``floorContact``: the feet held to the floor, or free to leave it.
+FLOOR_CONTACTS = list(MODEL["floorContacts"])
 MAX_RATE: float = MODEL["maxRate"]
 
 
@@ -91,6 +93,14 @@ def unknown_key_message(key: str) -> str:
     near = min((s for s in scored if s[0] <= 2), key=lambda s: s[0], default=None)
     hint = f' (did you mean "{near[1]}"?)' if near else ""
     return f'unknown parameter "{key}"{hint}; valid keys are {", ".join(PARAM_KEYS)}'
+
+
+def contact_problem(value) -> Optional[str]:
+    """Why the simulation would refuse ``value`` for ``floorContact``, in its words; None if it would not."""
+    if value is None or value in FLOOR_CONTACTS:
+        return None
+    words = " or ".join(f'"{w}"' for w in FLOOR_CONTACTS)
+    return f'floorContact must be {words}, got the string "{value}"'
 
 
 def value_problem(key: str, value) -> Optional[str]:

@@ -18,6 +18,7 @@ from .model import (
     SPECS,
     THEMES,
     _STATIC,
+    contact_problem,
     preset_params,
     rate_problem,
     unknown_key_message,
@@ -63,19 +64,24 @@ class WashingMachine(anywidget.AnyWidget):
         WashingMachine(preset="resonance", damping=200, panels="scene chart")
 
     ``preset``: a named starting point (``spin``, ``below``, ``resonance``,
-    ``above``, ``spinup``, ``beats``, ``hop``); changing it restarts the run.
+    ``above``, ``spinup``, ``beats``, ``hop``, ``rundown``, ``isolation``,
+    ``free``, ``undamped``, ``overdamped``); changing it restarts the run.
 
     Any simulation parameter by its API name, SI units, applied on top of the
     preset (None, the default, means the preset's value): ``washerMass`` kg,
     ``drumMass`` kg, ``clothesMass`` kg, ``drumInertia`` kg·m², ``eccentricity``
     m, ``stiffness`` N/m, ``damping`` N·s/m, ``drumSpeed`` rad/s, ``gravity``
-    m/s², ``freeLength`` m, ``spinUpTime`` s, ``initialDisplacement`` m,
-    ``initialVelocity`` m/s. Changing one applies it mid-run, as a slider does,
+    m/s², ``freeLength`` m, ``spinUpTime`` s, ``runDownTime`` s,
+    ``initialDisplacement`` m, ``initialVelocity`` m/s, and ``floorContact``
+    (``"fixed"``, the feet held to the floor as in the notebook's model, or
+    ``"unilateral"``, feet that push but never pull, so the machine can hop).
+    Changing one applies it mid-run, as a slider does,
     without a restart; a value the simulation would refuse raises
     ``traitlets.TraitError`` with the simulation's own message. A student's
     change in the widget is written back to these traits.
 
-    The view: ``panels`` (any of ``scene chart response controls``),
+    The view: ``panels`` (any of ``scene chart response controls equation
+    energy transmissibility phase``; None: the first four),
     ``sliders`` (the parameter sliders to show), ``timeScale`` (simulated
     seconds per wall-clock second, 1e-3 to 1), ``magnification`` (1 to 1000),
     ``theme`` (``auto``, ``light``, ``dark``), ``autoplay``.
@@ -90,6 +96,11 @@ class WashingMachine(anywidget.AnyWidget):
 
     preset = traitlets.Unicode(DEFAULT_PRESET, help="The preset the run starts from.").tag(sync=True)
     locals().update({key: _param_trait(key) for key in PARAM_KEYS})
+    floorContact = traitlets.Unicode(
+        None,
+        allow_none=True,
+        help="fixed (the feet held to the floor) or unilateral (they push but never pull); None: the preset's.",
+    ).tag(sync=True)
     panels = traitlets.Union(
         [traitlets.Unicode(), traitlets.List(traitlets.Unicode())],
         default_value=None,
@@ -159,6 +170,13 @@ class WashingMachine(anywidget.AnyWidget):
             raise traitlets.TraitError(problem)
         return float(value)
 
+    @traitlets.validate("floorContact")
+    def _valid_floor_contact(self, proposal):
+        problem = contact_problem(proposal["value"])
+        if problem:
+            raise traitlets.TraitError(problem)
+        return proposal["value"]
+
     @traitlets.validate("preset")
     def _valid_preset(self, proposal):
         if proposal["value"] not in PRESETS:
@@ -210,9 +228,12 @@ class WashingMachine(anywidget.AnyWidget):
         a refused set raises ``ValueError`` with the simulation's message and
         changes nothing. None puts a parameter back to the preset's value."""
         for k in values:
-            if k not in SPECS:
+            if k not in SPECS and k != "floorContact":
                 raise ValueError(unknown_key_message(k))
-        given = {k: v for k, v in values.items() if v is not None}
+        problem = contact_problem(values.get("floorContact"))
+        if problem:
+            raise ValueError(problem)
+        given = {k: v for k, v in values.items() if v is not None and k != "floorContact"}
         try:
             self._check_together(self.preset, given)
         except traitlets.TraitError as err:
