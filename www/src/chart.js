@@ -612,6 +612,36 @@ export class StripChart {
       }
     }
   }
+
+  /**
+   * For the read-off cursor (cursor.js): the mapping of the last draw, CSS px,
+   * or null before one. The columns (one per device pixel, numbered from
+   * t = 0, the first shown being `shownFrom`) and the value ranges (the auto
+   * scales' present values, or the fixed axes) are those draw() used.
+   * @param {import("./canvas.js").Surface} s @param {number} window s @param {number} weight m_T g, N
+   */
+  cursorMap(s, window, weight) {
+    const L = this.geom;
+    if (!L || this.painted < 0 || !(L.dev1.w > 0)) return null;
+    const colDt = window / L.dev1.w;
+    const from = this.shownFrom;
+    const dyS = this.dyScale.value;
+    const [dyLo, dyHi] = this.fixed.dy ?? [-dyS * 1000, dyS * 1000];
+    const ff = this.fixed.force;
+    const fS = this.forceScale.value;
+    const [fLo, fHi] = ff ? (this.fixedAboutWeight ? [weight + ff[0], weight + ff[1]] : ff) : [weight - fS, weight + fS];
+    return {
+      pane1: L.pane1,
+      pane2: L.pane2,
+      colDt,
+      /** The centre of the column holding time t. */
+      xOfT: (t) => (L.dev1.x + Math.floor(t / colDt + 1e-9) - from + 0.5) / s.scale,
+      /** The time at the centre of the column under x. */
+      tOfX: (x) => (Math.floor(x * s.scale) - L.dev1.x + from + 0.5) * colDt,
+      yDy: (v) => (L.dev1.y + ((dyHi - v * 1000) / (dyHi - dyLo)) * L.dev1.h) / s.scaleY,
+      yF: (v) => (L.dev2.y + ((fHi - v) / (fHi - fLo)) * L.dev2.h) / s.scaleY,
+    };
+  }
 }
 
 /** Shifts the inside of pane rect `p` (device px) left by `shift` columns. */

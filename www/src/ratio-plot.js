@@ -256,4 +256,27 @@ export class RatioPlot {
     g.fillStyle = c.muted;
     drawLabel(g, tr ? "force ratio (log scale)" : "φ (°)", pad.l, pad.t - size * 0.4, { ...font });
   }
+
+  /**
+   * For the read-off cursor (cursor.js): the plot area and maps draw() uses
+   * on surface `s` (the same layout, from the same size and legend rows),
+   * CSS px, or null while the surface has no size.
+   * @param {import("./canvas.js").Surface} s
+   */
+  cursorMap(s) {
+    const { width: w, height: h } = s;
+    if (!(w > 0 && h > 0)) return null;
+    const size = textSize(w);
+    const rows = this.legendRows(size, w).length;
+    const p = { x: size * 3.6, y: size * (1.5 * rows + 1.8), w: 0, h: 0 };
+    p.w = Math.max(10, w - p.x - size * 0.8);
+    p.h = Math.max(10, h - p.y - size * 2.6);
+    const span = this.rMax - this.rMin;
+    const decades = Math.log10(this.top) - Math.log10(LO);
+    const Y =
+      this.kind === "transmissibility"
+        ? (v) => p.y + p.h * (1 - (Math.log10(Math.max(v, LO)) - Math.log10(LO)) / decades)
+        : (v) => p.y + p.h * (1 - v / 180);
+    return { p, X: (r) => p.x + ((r - this.rMin) / span) * p.w, Y, rAt: (x) => this.rMin + ((x - p.x) / p.w) * span };
+  }
 }

@@ -377,6 +377,17 @@ export class ResponsePlot {
     });
     return { X, Y, p, yMax };
   }
+
+  /**
+   * For the read-off cursor (cursor.js): the plot area and the maps of the
+   * static layer's last drawing, CSS px, or null before one.
+   */
+  cursorMap() {
+    const g = this.geometry;
+    if (!g) return null;
+    const { X, Y, p, yMax } = g;
+    return { p, X, Y, yMax, rAt: (x) => this.rMin + ((x - p.x) / p.w) * (this.rMax - this.rMin) };
+  }
 }
 
 function hline(ctx, p, y) {
