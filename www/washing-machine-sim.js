@@ -50,6 +50,7 @@ import { download, responseCsv } from "./src/csv.js";
 import { EquationPanel } from "./src/equation.js";
 import { EnergyPanel } from "./src/energy-panel.js";
 import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
+import { Cursors } from "./src/cursor.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -278,6 +279,7 @@ export class WashingMachineSim extends HTMLElement {
     $("[data-equation]").replaceWith(this.equation.el);
     this.problemText = "";
     this.wire();
+    this.wireCursors();
   }
 
   /** The element's own inputs; each handler is guarded like a frame. */
@@ -327,6 +329,11 @@ export class WashingMachineSim extends HTMLElement {
     });
     const rpm = /** @type {HTMLInputElement} */ ($(`#${this.id_}-rpm`));
     on(rpm, "change", () => this.typed("drumSpeed", rpm, RPM_LABEL, 1 / RPM));
+  }
+
+  /** The read-off cursors of the plots (src/cursor.js); each shown one is redrawn after the frame's draw. */
+  wireCursors() {
+    this.cursors = new Cursors(this);
   }
 
   /**
@@ -1046,6 +1053,7 @@ export class WashingMachineSim extends HTMLElement {
     if (this.shown.energy && memory) {
       this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow });
     }
+    this.cursors?.draw();
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
