@@ -11,7 +11,7 @@
 // Mouse and pen: hovering shows it, leaving hides it. Touch: a tap (or a
 // drag along the plot; the canvas lets vertical drags scroll the page) shows
 // it, and it stays until the plot loses focus. Keys, on the focused plot:
-// arrows move it (Shift, Page Up/Down: ten times further; Home/End: the
+// arrows move it (Shift, Page Up/Down: steps ten times longer; Home/End: the
 // ends; Up/Down on the chart: the other row), each move said in the widget's
 // one live region; Escape hides it. On the response plot a click, a second
 // tap on the cursor, or Enter sets the drum speed to r ω_n through the
@@ -160,7 +160,7 @@ class RatioReader {
   move(m, pos, key, big) {
     const [lo, hi] = this.range();
     if (key === "Home" || key === "End") return { r: key === "Home" ? lo : hi };
-    const step = niceStep(hi - lo, big ? 10 : 100);
+    const step = niceStep(hi - lo, 100) * (big ? 10 : 1);
     const up = /Right|Up$|PageUp/.test(key);
     const n = pos.r / step;
     const r = (up ? Math.floor(n + 1e-6) + 1 : Math.ceil(n - 1e-6) - 1) * step;
@@ -323,6 +323,7 @@ class PlotCursor {
     this.lastX = NaN; // CSS px of the crosshair last shown (a second tap near it sets the speed)
     this.armed = false;
     this.touch = false;
+    this.pressed = null;
     canvas.tabIndex = 0;
     canvas.setAttribute("role", "application");
     canvas.style.touchAction = "pan-y pinch-zoom";
@@ -338,14 +339,14 @@ class PlotCursor {
       const x = this.css(e).x;
       this.armed = this.touch && this.source === "touch" && Math.abs(x - this.lastX) < 16;
       this.pointer(e);
+      this.pressed = this.source ? this.pos : null;
     });
     on("pointerleave", () => this.source === "pointer" && this.hide());
-    on("click", (e) => {
-      if (this.touch && !this.armed) return;
-      const m = this.reader.map();
-      const { x, y } = this.css(e);
-      const pos = m && this.reader.fromPointer(m, x, y);
-      if (pos) this.reader.activate(pos);
+    // What is set is what the crosshair showed when pressed (a click's own
+    // coordinates are whole pixels, the pointer's are not).
+    on("click", () => {
+      if (this.pressed && !(this.touch && !this.armed)) this.reader.activate(this.pressed);
+      this.pressed = null;
     });
     on("keydown", (e) => this.key(e));
     on("blur", () => (this.source === "key" || this.source === "touch") && this.hide());
