@@ -91,21 +91,21 @@ const num = (text, term) => {
   return Number(m[1]);
 };
 
-/** Whether the canvas of `panel` has a pixel near colour `key` within `r` device px of (x, y) CSS px. */
-const inkNear = (page, panel, key, x, y, r = 3) =>
+/** Whether the canvas of `panel` has a pixel near colour `key` within `r` device px of (x, y) CSS px (`rx` across). */
+const inkNear = (page, panel, key, x, y, r = 3, rx = r) =>
   widget(page).evaluate(
-    (el, { panel, key, x, y, r }) => {
+    (el, { panel, key, x, y, r, rx }) => {
       const canvas = el.shadowRoot.querySelector(`.${panel} canvas`);
       const k = canvas.width / canvas.clientWidth;
       const hex = el.colors[key].replace("#", "");
       const want = [0, 2, 4].map((i) => parseInt(hex.slice(i, i + 2), 16));
-      const d = canvas.getContext("2d").getImageData(Math.round(x * k) - r, Math.round(y * k) - r, 2 * r + 1, 2 * r + 1).data;
+      const d = canvas.getContext("2d").getImageData(Math.floor(x * k) - rx, Math.round(y * k) - r, 2 * rx + 1, 2 * r + 1).data;
       for (let i = 0; i < d.length; i += 4) {
         if (d[i + 3] > 200 && want.every((v, j) => Math.abs(d[i + j] - v) < 40)) return true;
       }
       return false;
     },
-    { panel, key, x, y, r },
+    { panel, key, x, y, r, rx },
   );
 
 test.describe("the read-off cursor", () => {
@@ -208,7 +208,8 @@ test.describe("the read-off cursor", () => {
       const shown = term === "Δy" ? num(ch.text, "Δy") : Number(ch.lines.find((l) => l.startsWith("Ffloor")).match(/= (-?[\d.]+)/)[1]);
       expect(shown).toBe(Number(value.toPrecision(4)));
       expect(Math.abs(ch.x - x)).toBeLessThanOrEqual(1.5);
-      expect(await inkNear(page, "chart", row === "dy" ? "accent" : "fg", ch.dot.x, ch.dot.y), row).toBe(true);
+      // On the trace: in the dot's own pixel column, within 2 device px.
+      expect(await inkNear(page, "chart", row === "dy" ? "accent" : "fg", ch.dot.x, ch.dot.y, 2, 0), row).toBe(true);
     }
     expect(errors).toEqual([]);
   });
