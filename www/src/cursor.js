@@ -65,9 +65,10 @@ class ChartReader {
     const { el } = this;
     return el.chart.cursorMap(el.chartSurface, el.sampling.window, el.derived.totalMass * el.current.gravity);
   }
+  /** Anywhere above or below the panes counts (a finger need not hit them); beside them does not. */
   fromPointer(m, x, y) {
     const { pane1: a, pane2: b } = m;
-    if (x < a.x - 4 || x > a.x + a.w + 4 || y < a.y - 4 || y > b.y + b.h + 4) return null;
+    if (x < a.x - 4 || x > a.x + a.w + 4) return null;
     return { u: clamp((x - a.x) / a.w, 0, 1), row: y > (a.y + a.h + b.y) / 2 ? "floor" : "dy" };
   }
   /** The latest sample, in the displacement row. */
@@ -145,9 +146,10 @@ class RatioReader {
     const q = this.plot();
     return [q.rMin, q.rMax];
   }
-  fromPointer(m, x, y) {
+  /** Only x matters: over the legend or the tick labels too, but not beside the plot. @param {number} _y */
+  fromPointer(m, x, _y) {
     const p = m.p;
-    if (x < p.x - 4 || x > p.x + p.w + 4 || y < p.y - 4 || y > p.y + p.h + 4) return null;
+    if (x < p.x - 4 || x > p.x + p.w + 4) return null;
     const [lo, hi] = this.range();
     return { r: clamp(roundR(m.rAt(x)), lo, hi) };
   }
