@@ -83,6 +83,10 @@ class ChartReader {
     const u = { Home: 0, End: 1 }[key] ?? pos.u + (/Left|PageDown/.test(key) ? -step : step);
     return { ...pos, u: clamp(u, 0, 1) };
   }
+  /** The chart's values change with every sample: never the same reading twice. @param {any} _pos */
+  key(_pos) {
+    return "";
+  }
   /** Nothing to set from the chart. @param {any} _pos */
   activate(_pos) {
     return false;
@@ -158,6 +162,11 @@ class RatioReader {
     const [lo, hi] = this.range();
     return { r: clamp(this.el.sim.drumSpeedNow / this.el.derived.naturalFrequency, lo, hi) };
   }
+  /** What the reading depends on: r, the curve and the plot's size (the same key, the same reading). */
+  key(pos) {
+    const s = this.surface();
+    return `${pos.r}|${this.plot().version}|${s.width}x${s.height}|${s.scale}`;
+  }
   /** Steps on a grid of round values of r (from off the grid, to the next grid value). */
   move(m, pos, key, big) {
     const [lo, hi] = this.range();
@@ -219,7 +228,8 @@ class Overlay {
       Object.assign(el.style, { position: "absolute", left: "0", top: "0", ...extra });
       return el;
     };
-    this.root = box({ right: "0", bottom: "0", overflow: "hidden", pointerEvents: "none" });
+    // Its own layout root: a new label text lays out only the overlay, not the panel.
+    this.root = box({ right: "0", bottom: "0", overflow: "hidden", pointerEvents: "none", contain: "strict" });
     this.root.setAttribute("aria-hidden", "true");
     this.root.hidden = true;
     this.v = box({ width: "1px" });
@@ -326,6 +336,8 @@ class PlotCursor {
     this.armed = false;
     this.touch = false;
     this.pressed = null;
+    /** The last reading and what it depended on. @type {{key: string, colors: any, g: Reading} | null} */
+    this.last = null;
     canvas.tabIndex = 0;
     canvas.setAttribute("role", "application");
     canvas.style.touchAction = "pan-y pinch-zoom";
@@ -410,17 +422,25 @@ class PlotCursor {
     this.overlay.hide();
   }
 
-  /** Redraws the crosshair at its position with the values now; returns the reading. */
+  /**
+   * Redraws the crosshair at its position with the values now; returns the
+   * reading. One that cannot have changed (same key, same colours, shown) is
+   * not read again: a still cursor on the response costs a frame nothing.
+   */
   update() {
     const el = this.el;
     const m = el.shown[this.reader.panel] && this.pos ? this.reader.map() : null;
     if (!m) {
       this.overlay.hide();
+      this.last = null;
       return null;
     }
+    const key = this.reader.key(this.pos);
+    if (key && this.last?.key === key && this.last.colors === el.colors && !this.overlay.root.hidden) return this.last.g;
     const g = this.reader.read(m, this.pos);
     this.lastX = g.x;
     this.overlay.show(g, el.colors, this.reader.surface().scale);
+    this.last = { key, colors: el.colors, g };
     return g;
   }
 }
