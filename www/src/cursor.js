@@ -199,7 +199,7 @@ class RatioReader {
       const tr = sim.transmissibilityAt(w);
       const TR = fmt(tr, 4);
       const b = fmt(r * r * tr, 4);
-      return at(tr, [["TR", TR], ["r² TR", b]], `transmissibility TR = ${TR}, F_T over m_c e ω_n² = ${b}`);
+      return at(tr, [["TR", TR], ["r² TR", b]], `transmissibility TR = ${TR}, r² TR = ${b}`);
     }
     const phi = sim.phaseAt(w) * DEG;
     return at(phi, [["φ", `${fmt(phi, 4)}°`]], `phase lag φ = ${fmt(phi, 4)}°`);
