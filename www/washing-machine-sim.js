@@ -52,6 +52,7 @@ import { EnergyPanel } from "./src/energy-panel.js";
 import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
 import { Comparison, DESIGN_KEYS } from "./src/compare.js";
 import { HousingDrag } from "./src/drag.js";
+import { Cursors } from "./src/cursor.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
@@ -285,6 +286,7 @@ export class WashingMachineSim extends HTMLElement {
     this.problemText = "";
     this.wire();
     this.wireDrag();
+    this.wireCursors();
   }
 
   /** The element's own inputs; each handler is guarded like a frame. */
@@ -340,6 +342,11 @@ export class WashingMachineSim extends HTMLElement {
   /** The housing in the scene can be dragged to where a run starts (src/drag.js). */
   wireDrag() {
     this.drag = new HousingDrag(this, this.sceneSurface, this.$(".panel.scene"), this.id_);
+  }
+
+  /** The read-off cursors of the plots (src/cursor.js); each shown one is redrawn after the frame's draw. */
+  wireCursors() {
+    this.cursors = new Cursors(this);
   }
 
   /**
@@ -1124,6 +1131,7 @@ export class WashingMachineSim extends HTMLElement {
     if (this.shown.energy && memory) {
       this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow });
     }
+    this.cursors?.draw();
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
