@@ -36,11 +36,14 @@ function comparePixels(page) {
 test("compare-damping: the second machine's trace is an independent run with c = 1600, sample for sample, and its X(r) is drawn", async ({ page }) => {
   await host(page, 'preset="resonance" compare-damping="1600"');
   await page.waitForTimeout(1500);
-  const out = await page.evaluate(async () => {
+  const out = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     el.pause();
-    const { Simulation } = await import("/pkg/washing_machine_sim.js");
-    const ref = new Simulation({ ...el.params(), damping: 1600 });
+    // The same machine, rebuilt independently: a copy of the run with c = 1600, back at t = 0
+    // (the built page has no separate module to import a Simulation from).
+    const ref = el.sim.copy();
+    ref.setParams({ damping: 1600 });
+    ref.reset();
     const s = el.samples;
     let worst = 0;
     let biggest = 0;

@@ -22,6 +22,9 @@ async function slowFrames(page, ms) {
     const el = document.querySelector("washing-machine-sim");
     return el?.sim && Number.isFinite(el.firstFrameAt) && el.sim.time > 0;
   });
+  // Past the start: the loop's first frame after it (re)starts is a nominal 1/60 s, and the
+  // widget's visibility is settled a few frames in.
+  await page.waitForTimeout(1000);
 }
 
 /** Simulated seconds per second of the time scale between two frames `span` ms apart, and the pace note. */

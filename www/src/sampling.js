@@ -261,7 +261,8 @@ export class Sampling {
  * shorter than any maxStep (no crossing to ask).
  */
 function reach(sim, span) {
-  return span > 0.1 ? sim.maxStep : Infinity;
+  // A hair under maxStep: time + maxStep − time can come out an ulp over it, and be refused.
+  return span > 0.1 ? sim.maxStep * (1 - 1e-9) : Infinity;
 }
 
 /**
