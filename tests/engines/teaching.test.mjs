@@ -114,3 +114,49 @@ test("dragging the housing with the mouse sets Δy(0) by the pointer's travel an
   assert.equal(after.playing, true, "the run plays from there");
   await page.until(() => { const el = document.querySelector("washing-machine-sim"); return el.sim.time > 0.2; }, { what: "the run to go on" });
 });
+
+/** The response plot's crosshair as drawn: shown, and its label's lines as seen. */
+const crosshair = (page) =>
+  page.widget((el) => {
+    const box = el.shadowRoot.querySelector(".response .cursor-wrap > div[aria-hidden]");
+    const label = box.children[3].cloneNode(true);
+    for (const e of label.querySelectorAll(".sr")) e.remove();
+    return { shown: !box.hidden, lines: [...label.children].map((d) => d.textContent) };
+  });
+
+test("the read-off cursor: hover, arrow keys and Enter on the response plot, against the simulation's numbers", async (page) => {
+  await page.goto("/index.html?preset=above");
+  await page.ready();
+  await page.widget((el) => el.pause());
+  const canvas = await page.part(".response canvas");
+  await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", canvas);
+  // Hover at 40 % of the canvas's width from its left edge (WebDriver's origin is the element's centre).
+  const { width } = await canvas.getRect();
+  await page.actions().move({ origin: canvas, x: Math.round(-0.1 * width), y: 0 }).perform();
+  await page.until(() => !document.querySelector("washing-machine-sim").shadowRoot.querySelector(".response .cursor-wrap > div[aria-hidden]").hidden, { what: "the crosshair on hover" });
+  /** r, X (mm) and φ (°) read from the label; the simulation's X and φ at r ω_n. */
+  const check = async () => {
+    const { lines } = await crosshair(page);
+    const text = lines.join(" ");
+    const r = Number(/r = ([\d.]+)/.exec(text)?.[1]);
+    const x = Number(/X = ([\d.]+) mm/.exec(text)?.[1]);
+    const phi = Number(/φ = ([\d.]+)°/.exec(text)?.[1]);
+    const want = await page.widget((el, r) => ({ x: el.sim.steadyAmplitudeAt(r * el.derived.naturalFrequency) * 1000, phi: (el.sim.phaseAt(r * el.derived.naturalFrequency) * 180) / Math.PI }), 0, r);
+    assert.ok(r > 0, `r read from "${text}"`);
+    assert.ok(Math.abs(x - want.x) <= 0.006 * want.x + 1e-3, `X ${x} mm at r = ${r}, simulation ${want.x}`);
+    assert.ok(Math.abs(phi - want.phi) <= 0.6, `φ ${phi}° at r = ${r}, simulation ${want.phi}`);
+    return r;
+  };
+  const r0 = await check();
+  // Keys on the focused plot: Right moves it to a larger r, said in the live region.
+  await page.driver.executeScript("arguments[0].focus()", canvas);
+  await page.actions().sendKeys("\uE014").perform(); // ArrowRight
+  await sleep(150);
+  const r1 = await check();
+  assert.ok(r1 > r0, `ArrowRight moved r from ${r0} to ${r1}`);
+  const said = await page.widget((el) => el.shadowRoot.querySelector("[aria-live]").textContent);
+  assert.match(said, /r = [\d.]+/, "the move is said");
+  // Enter sets the drum speed there.
+  await page.actions().sendKeys("\uE007").perform();
+  await page.until((r1) => { const el = document.querySelector("washing-machine-sim"); return Math.abs(el.params().drumSpeed - r1 * el.derived.naturalFrequency) < 1e-6 * el.derived.naturalFrequency + 1e-9; }, { args: [r1], what: "the drum speed set to r ω_n" });
+});
