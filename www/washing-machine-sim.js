@@ -1028,6 +1028,7 @@ export class WashingMachineSim extends HTMLElement {
    * light colours. The live run is untouched and comes back after printing.
    */
   beforePrint() {
+    this.cursors?.hide();
     if (this.live || !this.sim || this.halted) return;
     try {
       const params = this.sim.params();

@@ -140,6 +140,13 @@ test.describe("the read-off cursor", () => {
     // Leaving the plot hides it.
     await page.mouse.move(1, 1);
     expect((await crosshair(page, "response")).shown).toBe(false);
+    // So does printing (a still has no pointer over it), with the pointer still there.
+    const p = await at(page, "response", geo.x + 0.5 * geo.w, geo.y + geo.h / 2);
+    await page.mouse.move(p.x, p.y);
+    expect((await crosshair(page, "response")).shown).toBe(true);
+    await page.emulateMedia({ media: "print" });
+    await expect.poll(async () => (await crosshair(page, "response")).shown).toBe(false);
+    await page.emulateMedia({ media: "screen" });
     expect(errors).toEqual([]);
   });
 

@@ -8,7 +8,7 @@
 //   transmissibility   r, TR(r) and r² TR(r) (transmissibilityAt);
 //   phase lag          r and φ(r).
 //
-// Mouse and pen: hovering shows it, leaving hides it. Touch: a tap (or a
+// Mouse and pen: hovering shows it, leaving hides it (so does printing). Touch: a tap (or a
 // drag along the plot; the canvas lets vertical drags scroll the page) shows
 // it, and it stays until the plot loses focus. Keys, on the focused plot:
 // arrows move it (Shift, Page Up/Down: steps ten times longer; Home/End: the
@@ -451,6 +451,10 @@ export class Cursors {
     this.list = [new ChartReader(el), new RatioReader(el, "response"), new RatioReader(el, "transmissibility"), new RatioReader(el, "phase")].map((r) => new PlotCursor(el, r));
     /** By panel name, for tests and the page. */
     this.byPanel = Object.fromEntries(this.list.map((c) => [c.reader.panel, c]));
+  }
+  /** Hides every cursor (before printing: a still has no pointer over it). */
+  hide() {
+    for (const c of this.list) c.hide();
   }
   /** After the element's draw: each shown cursor follows its plot (nothing to do for hidden ones). */
   draw() {
