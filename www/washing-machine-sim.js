@@ -889,7 +889,7 @@ export class WashingMachineSim extends HTMLElement {
   togglePin() {
     const cmp = this.comparison;
     this.problems.delete("compare");
-    if (cmp.on) {
+    if (cmp.sim) {
       cmp.clear();
       this.forgetCompare();
       this.changed("The comparison is gone.");
@@ -913,12 +913,14 @@ export class WashingMachineSim extends HTMLElement {
     const g = cmp.sim;
     this.compareLabel = g && this.current ? cmp.label(this.current) : "";
     if (this.derived) this.response.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, this.derived.naturalFrequency, this.compareLabel);
-    for (const b of this.root.querySelectorAll('[data-act="pin"]')) setText(b, cmp.on ? "Remove the comparison" : "Pin this run");
+    for (const b of this.root.querySelectorAll('[data-act="pin"]')) setText(b, g ? "Remove the comparison" : "Pin this run");
+    // The run's CSV names the comparison its columns came from, even after it is gone.
+    if (g) this.sampling.record.compare = { label: this.compareLabel, params: g.params() };
     const caption = this.$('[data-out="compare"]');
     caption.hidden = !this.compareLabel;
     if (this.compareLabel) {
       const [lead, how] = this.compareLabel.split(": ");
-      setText(caption, ` Violet, thinner: the ${lead === "pinned" ? "pinned run" : "comparison"} (${how}) at the same drum speeds; in the chart, its Δy and floor force.`);
+      setText(caption, ` Violet, thinner: the ${lead === "pinned" ? "pinned run" : "comparison"} (${how}), its steady amplitude at each drum speed of this axis; in the chart, its Δy and floor force.`);
     }
   }
 
@@ -1196,8 +1198,7 @@ export class WashingMachineSim extends HTMLElement {
 
   /** The whole run since the last reset, with its parameters (see src/csv.js). */
   downloadCsv() {
-    const g = this.comparison.sim;
-    download(this.sampling.record.csv(g ? { label: this.compareLabel, params: g.params() } : null), "washing-machine-run.csv");
+    download(this.sampling.record.csv(), "washing-machine-run.csv");
   }
 
   /** The frequency-response curve over the response plot's range of r (see src/csv.js). */

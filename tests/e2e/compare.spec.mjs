@@ -87,6 +87,11 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
   expect(problem.text).toContain("compare-damping");
   expect(problem.text).toContain("-5");
   expect(problem.text).toMatch(/≥ 0|0 to|range/);
+  await expect(w.locator('[data-act="pin"]')).toHaveText("Pin this run"); // nothing to remove
+  // A value that is not a number at all: no comparison either (not "the same design").
+  await w.evaluate((el) => el.setAttribute("compare-damping", "lots"));
+  const lots = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim, label: el.compareLabel }));
+  expect(lots).toEqual({ text: expect.stringContaining('Damping c: "lots" is not a number (attribute compare-damping)'), on: false, label: "" });
   // Fixed: the comparison starts mid-run from the run's own state.
   await w.evaluate((el) => el.setAttribute("compare-damping", "200"));
   const s = await w.evaluate((el) => ({ on: !!el.comparison.sim, t: el.comparison.sim.time, tMain: el.sim.time, problems: el.shadowRoot.querySelector("[data-problems]").textContent }));
@@ -176,4 +181,9 @@ test("the run's CSV gains the comparison's columns, the same values as the chart
     matched++;
   }
   expect(matched).toBeGreaterThan(50);
+  // Removed, the columns it left still say where they came from.
+  await w.evaluate((el) => el.removeAttribute("compare-stiffness"));
+  const [again] = await Promise.all([page.waitForEvent("download"), w.locator('[data-act="csv"]').click()]);
+  const later = await (await again.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
+  expect(later).toMatch(/^# compare_dy_m, compare_floor_force_N: .*compare: k = 40000 N\/m$/m);
 });

@@ -601,13 +601,13 @@ export class StripChart {
       ctx.fillStyle = c["accent-2"];
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(P.forcing(i)), 1.2 * sc, null);
     }
+    ctx.fillStyle = c.accent;
+    const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     if (P.compared) {
-      // The comparison's Δy, thinner and in its own colour, under the run's.
+      // The comparison's Δy, thinner and in its own colour, over the run's (under it, it was lost where they cross).
       ctx.fillStyle = c.compare;
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.cmpDy[i]), 1.3 * sc, null);
     }
-    ctx.fillStyle = c.accent;
-    const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     ctx.restore();
     clip(spans[1]);
     if (P.glued) {
@@ -616,12 +616,12 @@ export class StripChart {
       const dash = Math.max(1, Math.round(5 * sc));
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.glued[i]), 1.2 * sc, (col) => col % dash < dash * 0.6);
     }
+    ctx.fillStyle = c.fg;
+    const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
     if (P.compared) {
       ctx.fillStyle = c.compare;
       band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.cmpFloor[i]), 1.2 * sc, null);
     }
-    ctx.fillStyle = c.fg;
-    const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
     ctx.restore();
     // Where a fixed axis cuts the data off: a mark along the pane's edge.
     if (over1 || over2) {

@@ -89,7 +89,8 @@ export class Comparison {
         names.set(key, attr);
       }
     }
-    if (!any) return { overrides: null, problems, names };
+    // None, or one that cannot be read: no comparison (as for a value the simulation refuses).
+    if (!any || problems.length) return { overrides: null, problems, names };
     if (!Object.keys(overrides).length) for (const k of DESIGN_KEYS) overrides[k] = loaded[k];
     return { overrides, problems, names };
   }

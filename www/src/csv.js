@@ -58,6 +58,8 @@ export class RunRecord {
     /** @type {[number, Record<string, number>][]} */ this.changes = [];
     this.latest = /** @type {Record<string, number> | null} */ (null);
     this.compared = false; // some row has the comparison's values
+    /** The comparison those values came from, as last shown (kept when it goes). @type {{label: string, params: Record<string, number>} | null} */
+    this.compare = null;
   }
 
   clear() {
@@ -152,12 +154,11 @@ export class RunRecord {
   }
 
   /**
-   * The whole record as CSV text, with its commented header; `compare` names
-   * the machine compared against (how it differs, and its parameters), for
-   * a run that had one.
-   * @param {{label: string, params: Record<string, number>} | null} [compare]
+   * The whole record as CSV text, with its commented header; for a run that
+   * had a comparison, `compare` names it (how it differs, and its
+   * parameters, as last shown).
    */
-  csv(compare = null) {
+  csv(compare = this.compare) {
     const first = this.rows ? this.value(0, 0) : NaN;
     const last = this.rows ? this.value(this.rows - 1, 0) : NaN;
     const lines = [
@@ -177,7 +178,7 @@ export class RunRecord {
       lines.push(
         `# compare_dy_m, compare_floor_force_N: the machine compared against, on the same samples (nan where it was not running)${compare ? `; ${compare.label}` : ""}`,
       );
-      if (compare) lines.push("# its parameters at the download (name,value,unit):", ...paramLines(compare.params));
+      if (compare) lines.push("# its parameters, as last shown (name,value,unit):", ...paramLines(compare.params));
     }
     lines.push((both ? [...COLUMNS, ...COMPARE_COLUMNS] : COLUMNS).join(","));
     for (let k = 0; k < this.rows; k++) {

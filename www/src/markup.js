@@ -201,5 +201,6 @@ export function showProblems(box, halted, lines) {
     box.append(el("p", "Check this widget's attributes:"), list);
   }
   box.hidden = !box.childElementCount;
-  return box.textContent ?? "";
+  // What is said: each paragraph and item its own sentence (textContent would run them together).
+  return [halted, lines.length ? "Check this widget's attributes:" : "", ...lines].filter(Boolean).join(" ");
 }
