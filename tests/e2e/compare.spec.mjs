@@ -187,3 +187,33 @@ test("the run's CSV gains the comparison's columns, the same values as the chart
   const later = await (await again.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
   expect(later).toMatch(/^# compare_dy_m, compare_floor_force_N: .*compare: k = 40000 N\/m$/m);
 });
+
+test("the read-off cursor reads the comparison too: its X on the response, its Δy on the chart", async ({ page }) => {
+  await host(page, 'preset="resonance" compare-damping="1600"');
+  await page.waitForTimeout(1200);
+  const w = widget(page);
+  await w.evaluate((el) => el.pause());
+  const label = (panel) =>
+    w.evaluate((el, panel) => {
+      const box = el.shadowRoot.querySelector(`.${panel} .cursor-wrap > div[aria-hidden]`);
+      const seen = box.children[3].cloneNode(true);
+      for (const e of seen.querySelectorAll(".sr")) e.remove();
+      return { shown: !box.hidden, text: [...seen.children].map((d) => d.textContent).join("\n") };
+    }, panel);
+  const hover = async (panel, fx, fy) => {
+    const canvas = w.locator(`.${panel} canvas`);
+    await canvas.scrollIntoViewIfNeeded();
+    const b = await canvas.boundingBox();
+    await page.mouse.move(b.x + fx * b.width, b.y + fy * b.height);
+  };
+  await hover("response", 0.5, 0.6);
+  const resp = await label("response");
+  expect(resp.shown).toBe(true);
+  const r = Number(/r\s*=?\s*([\d.]+)/.exec(resp.text)?.[1]);
+  const xc = Number(/compare X\s*=?\s*([\d.]+) mm/.exec(resp.text)?.[1]);
+  const want = await w.evaluate((el, r) => el.comparison.sim.steadyAmplitudeAt(r * el.derived.naturalFrequency) * 1000, r);
+  expect(Number(want.toPrecision(4))).toBe(xc);
+  await hover("chart", 0.25, 0.3); // within what the run has recorded so far
+  const chart = await label("chart");
+  expect(chart.text).toMatch(/compare\s*=?\s*-?[\d.]+(e-?\d+)? mm/);
+});

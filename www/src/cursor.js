@@ -1,10 +1,11 @@
 // The read-off cursor: a crosshair on a plot with the exact values under it.
 //
 //   strip chart        t and Δy, or t and F_floor (and the glued-down model's
-//                      force beside it), of the recorded sample nearest the
-//                      cursor, in the row (pane) it is in;
+//                      force, and a comparison's value, beside it), of the
+//                      recorded sample nearest the cursor, in the row (pane) it is in;
 //   frequency response r, θ̇ = r ω_n, and the theory's X(r) and φ(r) there
-//                      (steadyAmplitudeAt, phaseAt at ω = r ω_n);
+//                      (steadyAmplitudeAt, phaseAt at ω = r ω_n), and a
+//                      comparison's X;
 //   transmissibility   r, TR(r) and r² TR(r) (transmissibilityAt);
 //   phase lag          r and φ(r).
 //
@@ -113,16 +114,24 @@ class ChartReader {
       return { x, y: NaN, area, row, lines: [[["t", t]], [["", "not recorded yet"]]], speech: `t = ${t}: not recorded yet.` };
     }
     const t = `${d.t[i].toFixed(3)} s`;
+    // The machine compared against (see compare.js), at the same sample, where there is one.
+    const other = (v, unit, scale = 1) => (Number.isFinite(v) ? `${fmt(v * scale, 4)} ${unit}` : "");
     if (pos.row === "dy") {
       const dy = `${fmt(d.dy[i] * 1000, 4)} mm`;
-      return { x: m.xOfT(d.t[i]), y: m.yDy(d.dy[i]), area, row, lines: [[["t", t]], [["Δy", dy]]], speech: `t = ${t}, Δy = ${dy}.` };
+      const cmp = other(d.cmpDy[i], "mm", 1000);
+      /** @type {[string, string][][]} */
+      const lines = [[["t", t]], [["Δy", dy]]];
+      if (cmp) lines.push([["compare", cmp]]);
+      return { x: m.xOfT(d.t[i]), y: m.yDy(d.dy[i]), area, row, lines, speech: `t = ${t}, Δy = ${dy}${cmp ? `, comparison ${cmp}` : ""}.` };
     }
     const f = `${fmt(d.floor[i], 4)} N`;
-    const glued = Number.isFinite(d.glued[i]) ? `${fmt(d.glued[i], 4)} N` : "";
+    const glued = other(d.glued[i], "N");
+    const cmp = other(d.cmpFloor[i], "N");
     /** @type {[string, string][][]} */
     const lines = [[["t", t]], [["F_floor", f]]];
     if (glued) lines.push([["glued down", glued]]);
-    return { x: m.xOfT(d.t[i]), y: m.yF(d.floor[i]), area, row, lines, speech: `t = ${t}, floor force ${f}${glued ? `, glued-down model ${glued}` : ""}.` };
+    if (cmp) lines.push([["compare", cmp]]);
+    return { x: m.xOfT(d.t[i]), y: m.yF(d.floor[i]), area, row, lines, speech: `t = ${t}, floor force ${f}${glued ? `, glued-down model ${glued}` : ""}${cmp ? `, comparison ${cmp}` : ""}.` };
   }
 }
 
@@ -193,7 +202,12 @@ class RatioReader {
       const x = sim.steadyAmplitudeAt(w);
       const X = `${fmt(x * 1000, 4)} mm`;
       const phi = `${fmt(sim.phaseAt(w) * DEG, 4)}°`;
-      return at(Number.isFinite(x) ? x : m.yMax * 2, [["X", X], ["φ", phi]], `steady amplitude X = ${X}, phase lag φ = ${phi}`);
+      const g = this.el.comparison?.sim;
+      const xc = g ? `${fmt(g.steadyAmplitudeAt(w) * 1000, 4)} mm` : "";
+      /** @type {[string, string][]} */
+      const values = [["X", X], ["φ", phi]];
+      if (xc) values.push(["compare X", xc]);
+      return at(Number.isFinite(x) ? x : m.yMax * 2, values, `steady amplitude X = ${X}, phase lag φ = ${phi}${xc ? `, comparison X = ${xc}` : ""}`);
     }
     if (this.kind === "transmissibility") {
       const tr = sim.transmissibilityAt(w);
