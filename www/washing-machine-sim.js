@@ -1159,7 +1159,8 @@ export class WashingMachineSim extends HTMLElement {
     const said = this.watch.update({ speed, target: p.drumSpeed, wn: d.naturalFrequency, measured, hopping: hop, floorAmplitude: ft, weight });
     writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing);
     if (said.length) this.announce(said.join(" "));
-    this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop }, force);
+    const compare = this.comparison.sim ? { sim: this.comparison.sim, label: this.compareLabel } : null;
+    this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop, compare }, force);
     // The energy panel's words, at most once a second like the others'.
     if (this.shown.energy && (force || !(now - (this.energyDescribed ?? -Infinity) < 1000))) {
       this.energyDescribed = now;

@@ -217,3 +217,18 @@ test("the read-off cursor reads the comparison too: its X on the response, its �
   const chart = await label("chart");
   expect(chart.text).toMatch(/compare\s*=?\s*-?[\d.]+(e-?\d+)? mm/);
 });
+
+test("screen readers hear of the comparison in the chart's and the response's descriptions", async ({ page }) => {
+  await host(page, 'preset="resonance" compare-damping="1600"');
+  await page.waitForTimeout(1500);
+  const words = await widget(page).evaluate((el) => {
+    el.readouts(true);
+    return {
+      chart: el.shadowRoot.querySelector('[data-describe="chart"]').textContent,
+      response: el.shadowRoot.querySelector('[data-describe="response"]').textContent,
+      x: el.comparison.sim.steadyAmplitudeAt(el.sim.drumSpeedNow),
+    };
+  });
+  expect(words.chart).toMatch(/The compare machine \(c = 1600 N·s\/m\) moves ±[\d.]+ mm, drawn thinner in violet\./);
+  expect(words.response).toContain("the compare machine (c = 1600 N·s/m)'s X there is");
+});

@@ -78,9 +78,9 @@ export class Describer {
 
   /**
    * The words, and the sample table, at most once a second unless forced.
-   * @param {{sim: any, samples: import("./chart.js").SampleBuffer, window: number, wn: number, measured: number, magnification: number, hop: boolean}} s
+   * @param {{sim: any, samples: import("./chart.js").SampleBuffer, window: number, wn: number, measured: number, magnification: number, hop: boolean, compare?: {sim: any, label: string} | null}} s
    */
-  update({ sim, samples, window, wn, measured, magnification, hop }, force = false) {
+  update({ sim, samples, window, wn, measured, magnification, hop, compare = null }, force = false) {
     const now = performance.now();
     if (!force && now - this.last < RATE) return;
     this.last = now;
@@ -90,6 +90,7 @@ export class Describer {
     let amp = 0;
     let fMin = Infinity;
     let fMax = -Infinity;
+    let cmpAmp = 0; // the comparison's largest |Δy| in the window (see compare.js)
     const rows = [];
     if (samples.length) {
       const data = samples.data;
@@ -100,6 +101,7 @@ export class Describer {
         amp = Math.max(amp, Math.abs(data.dy[i]));
         fMin = Math.min(fMin, data.floor[i]);
         fMax = Math.max(fMax, data.floor[i]);
+        if (Math.abs(data.cmpDy[i]) > cmpAmp) cmpAmp = Math.abs(data.cmpDy[i]);
       }
       const n = samples.length - first;
       for (let j = 0; j < SAMPLE_ROWS && j < n; j++) {
@@ -117,13 +119,15 @@ export class Describer {
     );
     setText(
       d('[data-describe="chart"]'),
-      speed > 0
+      (speed > 0
         ? `Δy oscillates ±${mm(amp)} at ${fmt(speed)} rad/s, lagging the forcing by ${phase}°; over the last ${fmt(window)} s the floor force ranges from ${whole(fMin)} to ${whole(fMax)} N.`
-        : `The drum is at rest; Δy stays within ±${mm(amp)} over the last ${fmt(window)} s.`,
+        : `The drum is at rest; Δy stays within ±${mm(amp)} over the last ${fmt(window)} s.`) +
+        (compare ? ` The ${compare.label.replace(": ", " machine (")}) moves ±${mm(cmpAmp)}, drawn thinner in violet.` : ""),
     );
     setText(
       d('[data-describe="response"]'),
-      `Steady amplitude X against the frequency ratio r from 0 to ${fmt(this.rMax)}: largest ${mm(this.peak)} at r = ${fmt(this.peakR)}. Now r = ${fmt(speed / wn)}, where X is ${mm(x)}${Number.isFinite(measured) ? ` and the measured amplitude ${mm(measured)}` : ""}.`,
+      `Steady amplitude X against the frequency ratio r from 0 to ${fmt(this.rMax)}: largest ${mm(this.peak)} at r = ${fmt(this.peakR)}. Now r = ${fmt(speed / wn)}, where X is ${mm(x)}${Number.isFinite(measured) ? ` and the measured amplitude ${mm(measured)}` : ""}` +
+        (compare ? `; the ${compare.label.replace(": ", " machine (")})'s X there is ${mm(compare.sim.steadyAmplitudeAt(speed))}.` : "."),
     );
   }
 }
