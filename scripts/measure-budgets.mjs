@@ -3,10 +3,16 @@
 // WebKitGTK through WebDriver (tests/engines/drivers.mjs; WMS_BUDGET_RUNS runs
 // per engine, default 5, WMS_BUDGET_ENGINES=chromium,firefox to choose), one
 // column per engine; the others in headless Chromium through Playwright
-// (WMS_BUDGET_ONLY=engines skips them).
+// (WMS_BUDGET_ONLY=engines skips them). WMS_BUDGET_PORT sets the pages' port
+// (default 4183), WMS_BUDGET_DRIVER_PORT the first of the drivers' four
+// (default the pages' port + 1). WMS_BUDGET_BREAKDOWN=1 also times each
+// panel's draw, the step and the readouts inside every frame of the one-widget
+// runs (performance.now() spans around the element's methods; the scene is
+// the rest of draw()), and prints their medians and means per frame.
 //   1. bytes the embed transfers (JS, wasm, CSS), gzipped at level 9;
 //   2. script time per frame for one playing widget (its own step + draw
-//      work), from the element's frameStats() after 5 s of a spin-up;
+//      work), from the element's frameStats() after 5 s of a spin-up: with
+//      the default panels, and with every panel;
 //   3. frame rate with twelve playing widgets on one page;
 //   4. time from navigation to the first frame drawn, served from localhost;
 //   5. the embed page's transfer and the single file's size, gzipped;
@@ -127,15 +133,20 @@ server.close();
 async function perEngine() {
   const runs = Number(process.env.WMS_BUDGET_RUNS ?? 5);
   const wanted = process.env.WMS_BUDGET_ENGINES?.split(",");
-  const list = engines(4184, toolchainEnv()).filter((e) => !wanted || wanted.includes(e.name));
-  const rows = { one: [], p95: [], fps: [], gap: [], script: [] };
+  const pagePort = Number(process.env.WMS_BUDGET_PORT ?? 4183);
+  const list = engines(Number(process.env.WMS_BUDGET_DRIVER_PORT ?? pagePort + 1), toolchainEnv()).filter((e) => !wanted || wanted.includes(e.name));
+  const rows = { one: [], p95: [], all: [], allP95: [], fps: [], gap: [], script: [] };
+  const breakdown = ["1", "calls"].includes(process.env.WMS_BUDGET_BREAKDOWN ?? "");
+  const calls = process.env.WMS_BUDGET_BREAKDOWN === "calls";
+  /** Per engine and page: the per-frame spans of every run, joined. @type {Record<string, Record<string, number[]>>} */
+  const spans = {};
   const fmt = (v, d) => {
     const m = median(v);
     return v.length > 1 ? `${m.toFixed(d)} (${Math.min(...v).toFixed(d)}–${Math.max(...v).toFixed(d)})` : m.toFixed(d);
   };
   const versions = [];
   // Cross-origin isolated pages, so that frameStats() reads a fine clock in every engine.
-  const isolated = await start(DIST, Number(process.env.WMS_BUDGET_PORT ?? 4183), { isolate: true });
+  const isolated = await start(DIST, pagePort, { isolate: true });
   const base = isolated.url;
   for (const engine of list) {
     const { driver, stop } = await startSession(engine, console.log);
@@ -155,17 +166,31 @@ async function perEngine() {
           if (await driver.executeScript('return [...document.querySelectorAll("washing-machine-sim")].every((el) => el.sim && Number.isFinite(el.firstFrameAt))')) return;
         throw new Error(`${engine.name}: the widgets never drew`);
       };
-      const one = [], p95 = [], fps = [], gap = [], script = [];
-      for (let run = 0; run < runs; run++) {
+      const one = [], p95 = [], all = [], allP95 = [], fps = [], gap = [], script = [];
+      // A fresh load of the spin-up, read after 5 s: its frameStats(), and with WMS_BUDGET_BREAKDOWN the spans.
+      const spinUp = async (query, name) => {
         await driver.get("about:blank");
         await size(1280, 1000);
-        await driver.get(`${base}/index.html?preset=spinup`);
+        await driver.get(`${base}/index.html?preset=spinup${query}`);
         await ready();
         if (!(await driver.executeScript("return crossOriginIsolated"))) throw new Error(`${engine.name}: the page is not cross-origin isolated`);
+        if (breakdown) await driver.executeScript(spanScript(calls));
         await new Promise((ok) => setTimeout(ok, 5000));
         const s = await driver.executeScript('return document.querySelector("washing-machine-sim").frameStats()');
+        if (breakdown) {
+          const got = await driver.executeScript("return window.__wmsSpans.splice(0)");
+          const into = (spans[`${engine.name}, ${name}`] ??= {});
+          for (const frame of got) for (const [k, v] of Object.entries(frame)) (into[k] ??= []).push(v);
+        }
+        return s;
+      };
+      for (let run = 0; run < runs; run++) {
+        const s = await spinUp("", "default panels");
         one.push(s.median);
         p95.push(s.p95);
+        const a = await spinUp(`&panels=${encodeURIComponent("scene chart response controls equation energy transmissibility phase")}`, "every panel");
+        all.push(a.median);
+        allP95.push(a.p95);
 
         await driver.get("about:blank");
         await size(1800, 2400);
@@ -196,6 +221,8 @@ async function perEngine() {
       }
       rows.one.push(fmt(one, 2));
       rows.p95.push(fmt(p95, 2));
+      rows.all.push(fmt(all, 2));
+      rows.allP95.push(fmt(allP95, 2));
       rows.fps.push(fmt(fps, 1));
       rows.gap.push(fmt(gap, 1));
       rows.script.push(fmt(script, 2));
@@ -209,7 +236,79 @@ async function perEngine() {
   console.log(`| | ${list.map((e) => e.name).join(" | ")} |\n|---|${list.map(() => "---").join("|")}|`);
   console.log(`| one widget, all panels, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.one.join(" | ")} |`);
   console.log(`| the same, p95 per frame, ms | ${rows.p95.join(" | ")} |`);
+  console.log(`| one widget, every panel, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.all.join(" | ")} |`);
+  console.log(`| the same, p95 per frame, ms | ${rows.allP95.join(" | ")} |`);
   console.log(`| twelve widgets: frames/s (budget 60) | ${rows.fps.join(" | ")} |`);
   console.log(`| twelve widgets: median frame interval, ms | ${rows.gap.join(" | ")} |`);
   console.log(`| twelve widgets: summed median script per frame, ms | ${rows.script.join(" | ")} |`);
+  for (const [name, by] of Object.entries(spans)) {
+    const frames = by.total?.length ?? 0;
+    const mean = (v) => v.reduce((a, b) => a + b, 0) / v.length;
+    const parts = Object.entries(by)
+      .filter(([k, v]) => !k.includes(".") || mean(v) >= 0.005)
+      .sort(([a], [b]) => (a < b ? -1 : 1))
+      .map(([k, v]) => `${k} ${median(v).toFixed(3)}/${mean(v).toFixed(3)}`);
+    console.log(`breakdown ${name} (${frames} frames), ms per frame, median/mean: ${parts.join(", ")}`);
+  }
+}
+
+/**
+ * Injected with WMS_BUDGET_BREAKDOWN: times the element's frame and, inside
+ * it, the step, each panel's draw and the readouts; the scene is draw() less
+ * the panels it calls. Each frame's spans go to window.__wmsSpans. With
+ * `calls` (WMS_BUDGET_BREAKDOWN=calls) every 2D-context method and style
+ * setter is timed too, as "panel.method" (the wrapping adds its own cost).
+ */
+function spanScript(calls) {
+  return `
+  const el = document.querySelector("washing-machine-sim");
+  const acc = {};
+  const out = (window.__wmsSpans = []);
+  let current = "other";
+  const wrap = (obj, name, label) => {
+    if (!obj || typeof obj[name] !== "function") return;
+    const f = obj[name];
+    obj[name] = function (...a) {
+      const outer = current;
+      if (label !== "draw") current = label;
+      else current = "scene";
+      const t = performance.now();
+      try { return f.apply(this, a); } finally { acc[label] = (acc[label] ?? 0) + performance.now() - t; current = outer; }
+    };
+  };
+  if (${calls}) {
+    const P = CanvasRenderingContext2D.prototype;
+    for (const name of Object.getOwnPropertyNames(P)) {
+      const d = Object.getOwnPropertyDescriptor(P, name);
+      if (typeof d.value === "function" && name !== "constructor") {
+        const f = d.value;
+        P[name] = function (...a) {
+          const t = performance.now();
+          try { return f.apply(this, a); } finally { const k = current + "." + name; acc[k] = (acc[k] ?? 0) + performance.now() - t; }
+        };
+      } else if (d.set && ["font", "fillStyle", "strokeStyle", "globalAlpha", "lineWidth", "textAlign"].includes(name)) {
+        const set = d.set;
+        Object.defineProperty(P, name, { ...d, set(v) {
+          const t = performance.now();
+          try { set.call(this, v); } finally { const k = current + ".=" + name; acc[k] = (acc[k] ?? 0) + performance.now() - t; }
+        } });
+      }
+    }
+  }
+  wrap(el, "advance", "step");
+  wrap(el, "readouts", "readouts");
+  wrap(el, "draw", "draw");
+  const panels = { chart: el.chart, response: el.response, transmissibility: el.trPlot, phase: el.phasePlot, energy: el.energy };
+  const shown = Object.keys(panels).filter((k) => el.shown?.[k]);
+  for (const k of shown) wrap(panels[k], "draw", k);
+  const frame = el.frame;
+  el.frame = function (dt) {
+    for (const k of Object.keys(acc)) acc[k] = 0;
+    const t = performance.now();
+    frame.call(this, dt);
+    const f = { total: performance.now() - t, ...acc };
+    f.scene = f.draw - shown.reduce((s, k) => s + (f[k] ?? 0), 0);
+    delete f.draw;
+    out.push(f);
+  };`;
 }
