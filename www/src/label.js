@@ -192,6 +192,8 @@ export class TextSlot {
     this.w = 0;
     this.pad = 2;
     this.base = 0;
+    /** Where the last copy went on the target, CSS px (the whole small canvas). */
+    this.drawn = { x: 0, y: 0, w: 0, h: 0 };
   }
   /** Same contract as stampLabel. @param {CanvasRenderingContext2D} ctx @param {string} text @param {number} scale */
   draw(ctx, text, x, y, scale, o) {
@@ -216,7 +218,8 @@ export class TextSlot {
     const left = o.align === "right" ? x - this.w : o.align === "center" ? x - this.w / 2 : x;
     const dx = Math.round((left - this.pad) * scale) / scale;
     const dy = Math.round((y - this.base) * scale) / scale;
-    ctx.drawImage(this.canvas, dx, dy, this.canvas.width / scale, this.canvas.height / scale);
+    this.drawn = { x: dx, y: dy, w: this.canvas.width / scale, h: this.canvas.height / scale };
+    ctx.drawImage(this.canvas, dx, dy, this.drawn.w, this.drawn.h);
     return { x: left, y: y - o.size * 0.95, w: this.w, h: o.size * 1.2 };
   }
 }

@@ -7,14 +7,21 @@
 // since the last frame is drawn as a blur instead of a wagon-wheel illusion.
 // Text is copied from small canvases drawn off the page (cached while it
 // stays the same), so no font is set on this canvas per frame.
+// What stays put (floor, the equilibrium and free-length lines, the fixed
+// captions) is drawn once into a layer; each frame only the rectangles the
+// moving parts covered last time are restored from it, and the moving parts
+// (feet, housing, drum, Δy arrow, changing text) are drawn over it. A frame
+// whose picture would not change (paused, nothing new) draws nothing.
 
+import { Layer } from "./canvas.js";
 import { textSize, stampLabel, labelWidth, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
 
 const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
 
-const textSlots = new WeakMap(); // surface → its slots for text that changes
+/** Per surface: the text slots, the static layer and its boxes, and what the last frame drew. */
+const states = new WeakMap();
 
 /**
  * @param {import("./canvas.js").Surface} s
@@ -59,47 +66,83 @@ export function drawScene(s, c, st) {
   if (sagClipped) sagPx = sagLimit;
   const freeY = eqY - sagPx;
 
-  /** @type {{text: string, x: number, y: number, w: number, h: number}[]} */
-  const boxes = [];
-
-  // Floor, the equilibrium and free-length lines, the fixed captions: a few
-  // strokes, and text copied from cached bitmaps (copying a whole prepared
-  // layer each frame cost more, in Firefox, than drawing these).
-  s.clear();
-  const g = ctx;
-  const sl = (text, x, y, align, color) => boxes.push({ text, ...stampLabel(g, text, x, y, s.scale, { size, align, color }) });
-  g.strokeStyle = c.fg;
-  g.lineWidth = 2;
-  line(g, 0, floorY, w, floorY);
-  g.lineWidth = 1;
-  g.strokeStyle = c.grid;
-  g.beginPath();
-  for (let x = -10; x < w; x += 12) {
-    g.moveTo(x + 10, floorY + 1);
-    g.lineTo(x, floorY + 11);
-  }
-  g.stroke();
-  // Equilibrium: where the housing's bottom rests when Δy = 0, y_eq above the floor.
-  g.setLineDash([5, 4]);
-  g.strokeStyle = c.muted;
-  line(g, 8, eqY, w - 8, eqY);
-  // Free length: where the housing's bottom would be on unloaded springs,
-  // a dashed mark beside the housing, with the sag between it and the line.
-  if (sagPx > 2) {
-    g.setLineDash([2, 3]);
-    line(g, left - 30, freeY, left - 4, freeY);
+  let state = states.get(s);
+  if (!state) states.set(s, (state = { slots: [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()], layer: new Layer(), boxes: [], rects: [], frame: "" }));
+  const timeText = st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`;
+  const eqText = h >= 220 ? `y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}` : "";
+  const magText = `motion magnified ×${st.magnification}`;
+  const layer = state.layer;
+  const fresh = layer.stale(s, `${c.fg},${c.grid},${c.muted},${size},${floorY},${eqY},${freeY},${left},${sagPx > 2}|${timeText}|${eqText}|${magText}`);
+  if (fresh) {
+    // Floor, the equilibrium and free-length lines, the fixed captions.
+    const g = layer.ctx;
+    const boxes = (state.boxes = []);
+    const sl = (text, x, y, align, color) => boxes.push({ text, ...stampLabel(g, text, x, y, s.scale, { size, align, color }) });
+    g.strokeStyle = c.fg;
+    g.lineWidth = 2;
+    line(g, 0, floorY, w, floorY);
+    g.lineWidth = 1;
+    g.strokeStyle = c.grid;
+    g.beginPath();
+    for (let x = -10; x < w; x += 12) {
+      g.moveTo(x + 10, floorY + 1);
+      g.lineTo(x, floorY + 11);
+    }
+    g.stroke();
+    // Equilibrium: where the housing's bottom rests when Δy = 0, y_eq above the floor.
+    g.setLineDash([5, 4]);
+    g.strokeStyle = c.muted;
+    line(g, 8, eqY, w - 8, eqY);
+    // Free length: where the housing's bottom would be on unloaded springs,
+    // a dashed mark beside the housing, with the sag between it and the line.
+    if (sagPx > 2) {
+      g.setLineDash([2, 3]);
+      line(g, left - 30, freeY, left - 4, freeY);
+      g.setLineDash([]);
+      const bx = left - 17;
+      line(g, bx, freeY, bx, eqY);
+      line(g, bx - 3, freeY, bx + 3, freeY);
+      if (h >= 220 && left - 34 - labelWidth(g, "free length", size) >= 4) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
+    }
     g.setLineDash([]);
-    const bx = left - 17;
-    line(g, bx, freeY, bx, eqY);
-    line(g, bx - 3, freeY, bx + 3, freeY);
-    if (h >= 220 && left - 34 - labelWidth(g, "free length", size) >= 4) sl("free length", left - 34, freeY + size * 0.35, "right", c.muted);
+    sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
+    sl(timeText, 8, size * 2.6, "left", c.muted);
+    // Below the floor, where a small scene has no room for it.
+    if (eqText) sl(eqText, 8, h - 5, "left", c.muted);
+    sl(magText, w - 8, size * 1.3, "right", c.muted);
   }
-  g.setLineDash([]);
-  sl("equilibrium", 8, eqY + size * 1.2, "left", c.muted);
-  sl(st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`, 8, size * 2.6, "left", c.muted);
-  // Below the floor, where a small scene has no room for it.
-  if (h >= 220) sl(`y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}`, 8, h - 5, "left", c.muted);
-  sl(`motion magnified ×${st.magnification}`, w - 8, size * 1.3, "right", c.muted);
+  // Where the feet are, for descriptions and tests (CSS px).
+  s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
+  const slots = state.slots;
+  const timeNow = `t = ${st.time.toFixed(2)} s`;
+  const frame = `${layer.key}|${c["machine-edge"]},${c.machine},${c.drum},${c.clothes},${c.accent},${c.warn},${c.fg}|${dyPx},${st.theta},${st.dTheta},${st.eccentricity},${hop},${lift},${footY},${timeNow},${st.clearance},${clipped},${!!st.mayFly}`;
+  if (!fresh && frame === state.frame) return state.last;
+  state.frame = frame;
+  // Back to the static picture: all of it on a new layer, else where the moving parts were.
+  const k = s.scale;
+  const ky = s.scaleY;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  if (fresh) {
+    ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
+    ctx.drawImage(layer.canvas, 0, 0);
+  } else {
+    for (const r of state.rects) {
+      const x0 = Math.max(0, Math.floor(r.x * k) - 1);
+      const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
+      const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
+      const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
+      if (x1 <= x0 || y1 <= y0) continue;
+      ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
+      ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+    }
+  }
+  s.reset();
+  /** @type {{text: string, x: number, y: number, w: number, h: number}[]} */
+  const boxes = [...state.boxes];
+  const ax = left + bodyW + Math.min(18, w * 0.04);
+  // What the moving parts below can cover (CSS px): the housing from its top
+  // to the floor, the feet, the Δy arrow; the text slots add their own.
+  const rects = [{ x: Math.min(left, footL - 12) - 4, y: top - 4, w: Math.max(left + bodyW, ax + 5) - Math.min(left, footL - 12) + 8, h: Math.max(floorY, footY) - top + 8 }];
 
   // Feet: a spring on the left, a dashpot on the right.
   ctx.strokeStyle = hop ? c.warn : c["machine-edge"];
@@ -111,8 +154,6 @@ export function drawScene(s, c, st) {
     // Foot pads, so a lifted foot reads as a foot.
     for (const x of [footL, footR]) line(ctx, x - 7, footY, x + 7, footY);
   }
-  // Where the feet are, for descriptions and tests (CSS px).
-  s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
   // Housing.
   ctx.fillStyle = c.machine;
   ctx.strokeStyle = c["machine-edge"];
@@ -179,7 +220,6 @@ export function drawScene(s, c, st) {
   ctx.fill();
 
   // Δy arrow from the equilibrium line to the housing's bottom.
-  const ax = left + bodyW + Math.min(18, w * 0.04);
   if (Math.abs(dyPx) > 3) {
     ctx.strokeStyle = c.accent;
     ctx.fillStyle = c.accent;
@@ -194,15 +234,18 @@ export function drawScene(s, c, st) {
   }
   // Text that moves or changes, copied from small canvases off the page
   // (setting a font on this canvas would make the page recompute its style).
-  let slots = textSlots.get(s);
-  if (!slots) textSlots.set(s, (slots = [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()]));
-  const put = (i, text, x, y, align, color, weight = "") => boxes.push({ text, ...slots[i].draw(ctx, text, x, y, s.scale, { size, align, color, weight }) });
+  const put = (i, text, x, y, align, color, weight = "") => {
+    boxes.push({ text, ...slots[i].draw(ctx, text, x, y, s.scale, { size, align, color, weight }) });
+    rects.push(slots[i].drawn);
+  };
   // The Δy label beside the arrow, on the housing's side of the dashed line, never on it.
   put(0, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
-  put(1, `t = ${st.time.toFixed(2)} s`, 8, size * 1.3, "left", c.fg);
+  put(1, timeNow, 8, size * 1.3, "left", c.fg);
   if (clipped) put(2, "(clipped)", w - 8, size * 2.6, "right", c.muted);
   if (hop) put(3, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
   else if (lift > 0) put(3, `in the air: ${fmt((st.clearance ?? 0) * 1000, 2)} mm above the floor`, w / 2, size * 3.9, "center", c.warn, "600");
+  state.rects = rects;
+  state.last = boxes;
   return boxes;
 }
 
