@@ -24,9 +24,11 @@ export class ResponsePlot {
     // Axes, grid and curve change only with the parameters, the size or the
     // theme, so they are drawn once into this layer and copied each frame.
     this.layer = new Layer();
+    /** The layer with the trail's final points stroked over it. */
+    this.base = new Layer();
     this.lastFrame = "";
     this.version = 0;
-    /** What the canvas shows of the trail and markers (for partial repaints). @type {{key: string, n: number, lastR: number, lastX: number, marks: {x: number, y: number, w: number, h: number}[]} | null} */
+    /** What the canvas shows over the base: the layer it came from, the trail's points in the base, and the boxes of what was drawn over it (CSS px), for partial repaints. @type {{key: string, based: number, marks: {x: number, y: number, w: number, h: number}[]} | null} */
     this.drawn = null;
   }
 
@@ -61,6 +63,7 @@ export class ResponsePlot {
   clearTrail() {
     this.trail.n = 0;
     this.lastFrame = "";
+    this.drawn = null;
   }
 
   /** Appends a point to the measured trace, or with `replace` moves the latest one. */
@@ -93,78 +96,82 @@ export class ResponsePlot {
     const frame = `${q(X(o.rNow))},${q(Y(o.xNow))},${q(Y(o.measured))},${q(X(o.rTarget))},${this.trail.n},${this.layer.key}`;
     if (frame === this.lastFrame) return;
     this.lastFrame = frame;
-    // Only what moved is painted again: the markers' last places (from the
-    // layer, with the trail through them) and the trail's new stretch. After
-    // a new layer, or a cleared trail, all of it.
+    // Only what moved is painted again. The trail's points up to the one
+    // before last are final (addTrail with replace moves only the last):
+    // they are stroked, one polyline, into a base picture over the layer,
+    // made again when 32 more are final. Each frame the rectangles that the
+    // newer stretch and the markers covered are restored from it and those
+    // are drawn again. After a new layer, or a cleared trail, all of it.
     const t = this.trail;
     const d = this.drawn;
-    // A trail that grew or moved is painted whole (a partial repaint left stale
-    // pixels of its moved end now and then); only markers moving over an
-    // unchanged trail are patched.
-    const lastR = t.n ? t.r[t.n - 1] : NaN;
-    const lastX = t.n ? t.x[t.n - 1] : NaN;
-    const whole = !d || d.key !== this.layer.key || t.n !== d.n || !Object.is(lastR, d.lastR) || !Object.is(lastX, d.lastX);
-    const trail = (from, clipRect) => {
-      if (t.n - from < 2) return;
-      ctx.save();
-      ctx.beginPath();
-      if (clipRect) {
-        const x0 = Math.max(p.x, clipRect.x);
-        const y0 = Math.max(p.y, clipRect.y);
-        ctx.rect(x0, y0, Math.min(p.x + p.w, clipRect.x + clipRect.w) - x0, Math.min(p.y + p.h, clipRect.y + clipRect.h) - y0);
-      } else ctx.rect(p.x, p.y, p.w, p.h);
-      ctx.clip();
-      ctx.lineJoin = "round";
-      ctx.lineCap = "round";
-      ctx.strokeStyle = c.accent;
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      let px = X(t.r[from]);
-      let py = Y(t.x[from]);
-      ctx.moveTo(px, py);
-      for (let i = from + 1; i < t.n; i++) {
+    const settled = Math.max(0, t.n - 1);
+    const base = this.base;
+    /** Strokes the trail through points [from, to] (clipped to the plot). */
+    const trail = (g, from, to) => {
+      if (to - from < 1) return;
+      g.save();
+      g.beginPath();
+      g.rect(p.x, p.y, p.w, p.h);
+      g.clip();
+      g.lineJoin = "round";
+      g.lineCap = "round";
+      g.strokeStyle = c.accent;
+      g.lineWidth = 1.5;
+      g.beginPath();
+      g.moveTo(X(t.r[from]), Y(t.x[from]));
+      for (let i = from + 1; i <= to; i++) g.lineTo(X(t.r[i]), Y(t.x[i]));
+      g.stroke();
+      g.restore();
+    };
+    /** The box around points [from, to] and the line's width, CSS px. */
+    const around = (from, to) => {
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (let i = Math.max(0, from); i <= to; i++) {
         const x = X(t.r[i]);
         const y = Y(t.x[i]);
-        // Within a clip, only the segments that can reach it.
-        const away = clipRect && (Math.max(x, px) < clipRect.x - 2 || Math.min(x, px) > clipRect.x + clipRect.w + 2 || Math.max(y, py) < clipRect.y - 2 || Math.min(y, py) > clipRect.y + clipRect.h + 2);
-        if (away) ctx.moveTo(x, y);
-        else ctx.lineTo(x, y);
-        px = x;
-        py = y;
+        x0 = Math.min(x0, x);
+        x1 = Math.max(x1, x);
+        y0 = Math.min(y0, y);
+        y1 = Math.max(y1, y);
       }
-      ctx.stroke();
-      ctx.restore();
+      return { x: x0 - 2, y: y0 - 2, w: x1 - x0 + 4, h: y1 - y0 + 4 };
     };
-    if (whole) {
-      s.clear();
-      this.layer.drawTo(s);
-      trail(0, null);
+    const k = s.scale;
+    const ky = s.scaleY;
+    let based = d ? d.based : 0;
+    if (!d || d.key !== this.layer.key || settled < d.based || settled - d.based >= 32) {
+      based = settled;
+      base.key = "";
+      base.stale(s, "base");
+      base.ctx.setTransform(1, 0, 0, 1, 0, 0);
+      base.ctx.drawImage(this.layer.canvas, 0, 0);
+      base.ctx.setTransform(k, 0, 0, ky, 0, 0);
+      trail(base.ctx, 0, based - 1);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
+      ctx.drawImage(base.canvas, 0, 0);
     } else {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
       for (const r of d.marks) {
-        // Whole device pixels around the old marker, restored from the layer.
-        const k = s.scale;
-        const x0 = Math.floor(r.x * k);
-        const y0 = Math.floor(r.y * k);
-        const x1 = Math.ceil((r.x + r.w) * k);
-        const y1 = Math.ceil((r.y + r.h) * k);
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        // Whole device pixels around what was drawn, restored from the base.
+        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
+        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
+        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
+        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
+        if (x1 <= x0 || y1 <= y0) continue;
         ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-        ctx.drawImage(this.layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-        s.reset();
-        trail(0, { x: x0 / k, y: y0 / k, w: (x1 - x0) / k, h: (y1 - y0) / k });
+        ctx.drawImage(base.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
       }
-      trail(Math.max(0, d.n - 2), null);
     }
+    s.reset();
     /** @type {{x: number, y: number, w: number, h: number}[]} */
     const marks = [];
     const mark = (x, y, r) => marks.push({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
-    // The trail's last stretch too: its end may yet move (addTrail with replace).
+    // The trail beyond the base, from a point before its end so that the join is drawn as in one polyline.
     if (t.n > 1) {
-      const xa = X(t.r[t.n - 2]);
-      const ya = Y(t.x[t.n - 2]);
-      const xb = X(t.r[t.n - 1]);
-      const yb = Y(t.x[t.n - 1]);
-      marks.push({ x: Math.min(xa, xb) - 2, y: Math.min(ya, yb) - 2, w: Math.abs(xb - xa) + 4, h: Math.abs(yb - ya) + 4 });
+      const from = Math.max(0, based - 2);
+      trail(ctx, from, t.n - 1);
+      marks.push(around(from, t.n - 1));
     }
     // The markers are not clipped to the plot: the top margin leaves room
     // for a ring at the top of the scale.
@@ -199,7 +206,7 @@ export class ResponsePlot {
         mark(X(o.rNow), Y(o.measured), 11);
       }
     }
-    this.drawn = { key: this.layer.key, n: t.n, lastR, lastX, marks };
+    this.drawn = { key: this.layer.key, based, marks };
   }
 
   /** Axes, grid, the theory curve (and its ghost) and the legend; returns the mapping. */
