@@ -42,6 +42,10 @@ export class RatioPlot {
     this.rMax = 3;
     this.top = 10;
     this.layer = new Layer();
+    /** The layer with the trail's final points stroked over it. */
+    this.base = new Layer();
+    /** What the canvas shows over the base, for partial repaints (null: paint all). @type {{frame: string, based: number, colors: string, marks: {x: number, y: number, w: number, h: number}[]} | null} */
+    this.drawn = null;
     this.version = 0;
     this.trail = { r: new Float64Array(1200), v: new Float64Array(1200), n: 0 };
     /** The live and measured values last drawn, for tests and descriptions. */
@@ -77,6 +81,7 @@ export class RatioPlot {
 
   clearTrail() {
     this.trail.n = 0;
+    this.drawn = null;
   }
 
   /** A measured point (r, value) of the trace; with `replace` the latest one moves. */
@@ -108,32 +113,104 @@ export class RatioPlot {
     const yOf = tr
       ? (v) => pad.t + ph * (1 - (Math.log10(Math.max(v, LO)) - Math.log10(LO)) / (Math.log10(this.top) - Math.log10(LO)))
       : (v) => pad.t + ph * (1 - v / 180);
-    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.bg}`)) this.drawStatic(this.layer.ctx, c, size, pad, pw, ph, xOf, yOf, rows);
-    s.clear();
-    this.layer.drawTo(s);
-    // The measured trace and point, then the live point on the curve.
+    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.bg}`)) {
+      this.drawStatic(this.layer.ctx, c, size, pad, pw, ph, xOf, yOf, rows);
+      this.drawn = null;
+    }
+    const inRange = o.rNow >= this.rMin && o.rNow <= this.rMax;
+    const showMeasured = Number.isFinite(o.measured) && inRange;
+    const showTheory = Number.isFinite(o.theory) && inRange;
+    // Nothing to do when nothing would move by half a pixel.
+    const q = (v) => Math.round(v * 2);
     const t = this.trail;
+    const colors = `${c["accent-2"]},${c.ok}`;
+    const frame = `${this.layer.key}|${t.n},${t.n ? q(xOf(t.r[t.n - 1])) + "," + q(yOf(t.v[t.n - 1])) : ""}|${showMeasured ? q(xOf(o.rNow)) + "," + q(yOf(o.measured)) : ""}|${showTheory ? q(xOf(o.rNow)) + "," + q(yOf(o.theory)) : ""}|${colors}`;
+    if (this.drawn && frame === this.drawn.frame) return;
+    // The trail's points before the last are final (addTrail with replace
+    // moves only the last). They are stroked, one polyline, into a base
+    // picture over the layer, made again when 32 more are final; each frame
+    // only the rectangles that the newer stretch and the points covered are
+    // restored from it and drawn again, that stretch from a point before the
+    // base's end so that its join is drawn as in one polyline.
+    const settled = Math.max(0, t.n - 1);
+    const d = this.drawn;
+    const base = this.base;
+    const trail = (g, from, to) => {
+      if (to - from < 1) return;
+      g.strokeStyle = c["accent-2"];
+      g.lineWidth = 2;
+      g.beginPath();
+      g.moveTo(xOf(t.r[from]), yOf(t.v[from]));
+      for (let i = from + 1; i <= to; i++) g.lineTo(xOf(t.r[i]), yOf(t.v[i]));
+      g.stroke();
+    };
+    // The box around points [from, to], with room for the line's mitred joins.
+    const around = (from, to) => {
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (let i = Math.max(0, from); i <= to; i++) {
+        const x = xOf(t.r[i]);
+        const y = yOf(t.v[i]);
+        x0 = Math.min(x0, x);
+        x1 = Math.max(x1, x);
+        y0 = Math.min(y0, y);
+        y1 = Math.max(y1, y);
+      }
+      return { x: x0 - 11, y: y0 - 11, w: x1 - x0 + 22, h: y1 - y0 + 22 };
+    };
+    const k = s.scale;
+    const ky = s.scaleY;
+    let based = d ? d.based : 0;
+    if (!d || settled < d.based || d.colors !== colors || settled - d.based >= 32) {
+      based = settled;
+      base.key = "";
+      base.stale(s, "base");
+      base.ctx.setTransform(1, 0, 0, 1, 0, 0);
+      base.ctx.drawImage(this.layer.canvas, 0, 0);
+      base.ctx.setTransform(k, 0, 0, ky, 0, 0);
+      trail(base.ctx, 0, based - 1);
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
+      ctx.drawImage(base.canvas, 0, 0);
+    } else {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      for (const r of d.marks) {
+        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
+        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
+        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
+        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
+        if (x1 <= x0 || y1 <= y0) continue;
+        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
+        ctx.drawImage(base.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+      }
+    }
+    s.reset();
+    const marks = [];
+    // The trail beyond the base, then the measured point and the live point on the curve.
+    if (t.n > 1) {
+      const from = Math.max(0, based - 2);
+      trail(ctx, from, t.n - 1);
+      marks.push(around(from, t.n - 1));
+    }
     ctx.strokeStyle = c["accent-2"];
     ctx.lineWidth = 2;
-    ctx.beginPath();
-    for (let i = 0; i < t.n; i++) {
-      const x = xOf(t.r[i]);
-      const y = yOf(t.v[i]);
-      if (i) ctx.lineTo(x, y);
-      else ctx.moveTo(x, y);
-    }
-    ctx.stroke();
-    if (Number.isFinite(o.measured) && o.rNow >= this.rMin && o.rNow <= this.rMax) {
+    if (showMeasured) {
+      const x = xOf(o.rNow);
+      const y = yOf(o.measured);
       ctx.beginPath();
-      ctx.arc(xOf(o.rNow), yOf(o.measured), 6, 0, 2 * Math.PI);
+      ctx.arc(x, y, 6, 0, 2 * Math.PI);
       ctx.stroke();
+      marks.push({ x: x - 8, y: y - 8, w: 16, h: 16 });
     }
-    if (Number.isFinite(o.theory) && o.rNow >= this.rMin && o.rNow <= this.rMax) {
+    if (showTheory) {
+      const x = xOf(o.rNow);
+      const y = yOf(o.theory);
       ctx.fillStyle = c.ok;
       ctx.beginPath();
-      ctx.arc(xOf(o.rNow), yOf(o.theory), 4, 0, 2 * Math.PI);
+      ctx.arc(x, y, 4, 0, 2 * Math.PI);
       ctx.fill();
+      marks.push({ x: x - 6, y: y - 6, w: 12, h: 12 });
     }
+    this.drawn = { frame, based, marks, colors };
   }
 
   /** The legend's entries laid out in rows that fit width `w`: [text, colour key, x][] per row. */
