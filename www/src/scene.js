@@ -9,7 +9,7 @@
 // stays the same), so no font is set on this canvas per frame.
 // What stays put (floor, the equilibrium and free-length lines, the fixed
 // captions) is drawn once into a layer; each frame only the rectangles the
-// moving parts covered last time are restored from it, and the moving parts
+// moving parts covered last time are cleared and restored from its bands, and the moving parts
 // (feet, housing, drum, Δy arrow, changing text) are drawn over it. A frame
 // whose picture would not change (paused, nothing new) draws nothing.
 
@@ -67,7 +67,7 @@ export function drawScene(s, c, st) {
   const freeY = eqY - sagPx;
 
   let state = states.get(s);
-  if (!state) states.set(s, (state = { slots: [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()], layer: new Layer(), boxes: [], rects: [], frame: "" }));
+  if (!state) states.set(s, (state = { slots: [new TextSlot(), new TextSlot(), new TextSlot(), new TextSlot()], layer: new Layer(), boxes: [], bands: [], rects: [], frame: "" }));
   const timeText = st.timeScale === 1 ? "real time" : `slow motion ×${st.timeScale}`;
   const eqText = h >= 220 ? `y_eq = ${fmt(st.equilibrium * 1000, 4)} mm, sag m_T g/k = ${fmt(st.sag * 1000, 2)} mm${sagClipped ? " (not to scale)" : ""}` : "";
   const magText = `motion magnified ×${st.magnification}`;
@@ -110,6 +110,29 @@ export function drawScene(s, c, st) {
     // Below the floor, where a small scene has no room for it.
     if (eqText) sl(eqText, 8, h - 5, "left", c.muted);
     sl(magText, w - 8, size * 1.3, "right", c.muted);
+    // Where the layer has something (CSS px): floor and hatching, the dashed lines, the captions.
+    const bands = [{ x: 0, y: floorY - 2, w, h: 15 }, { x: 0, y: eqY - 2, w, h: 4 }];
+    if (sagPx > 2) bands.push({ x: left - 32, y: freeY - 3, w: 30, h: eqY - freeY + 6 });
+    for (const b of boxes) bands.push({ x: b.x - 4, y: b.y - size * 0.3, w: b.w + 8, h: size * 1.9 });
+    const dev = bands.map((b) => ({
+      x0: Math.max(0, Math.floor(b.x * s.scale) - 1),
+      y0: Math.max(0, Math.floor(b.y * s.scaleY) - 1),
+      x1: Math.min(s.canvas.width, Math.ceil((b.x + b.w) * s.scale) + 1),
+      y1: Math.min(s.canvas.height, Math.ceil((b.y + b.h) * s.scaleY) + 1),
+    }));
+    // Overlapping bands become one (a pixel copied twice would darken its anti-aliased edge).
+    for (let i = 0; i < dev.length; i++) {
+      for (let j = i + 1; j < dev.length; j++) {
+        const a = dev[i];
+        const b = dev[j];
+        if (a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1) {
+          dev[i] = { x0: Math.min(a.x0, b.x0), y0: Math.min(a.y0, b.y0), x1: Math.max(a.x1, b.x1), y1: Math.max(a.y1, b.y1) };
+          dev.splice(j, 1);
+          j = i; // compare the grown band with all the others again
+        }
+      }
+    }
+    state.bands = dev;
   }
   // Where the feet are, for descriptions and tests (CSS px).
   s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
@@ -126,6 +149,8 @@ export function drawScene(s, c, st) {
     ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
     ctx.drawImage(layer.canvas, 0, 0);
   } else {
+    // Cleared, and only the layer's bands with something in them copied
+    // back (copying is what costs, by area, in Firefox and WebKit).
     for (const r of state.rects) {
       const x0 = Math.max(0, Math.floor(r.x * k) - 1);
       const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
@@ -133,7 +158,13 @@ export function drawScene(s, c, st) {
       const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
       if (x1 <= x0 || y1 <= y0) continue;
       ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-      ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+      for (const b of state.bands) {
+        const bx0 = Math.max(x0, b.x0);
+        const by0 = Math.max(y0, b.y0);
+        const bx1 = Math.min(x1, b.x1);
+        const by1 = Math.min(y1, b.y1);
+        if (bx1 > bx0 && by1 > by0) ctx.drawImage(layer.canvas, bx0, by0, bx1 - bx0, by1 - by0, bx0, by0, bx1 - bx0, by1 - by0);
+      }
     }
   }
   s.reset();
