@@ -94,13 +94,25 @@ export function labelWidth(_ctx, text, size, weight = "") {
   let w = widths.get(key);
   if (w !== undefined) return w;
   w = 0;
-  for (const r of parse(text)) {
-    const m = measurer();
-    m.font = font(r.sub ? size * SUB : size, weight);
-    w += m.measureText(r.text).width;
-  }
+  for (const r of parse(text)) w += runWidth(r, size, weight);
   if (widths.size > 2000) widths.clear();
   widths.set(key, w);
+  return w;
+}
+
+/** @type {Map<string, number>} */
+const runWidths = new Map();
+
+/** The advance of one run, CSS px, measured once (drawLabel needs no measuring of its own). @param {Run} r */
+function runWidth(r, size, weight) {
+  const key = `${weight}|${r.sub ? "_" : ""}${size}|${r.text}`;
+  let w = runWidths.get(key);
+  if (w !== undefined) return w;
+  const m = measurer();
+  m.font = font(r.sub ? size * SUB : size, weight);
+  w = m.measureText(r.text).width;
+  if (runWidths.size > 2000) runWidths.clear();
+  runWidths.set(key, w);
   return w;
 }
 
@@ -124,9 +136,9 @@ export function drawLabel(ctx, text, x, y, o) {
     const by = r.sub ? y + size * SUB_DROP : y;
     hasSub ||= r.sub;
     ctx.fillText(r.text, cx, by);
-    const m = ctx.measureText(r.text);
     if (r.dot) {
       // Centred over the letter's ink, a little above its top.
+      const m = ctx.measureText(r.text);
       const inkLeft = cx - (m.actualBoundingBoxLeft || 0);
       const inkRight = cx + (m.actualBoundingBoxRight || m.width);
       const top = by - (m.actualBoundingBoxAscent || s * 0.72);
@@ -134,7 +146,7 @@ export function drawLabel(ctx, text, x, y, o) {
       ctx.arc((inkLeft + inkRight) / 2, top - s * 0.17, Math.max(0.9, s * 0.075), 0, 2 * Math.PI);
       ctx.fill();
     }
-    cx += m.width;
+    cx += runWidth(r, size, weight);
   }
   ctx.textAlign = align;
   const top = y - size * 0.95;
