@@ -20,6 +20,7 @@
 // One crossing per frame: `energyRecord()` fills nine numbers in wasm memory.
 
 import { stampLabel, textSize, TextSlot } from "./label.js";
+import { Layer } from "./canvas.js";
 import { fmt } from "./numbers.js";
 
 const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
@@ -36,6 +37,10 @@ export class EnergyPanel {
     this.hist = new Float64Array(STRIDE * HISTORY);
     this.n = 0;
     this.slots = Array.from({ length: 8 }, () => new TextSlot());
+    /** The words that stay, and the rectangles the last frame drew over them (CSS px). */
+    this.layer = new Layer();
+    /** @type {{x: number, y: number, w: number, h: number}[]} */
+    this.rects = [];
     /** The numbers last drawn, for the description and tests. */
     this.last = { W: NaN, D: NaN, dE: NaN, jumps: NaN, residual: NaN, pIn: NaN, pOut: NaN, span: 0, T: NaN, U: NaN, rotor: NaN };
   }
@@ -85,14 +90,8 @@ export class EnergyPanel {
 
     const { ctx, width: w, height: hh } = s;
     if (!(w > 0 && hh > 0)) return;
-    s.clear();
     const size = textSize(w);
-    const put = (i, text, x, y, align = "left", color = c.fg) => this.slots[i].draw(ctx, text, x, y, s.scale, { size, align, color });
-    if (Number.isNaN(W)) {
-      stampLabel(ctx, "No energy bookkeeping while the feet may leave the floor:", 8, size * 1.6, s.scale, { size, color: c.muted });
-      stampLabel(ctx, "untick “Feet may leave the floor” to see it.", 8, size * 3.1, s.scale, { size, color: c.muted });
-      return;
-    }
+    const books = !Number.isNaN(W);
     /** @type {[string, number, string][]} */
     const rows = [
       ["motor work W", W, c.accent],
@@ -100,17 +99,51 @@ export class EnergyPanel {
       ["stored E_v − E_v(0)", dE, c.ok],
     ];
     const labelW = Math.min(w * 0.36, size * 11);
+    const rowH = Math.max(size * 1.7, Math.min(hh * 0.16, size * 2.4));
+    // The words that stay (row names, or why there are no books) are drawn
+    // once into a layer; each frame only the rectangles the bars and numbers
+    // covered are restored from it, and those are drawn again.
+    const layer = this.layer;
+    const k = s.scale;
+    const ky = s.scaleY;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (layer.stale(s, `${size}:${c.fg}:${c.muted}:${books}:${rowH}`)) {
+      const g = layer.ctx;
+      if (!books) {
+        stampLabel(g, "No energy bookkeeping while the feet may leave the floor:", 8, size * 1.6, k, { size, color: c.muted });
+        stampLabel(g, "untick “Feet may leave the floor” to see it.", 8, size * 3.1, k, { size, color: c.muted });
+      } else rows.forEach(([label], i) => stampLabel(g, label, 8, rowH * (i + 0.6) + size * 0.35, k, { size, color: c.fg }));
+      ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
+      ctx.drawImage(layer.canvas, 0, 0);
+    } else {
+      for (const r of this.rects) {
+        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
+        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
+        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
+        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
+        if (x1 <= x0 || y1 <= y0) continue;
+        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
+        ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+      }
+    }
+    s.reset();
+    /** @type {{x: number, y: number, w: number, h: number}[]} */
+    const rects = (this.rects = []);
+    if (!books) return;
+    const put = (i, text, x, y, align = "left", color = c.fg) => {
+      this.slots[i].draw(ctx, text, x, y, k, { size, align, color });
+      rects.push(this.slots[i].drawn);
+    };
     const valueW = size * 6.5;
     const x0 = 8 + labelW;
     const len = Math.max(20, w - x0 - valueW - 8);
     const scale = Math.max(Math.abs(W), Math.abs(D), Math.abs(dE), 1e-300);
-    const rowH = Math.max(size * 1.7, Math.min(hh * 0.16, size * 2.4));
-    rows.forEach(([label, v, color], i) => {
+    rows.forEach(([, v, color], i) => {
       const y = rowH * (i + 0.6);
-      stampLabel(ctx, label, 8, y + size * 0.35, s.scale, { size, color: c.fg });
       ctx.fillStyle = color;
-      const bar = (Math.abs(v) / scale) * len;
-      ctx.fillRect(x0, y - size * 0.45, Math.max(bar, 1), size * 0.9);
+      const bar = { x: x0, y: y - size * 0.45, w: Math.max((Math.abs(v) / scale) * len, 1), h: size * 0.9 };
+      ctx.fillRect(bar.x, bar.y, bar.w, bar.h);
+      rects.push(bar);
       put(i, j(v), x0 + len + valueW, y + size * 0.35, "right");
     });
     let y = rowH * 3.6;
