@@ -237,6 +237,44 @@ test("the strip chart scrolled by copying, and the response plot painted where i
   }
 });
 
+test("the scene and the transmissibility and phase plots, repainted only where they moved, look like full repaints", async ({ page }) => {
+  for (const theme of ["light", "dark"]) {
+    await page.goto(`/index.html?preset=spinup&theme=${theme}&panels=scene+chart+response+transmissibility+phase+controls`);
+    await ready(page);
+    await still(page, 7);
+    const r = await page.evaluate(() => {
+      const el = document.querySelector("washing-machine-sim");
+      const grab = (c) => c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+      const differ = (a, b) => {
+        let n = 0;
+        // Strokes drawn again over their own edges darken those a little: only more than half the range counts.
+        for (let i = 0; i < a.length; i += 4) if (Math.max(...[0, 1, 2, 3].map((k) => Math.abs(a[i + k] - b[i + k]))) > 128) n++;
+        return n;
+      };
+      const canvases = [el.sceneSurface.canvas, el.trSurface.canvas, el.phaseSurface.canvas];
+      // A few more frames of the spin-up, each painted where it changed.
+      for (let f = 0; f < 20; f++) {
+        el.advance(1 / 60);
+        el.draw();
+      }
+      const partial = canvases.map(grab);
+      // The same state painted whole: the scene's static layer made again (a caption changed and
+      // back), the ratio plots' curves set again (a new layer, nothing carried over).
+      const m = el.magnification;
+      el.magnification = m * 1.5;
+      el.draw();
+      el.magnification = m;
+      el.setCurve(el.response, el.current, el.derived);
+      el.draw();
+      const whole = canvases.map(grab);
+      return partial.map((p, i) => ({ differ: differ(p, whole[i]), pixels: p.length / 4 }));
+    });
+    for (const [i, name] of ["scene", "transmissibility", "phase"].entries()) {
+      expect(r[i].differ, `${theme} ${name}: ${r[i].differ} of ${r[i].pixels} pixels differ`).toBeLessThan(30);
+    }
+  }
+});
+
 test("steep traces keep their width", async ({ page }) => {
   await page.goto("/index.html?preset=hop");
   await ready(page);
