@@ -100,13 +100,20 @@ const swings = (page) =>
         const el = document.querySelector("washing-machine-sim");
         const d = el.sim.derived();
         const until = (2 * 2 * Math.PI) / (d.dampedFrequency || d.naturalFrequency);
-        let lo = Infinity;
-        let hi = -Infinity;
+        // From every chart sample of the first two periods, not the frames' ends: a loaded
+        // machine may draw a frame or two per period.
         const f = () => {
-          lo = Math.min(lo, el.sim.displacement);
-          hi = Math.max(hi, el.sim.displacement);
-          if (el.sim.time < until) requestAnimationFrame(f);
-          else done({ lo, hi, time: el.sim.time });
+          if (el.sim.time < until) return void requestAnimationFrame(f);
+          const s = el.samples;
+          let lo = Infinity;
+          let hi = -Infinity;
+          for (let k = 0; k < s.length; k++) {
+            const i = s.at(k);
+            if (s.data.t[i] > until) break;
+            lo = Math.min(lo, s.data.dy[i]);
+            hi = Math.max(hi, s.data.dy[i]);
+          }
+          done({ lo, hi, time: el.sim.time });
         };
         f();
       }),

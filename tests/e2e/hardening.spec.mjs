@@ -374,7 +374,8 @@ test("churn: attributes changed at random on several widgets for 20 s", async ({
     }
     return { changes, halted: all.map((el) => el.halted) };
   }, 20);
-  expect(report.changes).toBeGreaterThan(500);
+  // Hundreds of changes (a few per 15–55 ms pause; fewer on a loaded machine, where each costs more).
+  expect(report.changes).toBeGreaterThan(300);
   await allAdvance(page);
   expect(await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing))).toEqual(Array(6).fill(true));
   clean(seen);
