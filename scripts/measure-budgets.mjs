@@ -234,7 +234,7 @@ async function perEngine() {
   await isolated.close();
   console.log(`engines   ${versions.join(", ")}; median of ${runs} runs (range):`);
   console.log(`| | ${list.map((e) => e.name).join(" | ")} |\n|---|${list.map(() => "---").join("|")}|`);
-  console.log(`| one widget, all panels, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.one.join(" | ")} |`);
+  console.log(`| one widget, default panels, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.one.join(" | ")} |`);
   console.log(`| the same, p95 per frame, ms | ${rows.p95.join(" | ")} |`);
   console.log(`| one widget, every panel, spin-up: median script per frame, ms (budget ≤ 1) | ${rows.all.join(" | ")} |`);
   console.log(`| the same, p95 per frame, ms | ${rows.allP95.join(" | ")} |`);
