@@ -391,3 +391,35 @@ test("the scene shows the static sag m_T g / k and y_eq, the free length drawn a
   const boxes = await page.evaluate(() => document.querySelector("washing-machine-sim").sceneBoxes);
   for (const b of boxes) expect(b.x, b.text).toBeGreaterThanOrEqual(0);
 });
+
+test("the energy panel: bars every frame, numbers at most four times a second while playing, and paused it is its full repaint", async ({ page }) => {
+  await page.goto("/index.html?preset=spinup&panels=scene+energy");
+  await ready(page);
+  const r = await page.evaluate(async () => {
+    const el = document.querySelector("washing-machine-sim");
+    const texts = new Set();
+    const bars = new Set();
+    const t0 = performance.now();
+    while (performance.now() - t0 < 1500) {
+      await new Promise(requestAnimationFrame);
+      texts.add(el.energy.texts[0]?.text);
+      bars.add(el.energy.rects.map((b) => b.w.toFixed(2)).join());
+    }
+    const seconds = (performance.now() - t0) / 1000;
+    el.pause();
+    el.draw();
+    const c = el.energySurface.canvas;
+    const grab = () => c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    const partial = grab();
+    el.energy.layer.key = ""; // a new layer: everything painted again
+    el.draw();
+    const whole = grab();
+    let differ = 0;
+    for (let i = 0; i < whole.length; i += 4) if (Math.max(...[0, 1, 2, 3].map((k) => Math.abs(partial[i + k] - whole[i + k]))) > 128) differ++;
+    return { texts: texts.size, bars: bars.size, seconds, differ };
+  });
+  expect(r.bars, "distinct bar lengths").toBeGreaterThan(10);
+  expect(r.texts, "distinct numbers").toBeGreaterThanOrEqual(2);
+  expect(r.texts).toBeLessThanOrEqual(Math.ceil(r.seconds * 4) + 1);
+  expect(r.differ, "pixels unlike a full repaint once paused").toBe(0);
+});

@@ -18,6 +18,12 @@
 // slopes (error ~ (θ̇ h)⁴/384 for a frame of h s).
 //
 // One crossing per frame: `energyRecord()` fills nine numbers in wasm memory.
+//
+// The bars follow every frame; the numbers are written at most every
+// TEXT_EVERY ms while the run plays (as the readouts are), and at once when
+// it stands still or starts again. Sixty new strings a second cannot be read,
+// and each costs a text rendering (about 0.15 ms a string in Firefox and
+// WebKit): with every panel shown they were most of the widget's frame.
 
 import { stampLabel, textSize, TextSlot } from "./label.js";
 import { Layer } from "./canvas.js";
@@ -27,6 +33,7 @@ const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
 const HISTORY = 512; // frame ends kept for the mean powers (8.5 s at 60 frames/s)
 const STRIDE = 5; // t, W, D, P_motor, P_damping
 const SPAN = 4; // s: the mean powers' window, in whole drum periods
+const TEXT_EVERY = 250; // ms between new numbers while the run plays
 
 /** Joules (or watts) with 4 significant digits. */
 const j = (v, unit = "J") => `${fmt(v, 4)} ${unit}`;
@@ -40,7 +47,11 @@ export class EnergyPanel {
     /** The words that stay, and the rectangles the last frame drew over them (CSS px). */
     this.layer = new Layer();
     /** @type {{x: number, y: number, w: number, h: number}[]} */
-    this.rects = [];
+    this.rects = []; // the bars the last frame drew
+    /** Each text slot's words as drawn, and where (CSS px; null: nothing). @type {({text: string, again: boolean, x: number, y: number, w: number, h: number} | null)[]} */
+    this.texts = Array.from({ length: 8 }, () => null);
+    this.textAt = -Infinity; // performance.now() of the last new numbers
+    this.drawnT = NaN; // the simulated time of the last draw
     /** The numbers last drawn, for the description and tests. */
     this.last = { W: NaN, D: NaN, dE: NaN, jumps: NaN, residual: NaN, pIn: NaN, pOut: NaN, span: 0, T: NaN, U: NaN, rotor: NaN };
   }
@@ -49,6 +60,7 @@ export class EnergyPanel {
   reset() {
     this.e0 = NaN;
     this.n = 0;
+    this.textAt = -Infinity;
   }
 
   /** The record now. @param {WebAssembly.Memory} memory @param {{energyRecord(): number}} sim */
@@ -107,7 +119,24 @@ export class EnergyPanel {
     const k = s.scale;
     const ky = s.scaleY;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    if (layer.stale(s, `${size}:${c.fg}:${c.muted}:${books}:${rowH}`)) {
+    const fresh = layer.stale(s, `${size}:${c.fg}:${c.muted}:${books}:${rowH}:${c.accent}:${c.warn}:${c.ok}`);
+    // New numbers: every TEXT_EVERY ms while time runs on, at once when it does not (paused, a step, a reset).
+    const now = performance.now();
+    const still = !(o.t > this.drawnT); // no time passed since the last draw: paused, or a reset
+    this.drawnT = o.t;
+    const newText = fresh || still || now - this.textAt >= TEXT_EVERY;
+    if (newText) this.textAt = now;
+    /** Restores the layer under a rectangle (CSS px). */
+    const restore = (r) => {
+      const x0 = Math.max(0, Math.floor(r.x * k) - 1);
+      const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
+      const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
+      const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
+      if (x1 <= x0 || y1 <= y0) return;
+      ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
+      ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+    };
+    if (fresh) {
       const g = layer.ctx;
       if (!books) {
         stampLabel(g, "No energy bookkeeping while the feet may leave the floor:", 8, size * 1.6, k, { size, color: c.muted });
@@ -115,24 +144,35 @@ export class EnergyPanel {
       } else rows.forEach(([label], i) => stampLabel(g, label, 8, rowH * (i + 0.6) + size * 0.35, k, { size, color: c.fg }));
       ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
       ctx.drawImage(layer.canvas, 0, 0);
+      this.texts.fill(null);
     } else {
-      for (const r of this.rects) {
-        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
-        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
-        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
-        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
-        if (x1 <= x0 || y1 <= y0) continue;
-        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-        ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-      }
+      for (const r of this.rects) restore(r);
+      // Words that will change go. Words a restored bar reached into (a long number, such as
+      // 6.5 × 10⁻⁶ J) are drawn again, the same words until the next new numbers.
+      const hit = (t) => this.rects.some((r) => r.x < t.x + t.w && t.x < r.x + r.w && r.y < t.y + t.h && t.y < r.y + r.h);
+      this.texts.forEach((t, i) => {
+        if (!t) return;
+        if (newText) {
+          restore(t);
+          this.texts[i] = null;
+        } else if (hit(t)) {
+          restore(t);
+          t.again = true;
+        }
+      });
     }
     s.reset();
     /** @type {{x: number, y: number, w: number, h: number}[]} */
     const rects = (this.rects = []);
     if (!books) return;
+    // Text slot i: drawn when there are new numbers, drawn again (the same words) where a
+    // bar was restored over it, else left as it is.
     const put = (i, text, x, y, align = "left", color = c.fg) => {
-      this.slots[i].draw(ctx, text, x, y, k, { size, align, color });
-      rects.push(this.slots[i].drawn);
+      const t = this.texts[i];
+      if (t && !t.again) return;
+      const words = t ? t.text : text;
+      this.slots[i].draw(ctx, words, x, y, k, { size, align, color });
+      this.texts[i] = { text: words, again: false, ...this.slots[i].drawn };
     };
     const valueW = size * 6.5;
     const x0 = 8 + labelW;
