@@ -57,10 +57,6 @@ export class Comparison {
     this.shadow.sim = g;
   }
 
-  get on() {
-    return this.overrides !== null;
-  }
-
   /**
    * Reads the `compare` attributes of `el`: the overrides they fix, or null
    * when none is present, and what is wrong with each that cannot be read.
