@@ -102,6 +102,35 @@ function measure(e) {
  * An offscreen picture with a surface's backing size, redrawn only when its
  * key (what it depends on: size, theme, scales…) changes.
  */
+/**
+ * Rectangle `r` (CSS px) as whole device pixels of surface `s`, a pixel more
+ * on each side (for anti-aliased edges), clipped to the backing store; null
+ * if nothing is left.
+ * @param {Surface} s @param {{x: number, y: number, w: number, h: number}} r
+ */
+export function deviceRect(s, r) {
+  const x0 = Math.max(0, Math.floor(r.x * s.scale) - 1);
+  const y0 = Math.max(0, Math.floor(r.y * s.scaleY) - 1);
+  const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * s.scale) + 1);
+  const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * s.scaleY) + 1);
+  return x1 > x0 && y1 > y0 ? { x0, y0, x1, y1 } : null;
+}
+
+/**
+ * Puts back rectangle `r` (CSS px) of surface `s` from `from`, a canvas of
+ * the same size (a static layer): cleared, then copied. Expects the identity
+ * transform on the surface.
+ * @param {Surface} s @param {HTMLCanvasElement} from @param {{x: number, y: number, w: number, h: number}} r
+ */
+export function restoreRect(s, from, r) {
+  const d = deviceRect(s, r);
+  if (!d) return;
+  const w = d.x1 - d.x0;
+  const h = d.y1 - d.y0;
+  s.ctx.clearRect(d.x0, d.y0, w, h);
+  s.ctx.drawImage(from, d.x0, d.y0, w, h, d.x0, d.y0, w, h);
+}
+
 export class Layer {
   constructor() {
     this.canvas = document.createElement("canvas");

@@ -26,7 +26,7 @@
 // WebKit): with every panel shown they were most of the widget's frame.
 
 import { stampLabel, textSize, TextSlot } from "./label.js";
-import { Layer } from "./canvas.js";
+import { Layer, restoreRect } from "./canvas.js";
 import { fmt } from "./numbers.js";
 
 const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
@@ -117,7 +117,6 @@ export class EnergyPanel {
     // covered are restored from it, and those are drawn again.
     const layer = this.layer;
     const k = s.scale;
-    const ky = s.scaleY;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     const fresh = layer.stale(s, `${size}:${c.fg}:${c.muted}:${books}:${rowH}:${c.accent}:${c.warn}:${c.ok}`);
     // New numbers: every TEXT_EVERY ms while time runs on, at once when it does not (paused, a step, a reset).
@@ -126,16 +125,7 @@ export class EnergyPanel {
     this.drawnT = o.t;
     const newText = fresh || still || now - this.textAt >= TEXT_EVERY;
     if (newText) this.textAt = now;
-    /** Restores the layer under a rectangle (CSS px). */
-    const restore = (r) => {
-      const x0 = Math.max(0, Math.floor(r.x * k) - 1);
-      const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
-      const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
-      const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
-      if (x1 <= x0 || y1 <= y0) return;
-      ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-      ctx.drawImage(layer.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-    };
+    const restore = (r) => restoreRect(s, layer.canvas, r);
     if (fresh) {
       const g = layer.ctx;
       if (!books) {

@@ -16,7 +16,7 @@
 // transmitted amplitude X_measured √(k² + (cθ̇)²) over m_c e θ̇², and the phase
 // lag from one state (measure.js), traced while the speed changes.
 
-import { ticks, tickLabel, Layer } from "./canvas.js";
+import { ticks, tickLabel, Layer, restoreRect } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
 
 const LO = 1e-2; // TR axis, log scale
@@ -173,15 +173,7 @@ export class RatioPlot {
       ctx.drawImage(base.canvas, 0, 0);
     } else {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
-      for (const r of d.marks) {
-        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
-        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
-        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
-        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
-        if (x1 <= x0 || y1 <= y0) continue;
-        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-        ctx.drawImage(base.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-      }
+      for (const r of d.marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
     }
     s.reset();
     const marks = [];

@@ -4,7 +4,7 @@
 // from the simulation (steadyAmplitudeAt), the live point and the trace of the
 // measured amplitude from the motion.
 
-import { ticks, tickLabel, Layer } from "./canvas.js";
+import { ticks, tickLabel, Layer, restoreRect } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
 
 export class ResponsePlot {
@@ -165,16 +165,7 @@ export class ResponsePlot {
       ctx.drawImage(base.canvas, 0, 0);
     } else {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
-      for (const r of d.marks) {
-        // Whole device pixels around what was drawn, restored from the base.
-        const x0 = Math.max(0, Math.floor(r.x * k) - 1);
-        const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
-        const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
-        const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
-        if (x1 <= x0 || y1 <= y0) continue;
-        ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
-        ctx.drawImage(base.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-      }
+      for (const r of d.marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
     }
     s.reset();
     /** @type {{x: number, y: number, w: number, h: number}[]} */

@@ -13,7 +13,7 @@
 // (feet, housing, drum, Δy arrow, changing text) are drawn over it. A frame
 // whose picture would not change (paused, nothing new) draws nothing.
 
-import { Layer } from "./canvas.js";
+import { Layer, deviceRect } from "./canvas.js";
 import { textSize, stampLabel, labelWidth, TextSlot } from "./label.js";
 import { fmt } from "./numbers.js";
 
@@ -126,12 +126,7 @@ export function drawScene(s, c, st) {
     const bands = [{ x: 0, y: floorY - 2, w, h: 15 }, { x: 0, y: eqY - 2, w, h: 4 }];
     if (sagPx > 2) bands.push({ x: left - 32, y: freeY - 3, w: 30, h: eqY - freeY + 6 });
     for (const b of boxes) bands.push({ x: b.x - 4, y: b.y - size * 0.3, w: b.w + 8, h: size * 1.9 });
-    const dev = bands.map((b) => ({
-      x0: Math.max(0, Math.floor(b.x * s.scale) - 1),
-      y0: Math.max(0, Math.floor(b.y * s.scaleY) - 1),
-      x1: Math.min(s.canvas.width, Math.ceil((b.x + b.w) * s.scale) + 1),
-      y1: Math.min(s.canvas.height, Math.ceil((b.y + b.h) * s.scaleY) + 1),
-    }));
+    const dev = /** @type {{x0: number, y0: number, x1: number, y1: number}[]} */ (bands.map((b) => deviceRect(s, b)).filter(Boolean));
     // Overlapping bands become one (a pixel copied twice would darken its anti-aliased edge).
     for (let i = 0; i < dev.length; i++) {
       for (let j = i + 1; j < dev.length; j++) {
@@ -155,8 +150,6 @@ export function drawScene(s, c, st) {
   if (!fresh && frame === state.frame) return state.last;
   state.frame = frame;
   // Back to the static picture: all of it on a new layer, else where the moving parts were.
-  const k = s.scale;
-  const ky = s.scaleY;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   if (fresh) {
     ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
@@ -165,11 +158,9 @@ export function drawScene(s, c, st) {
     // Cleared, and only the layer's bands with something in them copied
     // back (copying is what costs, by area, in Firefox and WebKit).
     for (const r of state.rects) {
-      const x0 = Math.max(0, Math.floor(r.x * k) - 1);
-      const y0 = Math.max(0, Math.floor(r.y * ky) - 1);
-      const x1 = Math.min(s.canvas.width, Math.ceil((r.x + r.w) * k) + 1);
-      const y1 = Math.min(s.canvas.height, Math.ceil((r.y + r.h) * ky) + 1);
-      if (x1 <= x0 || y1 <= y0) continue;
+      const d = deviceRect(s, r);
+      if (!d) continue;
+      const { x0, y0, x1, y1 } = d;
       ctx.clearRect(x0, y0, x1 - x0, y1 - y0);
       for (const b of state.bands) {
         const bx0 = Math.max(x0, b.x0);
