@@ -183,9 +183,13 @@ export class WashingMachineSim extends HTMLElement {
       this.updateRunning();
     });
     this.io.observe(this);
-    for (const s of this.surfaces) s.start();
     watchTheme(this);
-    this.themeChanged();
+    // The theme's sheets before anything is measured, so the page is laid
+    // out once with them; every canvas measured, then every one sized.
+    const adopted = this.adoptTheme();
+    const boxes = this.surfaces.map((s) => s.start());
+    this.surfaces.forEach((s, i) => s.fit(boxes[i]));
+    if (adopted) this.guard(() => this.draw());
     watchPrint(this);
     // A widget moved in the page keeps its simulation; only a new one starts.
     loadWasm().then(
@@ -247,13 +251,18 @@ export class WashingMachineSim extends HTMLElement {
 
   /** Re-resolves light or dark (attribute, host marker, OS) and repaints if it changed. */
   themeChanged() {
-    if (!this.built) return;
+    if (this.adoptTheme()) this.guard(() => this.draw());
+  }
+
+  /** Adopts the sheets of the theme that now applies and reads its colours; true if it changed. */
+  adoptTheme() {
+    if (!this.built) return false;
     const theme = resolveTheme(this, this.themeSetting);
-    if (theme === this.theme) return;
+    if (theme === this.theme) return false;
     this.theme = theme;
     this.root.adoptedStyleSheets = styleSheets(theme);
     this.colors = readColors(this);
-    this.guard(() => this.draw());
+    return true;
   }
 
   // ---- DOM ------------------------------------------------------------------

@@ -32,6 +32,11 @@ export class Surface {
       if (!this.raf) this.raf = requestAnimationFrame(() => this.applyBox());
     });
   }
+  /**
+   * Starts following the canvas's size; returns its present box for `fit`.
+   * Several surfaces are measured first and fitted after, so that resizing
+   * one backing store does not make the next measurement lay the page out again.
+   */
   start() {
     // Observing the device-pixel box also reports a change of devicePixelRatio (zoom, another screen).
     try {
@@ -39,7 +44,14 @@ export class Surface {
     } catch {
       this.observer.observe(this.canvas);
     }
-    this.fit();
+    return this.layoutBox();
+  }
+  /** The canvas's box as laid out now: CSS px, and device px (the ratio capped at 3). */
+  layoutBox() {
+    const dpr = Math.min(window.devicePixelRatio || 1, 3);
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    return { w, h, bw: Math.round(w * dpr), bh: Math.round(h * dpr) };
   }
   stop() {
     this.observer.disconnect();
@@ -55,12 +67,7 @@ export class Surface {
    * present size); true if it changed.
    */
   fit(box = null) {
-    if (!box) {
-      const dpr = Math.min(window.devicePixelRatio || 1, 3);
-      const w = this.canvas.clientWidth;
-      const h = this.canvas.clientHeight;
-      box = { w, h, bw: Math.round(w * dpr), bh: Math.round(h * dpr) };
-    }
+    box ??= this.layoutBox();
     const bw = Math.max(1, box.bw);
     const bh = Math.max(1, box.bh);
     if (bw === this.canvas.width && bh === this.canvas.height && box.w === this.width && box.h === this.height) return false;

@@ -120,17 +120,20 @@ function runWidth(r, size, weight) {
  * Draws a label with the context's fillStyle; `y` is the baseline. Returns
  * its box {x, y, w, h} (top-left, in the context's units before any rotation).
  * @param {CanvasRenderingContext2D} ctx @param {string} text
- * @param {{size: number, align?: "left" | "right" | "center", weight?: string}} o
+ * @param {{size: number, align?: "left" | "right" | "center", weight?: string, width?: number}} o
+ *   width: the label's width if the caller knows it already (TextSlot), CSS px
  */
 export function drawLabel(ctx, text, x, y, o) {
   const { size, weight = "" } = o;
-  const w = labelWidth(ctx, text, size, weight);
+  const w = o.width ?? labelWidth(ctx, text, size, weight);
   let cx = o.align === "right" ? x - w : o.align === "center" ? x - w / 2 : x;
   const left = cx;
   const align = ctx.textAlign;
   ctx.textAlign = "left";
   let hasSub = false;
-  for (const r of parse(text)) {
+  const runs = parse(text);
+  for (let i = 0; i < runs.length; i++) {
+    const r = runs[i];
     const s = r.sub ? size * SUB : size;
     ctx.font = font(s, weight);
     const by = r.sub ? y + size * SUB_DROP : y;
@@ -146,7 +149,7 @@ export function drawLabel(ctx, text, x, y, o) {
       ctx.arc((inkLeft + inkRight) / 2, top - s * 0.17, Math.max(0.9, s * 0.075), 0, 2 * Math.PI);
       ctx.fill();
     }
-    cx += runWidth(r, size, weight);
+    if (i < runs.length - 1) cx += runWidth(r, size, weight); // (the last run's advance is not needed)
   }
   ctx.textAlign = align;
   const top = y - size * 0.95;
@@ -213,8 +216,13 @@ export class TextSlot {
     if (key !== this.key) {
       this.key = key;
       const g = this.ctx;
-      this.w = labelWidth(g, text, o.size, o.weight);
-      const cw = Math.max(1, Math.ceil((this.w + 2 * this.pad) * scale));
+      // Measured with every digit as 0: a clock or a number that changes
+      // each frame is then measured once per layout, not once per frame.
+      // Exact for the tabular figures of ordinary UI fonts; with
+      // proportional ones the slot keeps half an em spare, so nothing is
+      // clipped, and centred text may sit a fraction of a pixel off.
+      this.w = labelWidth(g, text.replace(/[0-9]/g, "0"), o.size, o.weight);
+      const cw = Math.max(1, Math.ceil((this.w + o.size * 0.5 + 2 * this.pad) * scale));
       const ch = Math.max(1, Math.ceil(o.size * 1.6 * scale));
       if (this.canvas.width < cw || this.canvas.height !== ch) {
         this.canvas.width = Math.max(cw, Math.ceil(this.canvas.width * 1.25));
@@ -225,7 +233,7 @@ export class TextSlot {
       g.setTransform(scale, 0, 0, scale, 0, 0);
       g.fillStyle = o.color;
       this.base = o.size * 1.05;
-      drawLabel(g, text, this.pad, this.base, { size: o.size, weight: o.weight });
+      drawLabel(g, text, this.pad, this.base, { size: o.size, weight: o.weight, width: this.w });
     }
     const left = o.align === "right" ? x - this.w : o.align === "center" ? x - this.w / 2 : x;
     const dx = Math.round((left - this.pad) * scale) / scale;
