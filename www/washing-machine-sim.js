@@ -921,7 +921,11 @@ export class WashingMachineSim extends HTMLElement {
     const cmp = this.comparison;
     const g = cmp.sim;
     this.compareLabel = g && this.current ? cmp.label(this.current) : "";
-    if (this.derived) this.response.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, this.derived.naturalFrequency, this.compareLabel);
+    if (this.derived) {
+      const wn = this.derived.naturalFrequency;
+      this.response.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, wn, this.compareLabel);
+      for (const q of [this.trPlot, this.phasePlot]) q.setCompare(g ? () => cmp.sim : null, wn, this.compareLabel);
+    }
     for (const b of this.root.querySelectorAll('[data-act="pin"]')) setText(b, g ? "Remove the comparison" : "Pin this run");
     // The run's CSV names the comparison its columns came from, even after it is gone.
     if (g) this.sampling.record.compare = { label: this.compareLabel, params: g.params() };

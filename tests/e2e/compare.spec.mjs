@@ -88,6 +88,10 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
   expect(problem.text).toContain("-5");
   expect(problem.text).toMatch(/≥ 0|0 to|range/);
   await expect(w.locator('[data-act="pin"]')).toHaveText("Pin this run"); // nothing to remove
+  // Said as the author wrote it, not as JS prints the number.
+  await w.evaluate((el) => el.setAttribute("compare-damping", "1e99"));
+  const huge = await w.evaluate((el) => el.shadowRoot.querySelector("[data-problems]").textContent);
+  expect(huge).toContain('Damping c: "1e99" is out of range');
   // A value that is not a number at all: no comparison either (not "the same design").
   await w.evaluate((el) => el.setAttribute("compare-damping", "lots"));
   const lots = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim, label: el.compareLabel }));
@@ -231,4 +235,60 @@ test("screen readers hear of the comparison in the chart's and the response's de
   });
   expect(words.chart).toMatch(/The compare machine \(c = 1600 N·s\/m\) moves ±[\d.]+ mm, drawn thinner in violet\./);
   expect(words.response).toContain("the compare machine (c = 1600 N·s/m)'s X there is");
+});
+
+test("the transmissibility and phase plots draw the comparison's TR and φ over the same r axis, and the cursor reads them", async ({ page }) => {
+  // Soft feet at r = 3 against feet ten times stiffer: the isolation preset's own contrast.
+  await host(page, 'preset="isolation" panels="transmissibility phase controls" compare-stiffness="1000000"');
+  const w = widget(page);
+  const out = await w.evaluate((el) => {
+    el.pause();
+    const ref = el.sim.copy();
+    ref.setParams({ stiffness: 1e6 });
+    const wn = el.derived.naturalFrequency;
+    // TR relative to itself; φ in degrees (it is 0 at r = 0).
+    const worst = (plot, at, relative) => {
+      const c = plot.compare;
+      let e = 0;
+      for (let j = 0; j < plot.r.length; j += 13) e = Math.max(e, Math.abs(c.v[j] - at(plot.r[j] * wn)) / (relative ? Math.abs(at(plot.r[j] * wn)) : 1));
+      return e;
+    };
+    const tr = worst(el.trPlot, (x) => ref.transmissibilityAt(x), true);
+    const phase = worst(el.phasePlot, (x) => (ref.phaseAt(x) * 180) / Math.PI, false);
+    // At r = 3 of the soft machine the stiff one runs below its resonance: it passes on more than the unbalance force.
+    const at3 = ref.transmissibilityAt(3 * wn);
+    ref.free();
+    return { tr, phase, at3, stiffness: el.params().stiffness, label: el.compareLabel, legend: el.trPlot.legendRows(14, 600).flat().map((e) => e[0]) };
+  });
+  expect(out.tr).toBeLessThan(1e-12);
+  expect(out.phase).toBeLessThan(1e-10); // degrees
+  expect(out.at3).toBeGreaterThan(1);
+  expect(out.stiffness).toBeLessThan(1e6); // the student's machine keeps its soft feet
+  expect(out.label).toBe("compare: k = 1 × 10⁶ N/m");
+  expect(out.legend).toContain(out.label);
+  const pixels = (panel) =>
+    w.evaluate((el, panel) => {
+      const cv = el.shadowRoot.querySelector(`.${panel} canvas`);
+      const probe = document.createElement("canvas").getContext("2d");
+      probe.fillStyle = getComputedStyle(el).getPropertyValue("--wms-compare").trim();
+      probe.fillRect(0, 0, 1, 1);
+      const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
+      const { data } = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height);
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 200 && Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) < 40) n++;
+      return n;
+    }, panel);
+  expect(await pixels("transmissibility")).toBeGreaterThan(150);
+  expect(await pixels("phase")).toBeGreaterThan(150);
+  // The cursor on the transmissibility plot names the comparison's TR at its r.
+  const canvas = w.locator(".transmissibility canvas");
+  await canvas.focus();
+  await page.keyboard.press("Home");
+  const reading = await w.evaluate((el) => el.shadowRoot.querySelector(".transmissibility .cursor-wrap > div[aria-hidden]").textContent);
+  expect(reading).toMatch(/compare TR\s*=?\s*[\d.]+/);
+  // Removed: no curve and none of its colour left.
+  await w.evaluate((el) => el.removeAttribute("compare-stiffness"));
+  expect(await w.evaluate((el) => [el.trPlot.compare, el.phasePlot.compare])).toEqual([null, null]);
+  await page.waitForTimeout(200);
+  expect(await pixels("transmissibility")).toBe(0);
 });

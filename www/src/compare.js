@@ -45,7 +45,7 @@ export class Comparison {
     this.overrides = null;
     /** "attributes" or "pin": where the overrides came from. */
     this.source = "";
-    /** Parameter key → the attribute that fixed it, for messages. @type {Map<string, string>} */
+    /** Parameter key → the attribute that fixed it and its value as written, for messages. @type {Map<string, [string, string]>} */
     this.names = new Map();
   }
 
@@ -62,14 +62,14 @@ export class Comparison {
    * when none is present, and what is wrong with each that cannot be read.
    * @param {Element} el
    * @param {Record<string, number | string>} loaded the parameters the widget loaded with (a bare `compare` keeps their design)
-   * @returns {{overrides: Record<string, number | string> | null, problems: [string, string][], names: Map<string, string>}}
+   * @returns {{overrides: Record<string, number | string> | null, problems: [string, string][], names: Map<string, [string, string]>}}
    */
   static fromAttributes(el, loaded) {
     /** @type {Record<string, number | string>} */
     const overrides = {};
     /** @type {[string, string][]} */
     const problems = [];
-    /** Parameter key → the attribute that set it (for messages). */
+    /** Parameter key → the attribute that set it and its value as written (for messages). @type {Map<string, [string, string]>} */
     const names = new Map();
     let any = el.hasAttribute("compare");
     for (const attr of el.getAttributeNames()) {
@@ -82,7 +82,7 @@ export class Comparison {
       if (r.problem) problems.push([attr, `${r.problem} (attribute ${attr})`]);
       else {
         overrides[key] = r.value;
-        names.set(key, attr);
+        names.set(key, [attr, raw]);
       }
     }
     // None, or one that cannot be read: no comparison (as for a value the simulation refuses).
@@ -142,8 +142,9 @@ export class Comparison {
   refused(err) {
     const keys = Object.keys(this.overrides ?? {});
     const key = keys.find((k) => String(err?.message ?? "").startsWith(`${k} `)) ?? keys[0] ?? "";
-    const attr = this.names.get(key);
-    return `The comparison could not start: ${refusal(key, String(this.overrides?.[key] ?? ""), err)}${attr ? ` (attribute ${attr})` : ""}`;
+    // As the author wrote it ("1e99", not "1e+99"); a pinned value as it is.
+    const [attr, raw] = this.names.get(key) ?? ["", String(this.overrides?.[key] ?? "")];
+    return `The comparison could not start: ${refusal(key, raw, err)}${attr ? ` (attribute ${attr})` : ""}`;
   }
 
   /**

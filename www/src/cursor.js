@@ -209,14 +209,23 @@ class RatioReader {
       if (xc) values.push(["compare X", xc]);
       return at(Number.isFinite(x) ? x : m.yMax * 2, values, `steady amplitude X = ${X}, phase lag φ = ${phi}${xc ? `, comparison X = ${xc}` : ""}`);
     }
+    const g = this.el.comparison?.sim;
     if (this.kind === "transmissibility") {
       const tr = sim.transmissibilityAt(w);
       const TR = fmt(tr, 4);
       const b = fmt(r * r * tr, 4);
-      return at(tr, [["TR", TR], ["r² TR", b]], `transmissibility TR = ${TR}, r² TR = ${b}`);
+      const tc = g ? fmt(g.transmissibilityAt(w), 4) : "";
+      /** @type {[string, string][]} */
+      const values = [["TR", TR], ["r² TR", b]];
+      if (tc) values.push(["compare TR", tc]);
+      return at(tr, values, `transmissibility TR = ${TR}, r² TR = ${b}${tc ? `, comparison TR = ${tc}` : ""}`);
     }
     const phi = sim.phaseAt(w) * DEG;
-    return at(phi, [["φ", `${fmt(phi, 4)}°`]], `phase lag φ = ${fmt(phi, 4)}°`);
+    const pc = g ? `${fmt(g.phaseAt(w) * DEG, 4)}°` : "";
+    /** @type {[string, string][]} */
+    const values = [["φ", `${fmt(phi, 4)}°`]];
+    if (pc) values.push(["compare φ", pc]);
+    return at(phi, values, `phase lag φ = ${fmt(phi, 4)}°${pc ? `, comparison φ = ${pc}` : ""}`);
   }
   /** Sets the drum speed at r, as the drum-speed box would. */
   activate(pos) {

@@ -14,7 +14,9 @@
 // near resonance), on a log scale for TR. The live operating point is drawn
 // at the drum speed now; the measured point comes from the motion: the
 // transmitted amplitude X_measured √(k² + (cθ̇)²) over m_c e θ̇², and the phase
-// lag from one state (measure.js), traced while the speed changes.
+// lag from one state (measure.js), traced while the speed changes. With a
+// comparison (compare.js) its TR or φ is drawn too, thinner, in its colour,
+// over the same r axis (the student's ω_n).
 
 import { ticks, tickLabel, Layer, restoreRect } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
@@ -48,6 +50,14 @@ export class RatioPlot {
     this.drawn = null;
     this.version = 0;
     this.trail = { r: new Float64Array(1200), v: new Float64Array(1200), n: 0 };
+    /** The comparison's TR or φ (°) on this.r, and its name for the legend; null: none. @type {{v: Float64Array, label: string} | null} */
+    this.compare = null;
+    /**
+     * Where the comparison's values come from, kept so that a new r axis
+     * recomputes them: `machine()` is the machine compared against now (null
+     * once it is gone; a freed one is never asked).
+     */
+    this.compareSource = /** @type {{machine: () => {transmissibilityAt(w: number): number, phaseAt(w: number): number} | null, wn: number, label: string} | null} */ (null);
     /** The live and measured values last drawn, for tests and descriptions. */
     this.now = { r: NaN, theory: NaN, measured: NaN };
   }
@@ -75,6 +85,38 @@ export class RatioPlot {
       this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
     } else {
       this.a = this.r.map((r) => (sim.phaseAt(r * wn) * 180) / Math.PI);
+    }
+    this.version++;
+    this.computeCompare();
+  }
+
+  /**
+   * The comparison's curve over the present r axis (null: none): `machine()`
+   * the machine compared against, `wn` the student's ω_n (the axis's),
+   * `label` its name.
+   * @param {(() => {transmissibilityAt(w: number): number, phaseAt(w: number): number} | null) | null} machine @param {number} wn @param {string} label
+   */
+  setCompare(machine, wn, label) {
+    this.compareSource = machine ? { machine, wn, label } : null;
+    this.computeCompare();
+  }
+
+  computeCompare() {
+    const src = this.compareSource;
+    const g = src?.machine();
+    this.compare = null;
+    if (src && g) {
+      const tr = this.kind === "transmissibility";
+      const v = this.r.map((r) => (tr ? g.transmissibilityAt(r * src.wn) : (g.phaseAt(r * src.wn) * 180) / Math.PI));
+      this.compare = { v, label: src.label };
+      if (tr) {
+        let peak = 1;
+        for (let i = 0; i < this.r.length; i++) {
+          if (Number.isFinite(this.a[i])) peak = Math.max(peak, this.a[i], this.b[i]);
+          if (Number.isFinite(v[i])) peak = Math.max(peak, v[i]);
+        }
+        this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
+      }
     }
     this.version++;
   }
@@ -113,7 +155,7 @@ export class RatioPlot {
     const yOf = tr
       ? (v) => pad.t + ph * (1 - (Math.log10(Math.max(v, LO)) - Math.log10(LO)) / (Math.log10(this.top) - Math.log10(LO)))
       : (v) => pad.t + ph * (1 - v / 180);
-    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.bg}`)) {
+    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.bg}:${c.compare}`)) {
       this.drawStatic(this.layer.ctx, c, size, pad, pw, ph, xOf, yOf, rows);
       this.drawn = null;
     }
@@ -218,6 +260,11 @@ export class RatioPlot {
             ["phase lag φ (theory)", "ok"],
             ["measured", "accent-2"],
           ];
+    if (this.compare) {
+      // Its name says how it differs; where that is wider than the plot, just "pinned" or "compare".
+      const full = this.compare.label;
+      entries.push([18 + labelWidth(null, full, size) + size * 3.6 <= w - 8 ? full : full.split(":")[0], "compare"]);
+    }
     /** @type {[string, string, number][][]} */
     const rows = [[]];
     let x = size * 3.6;
@@ -243,8 +290,6 @@ export class RatioPlot {
       const x0 = xOf(Math.max(Math.SQRT2, this.rMin));
       g.fillRect(x0, pad.t, pad.l + pw - x0, ph);
       g.globalAlpha = 1;
-      g.fillStyle = c.ok;
-      drawLabel(g, "isolation: r > √2", pad.l + pw - 4, pad.t + size * 1.1, { ...font, align: "right" });
     }
     g.strokeStyle = c.grid;
     g.lineWidth = 1;
@@ -275,6 +320,11 @@ export class RatioPlot {
       drawLabel(g, tr ? tickLabel(v) : `${v}°`, pad.l - 4, y + size * 0.35, { ...font, align: "right" });
     }
     g.setLineDash([]);
+    // Its name over the grid lines, which would cross it.
+    if (tr && this.rMax > Math.SQRT2) {
+      g.fillStyle = c.ok;
+      drawLabel(g, "isolation: r > √2", pad.l + pw - 4, pad.t + size * 1.1, { ...font, align: "right" });
+    }
     if (!tr && this.rMax > 1) {
       g.strokeStyle = c.muted;
       g.setLineDash([2, 3]);
@@ -285,9 +335,9 @@ export class RatioPlot {
       g.setLineDash([]);
     }
     // Curves.
-    const curve = (vals, color, dash) => {
+    const curve = (vals, color, dash, width = 2) => {
       g.strokeStyle = color;
-      g.lineWidth = 2;
+      g.lineWidth = width;
       g.setLineDash(dash);
       g.beginPath();
       let on = false;
@@ -312,6 +362,8 @@ export class RatioPlot {
     g.clip();
     if (tr) curve(this.b, c.accent, [6, 4]);
     curve(this.a, c.ok, []);
+    // Over the run's curve, as on the response, so that it is not lost under it where the two meet.
+    if (this.compare) curve(this.compare.v, c.compare, [], 1.5);
     g.restore();
     // Legend, above the plot, then the axis caption.
     rows.forEach((row, i) => {
