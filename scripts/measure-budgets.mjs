@@ -16,7 +16,14 @@
 //   3. frame rate with twelve playing widgets on one page;
 //   4. time from navigation to the first frame drawn, served from localhost;
 //   5. the embed page's transfer and the single file's size, gzipped;
-//   6. the height embed.html posts, per panels combination and frame width.
+//   6. the height embed.html posts, per panels combination and frame width;
+//   7. item 2 in headless Chromium as the thread's CPU time: each animation
+//      frame's callback from a trace (its `tdur`), beside its wall time
+//      (`dur`). On this 2-core machine the browser's own raster and
+//      compositor threads take the CPU from the page's thread in the middle
+//      of a frame, and performance.now() spans count that too: the same
+//      build reads 0.8 or 2.5 ms from one run to the next in wall time while
+//      its CPU time stays put. WMS_BUDGET_ONLY=cpu runs this item alone.
 // Wall-clock figures are medians; the machine is shared, so expect noise.
 import { chromium } from "@playwright/test";
 import { gzipSync } from "node:zlib";
@@ -39,6 +46,12 @@ if (process.env.WMS_BUDGET_ONLY === "engines") {
 const browser = await chromium.launch(launchOptions());
 const ready = (page) =>
   page.waitForFunction(() => [...document.querySelectorAll("washing-machine-sim")].every((el) => el.sim && Number.isFinite(el.firstFrameAt)));
+if (process.env.WMS_BUDGET_ONLY === "cpu") {
+  await chromiumCpu();
+  await browser.close();
+  server.close();
+  process.exit(0);
+}
 
 // 1. Transfer size.
 {
@@ -63,6 +76,9 @@ const ready = (page) =>
 
 // 2 and 3 in every engine (ENGINE_RUNS runs each, medians reported).
 await perEngine();
+
+// 7. Item 2 in Chromium as CPU time.
+await chromiumCpu();
 
 // 4. First frame after navigation.
 {
@@ -124,6 +140,43 @@ await perEngine();
 
 await browser.close();
 server.close();
+
+/**
+ * Item 7: one widget's spin-up (1280 × 1000, the default panels, then every
+ * panel) traced for 5 s from its first frame, WMS_BUDGET_RUNS times (default
+ * 5). Per run, the median over its frames of the animation-frame callback's
+ * thread CPU time and of its wall time; printed as the median of the runs
+ * (range). The trace's own bookkeeping is inside both, so they read a little high.
+ */
+async function chromiumCpu() {
+  const runs = Number(process.env.WMS_BUDGET_RUNS ?? 5);
+  const every = "scene chart response controls equation energy transmissibility phase";
+  const rows = [];
+  for (const [name, query] of [["default panels", ""], ["every panel", `&panels=${encodeURIComponent(every)}`]]) {
+    const cpu = [], wall = [];
+    let frames = 0;
+    for (let run = 0; run < runs; run++) {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+      await page.goto(`${base}/index.html?preset=spinup${query}`);
+      await ready(page);
+      await browser.startTracing(page, { categories: ["devtools.timeline"] });
+      await page.waitForTimeout(5000);
+      const trace = JSON.parse((await browser.stopTracing()).toString());
+      await page.close();
+      const fired = (trace.traceEvents ?? trace).filter((e) => e.name === "FireAnimationFrame" && e.ph === "X" && e.tdur !== undefined);
+      if (fired.length < 100) throw new Error(`chromium CPU: only ${fired.length} frames traced in 5 s`);
+      frames += fired.length;
+      cpu.push(median(fired.map((e) => e.tdur / 1000)));
+      wall.push(median(fired.map((e) => e.dur / 1000)));
+    }
+    const fmt = (v) => `${median(v).toFixed(2)} (${Math.min(...v).toFixed(2)}–${Math.max(...v).toFixed(2)})`;
+    rows.push(`| one widget, ${name}, spin-up: median per frame, ms (budget ≤ 1) | ${fmt(cpu)} | ${fmt(wall)} | ${frames} |`);
+  }
+  console.log(`cpu       headless Chromium ${browser.version()}, animation-frame callbacks traced, median of ${runs} runs (range):`);
+  console.log("| | thread CPU | wall | frames |");
+  console.log("|---|---|---|---|");
+  for (const r of rows) console.log(r);
+}
 
 /**
  * Items 2 and 3 in each engine through WebDriver: per run, a fresh load of
