@@ -16,11 +16,11 @@ async function host(page, attrs) {
 }
 const widget = (page) => page.locator("washing-machine-sim");
 
-/** Chart pixels near the comparison colour, in the chart canvas. */
-function comparePixels(page) {
-  return page.evaluate(() => {
+/** Pixels near the comparison colour in a panel's canvas (the chart's unless named). */
+function comparePixels(page, panel = "chart") {
+  return page.evaluate((panel) => {
     const el = document.querySelector("washing-machine-sim");
-    const cv = el.shadowRoot.querySelector('canvas[data-canvas="chart"]') ?? el.shadowRoot.querySelector(".chart canvas");
+    const cv = el.shadowRoot.querySelector(`.${panel} canvas`);
     const want = getComputedStyle(el).getPropertyValue("--wms-compare").trim();
     const probe = document.createElement("canvas").getContext("2d");
     probe.fillStyle = want;
@@ -28,9 +28,9 @@ function comparePixels(page) {
     const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
     const { data } = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height);
     let n = 0;
-    for (let i = 0; i < data.length; i += 4) if (Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) < 40) n++;
+    for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 200 && Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) < 40) n++;
     return n;
-  });
+  }, panel);
 }
 
 test("compare-damping: the second machine's trace is an independent run with c = 1600, sample for sample, and its X(r) is drawn", async ({ page }) => {
@@ -266,20 +266,8 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   expect(out.stiffness).toBeLessThan(1e6); // the student's machine keeps its soft feet
   expect(out.label).toBe("compare: k = 1 × 10⁶ N/m");
   expect(out.legend).toContain(out.label);
-  const pixels = (panel) =>
-    w.evaluate((el, panel) => {
-      const cv = el.shadowRoot.querySelector(`.${panel} canvas`);
-      const probe = document.createElement("canvas").getContext("2d");
-      probe.fillStyle = getComputedStyle(el).getPropertyValue("--wms-compare").trim();
-      probe.fillRect(0, 0, 1, 1);
-      const [r0, g0, b0] = probe.getImageData(0, 0, 1, 1).data;
-      const { data } = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height);
-      let n = 0;
-      for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 200 && Math.abs(data[i] - r0) + Math.abs(data[i + 1] - g0) + Math.abs(data[i + 2] - b0) < 40) n++;
-      return n;
-    }, panel);
-  expect(await pixels("transmissibility")).toBeGreaterThan(150);
-  expect(await pixels("phase")).toBeGreaterThan(150);
+  expect(await comparePixels(page, "transmissibility")).toBeGreaterThan(150);
+  expect(await comparePixels(page, "phase")).toBeGreaterThan(150);
   // The cursor on the transmissibility plot names the comparison's TR at its r.
   const canvas = w.locator(".transmissibility canvas");
   await canvas.focus();
@@ -290,5 +278,5 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   await w.evaluate((el) => el.removeAttribute("compare-stiffness"));
   expect(await w.evaluate((el) => [el.trPlot.compare, el.phasePlot.compare])).toEqual([null, null]);
   await page.waitForTimeout(200);
-  expect(await pixels("transmissibility")).toBe(0);
+  expect(await comparePixels(page, "transmissibility")).toBe(0);
 });
