@@ -275,8 +275,21 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   const reading = await w.evaluate((el) => el.shadowRoot.querySelector(".transmissibility .cursor-wrap > div[aria-hidden]").textContent);
   expect(reading).toMatch(/compare TR\s*=?\s*[\d.]+/);
   // Removed: no curve and none of its colour left.
+  // The TR axis's top decade covers every curve shown, and only those.
+  const topOf = (withCompare) =>
+    w.evaluate((el, withCompare) => {
+      const q = el.trPlot;
+      let peak = 1;
+      for (let i = 0; i < q.r.length; i++) for (const v of [q.a[i], q.b[i], withCompare ? q.compare.v[i] : NaN]) if (Number.isFinite(v)) peak = Math.max(peak, v);
+      return [q.top, 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)))];
+    }, withCompare);
+  const [topWith, wantWith] = await topOf(true);
+  expect(topWith).toBe(wantWith);
   await w.evaluate((el) => el.removeAttribute("compare-stiffness"));
   expect(await w.evaluate((el) => [el.trPlot.compare, el.phasePlot.compare])).toEqual([null, null]);
+  const [topWithout, wantWithout] = await topOf(false);
+  expect(topWithout).toBe(wantWithout);
+  expect(topWithout).toBeLessThan(topWith); // the stiff feet's peak had raised it
   await page.waitForTimeout(200);
   expect(await comparePixels(page, "transmissibility")).toBe(0);
 });

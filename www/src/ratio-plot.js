@@ -80,13 +80,9 @@ export class RatioPlot {
     if (this.kind === "transmissibility") {
       this.a = this.r.map((r) => sim.transmissibilityAt(r * wn));
       this.b = this.r.map((r, i) => r * r * this.a[i]);
-      let peak = 1;
-      for (let i = 0; i < this.r.length; i++) if (Number.isFinite(this.a[i])) peak = Math.max(peak, this.a[i], this.b[i]);
-      this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
     } else {
       this.a = this.r.map((r) => (sim.phaseAt(r * wn) * 180) / Math.PI);
     }
-    this.version++;
     this.computeCompare();
   }
 
@@ -101,22 +97,24 @@ export class RatioPlot {
     this.computeCompare();
   }
 
+  /** The comparison's values on the present r axis, and the TR axis's top decade over every curve shown. */
   computeCompare() {
     const src = this.compareSource;
     const g = src?.machine();
+    const tr = this.kind === "transmissibility";
     this.compare = null;
     if (src && g) {
-      const tr = this.kind === "transmissibility";
       const v = this.r.map((r) => (tr ? g.transmissibilityAt(r * src.wn) : (g.phaseAt(r * src.wn) * 180) / Math.PI));
       this.compare = { v, label: src.label };
-      if (tr) {
-        let peak = 1;
-        for (let i = 0; i < this.r.length; i++) {
-          if (Number.isFinite(this.a[i])) peak = Math.max(peak, this.a[i], this.b[i]);
-          if (Number.isFinite(v[i])) peak = Math.max(peak, v[i]);
-        }
-        this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
+    }
+    if (tr) {
+      let peak = 1;
+      for (let i = 0; i < this.r.length; i++) {
+        if (Number.isFinite(this.a[i])) peak = Math.max(peak, this.a[i], this.b[i]);
+        const v = this.compare?.v[i] ?? NaN;
+        if (Number.isFinite(v)) peak = Math.max(peak, v);
       }
+      this.top = 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)));
     }
     this.version++;
   }
