@@ -60,7 +60,10 @@ test("at 1 frame/s it falls behind, and the note says by how much; paused, the n
   expect(m.shown).toBe(true);
   const pct = Number(/(\d+) %/.exec(m.text)?.[1]);
   expect(Math.abs(pct / 100 - 0.5)).toBeLessThan(0.1);
-  expect(m.text).toMatch(/Slower than real time: \d+ % \(this browser draws 1\.0 frames\/s\)/);
+  // The rate it names is the one it measured: a timer at 1 s intervals on a loaded machine can draw 0.9 frames/s.
+  const rate = Number(/Slower than real time: \d+ % \(this browser draws (\d\.\d) frames\/s\)/.exec(m.text)?.[1]);
+  expect(rate).toBeGreaterThanOrEqual(0.8);
+  expect(rate).toBeLessThanOrEqual(1.1);
   await page.locator("washing-machine-sim").locator('.transport [data-act="play"]').click();
   await expect(page.locator("washing-machine-sim").locator('.transport [data-out="pace"]')).toBeHidden();
 });

@@ -35,7 +35,11 @@ test("at 3 frames/s simulated time keeps up with real time; at 1 frame/s the wid
   m = await pace(page, 3000);
   assert.ok(m.ratio > 0.4 && m.ratio < 0.6, `ratio ${m.ratio} at 1 frame/s`);
   assert.equal(m.shown, true, "the note is up");
-  assert.match(m.text, /^Slower than real time: \d+ % \(this browser draws 1\.0 frames\/s\)$/);
+  // The rate it names is the one it measured: a timer at 1 s intervals on a loaded machine draws 0.9 frames/s.
+  const said = /^Slower than real time: (\d+) % \(this browser draws (\d\.\d) frames\/s\)$/.exec(m.text);
+  assert.ok(said, `the note says ${JSON.stringify(m.text)}`);
+  assert.ok(Number(said[2]) >= 0.8 && Number(said[2]) <= 1.1, `drawn rate ${said[2]} frames/s`);
+  assert.ok(Number(said[1]) >= 35 && Number(said[1]) <= 65, `${said[1]} % of real time`);
 });
 
 test("compare-damping: the comparison is an independent machine with c = 1600 in its own colour; Pin and Remove", async (page) => {
