@@ -409,6 +409,22 @@ export class WashingMachineSim extends HTMLElement {
       this.fail(err);
       return;
     }
+    // wms-ready waits until the widget has started: a handler that pauses,
+    // sets parameters or removes the element then has the last word.
+    this.starting = true;
+    try {
+      this.startRun();
+    } finally {
+      this.starting = false;
+    }
+    if (this.readyPending) {
+      this.readyPending = false;
+      this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+    }
+  }
+
+  /** start()'s configuration, the parameters set before it, and autoplay. */
+  startRun() {
     this.guard(() => {
       this.configure();
       this.showProblems();
@@ -989,6 +1005,20 @@ export class WashingMachineSim extends HTMLElement {
    * @param {Record<string, number>} values
    */
   setParams(values) {
+    // One read of the caller's object (a getter or a Proxy answers once), before anything changes.
+    if (values !== null && typeof values === "object") {
+      try {
+        values = Object.fromEntries(Object.entries(values));
+      } catch (err) {
+        let why = "an exception";
+        try {
+          why = message(err);
+        } catch {
+          // a thrown value that cannot be said either
+        }
+        throw new Error(`setParams: reading its argument threw ${why}; nothing was changed`);
+      }
+    }
     if (!this.sim) {
       this.pendingParams = { ...this.pendingParams, ...values };
       return;
@@ -1150,7 +1180,8 @@ export class WashingMachineSim extends HTMLElement {
     this.cursors?.draw();
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
-      this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+      if (this.starting) this.readyPending = true;
+      else this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
     }
   }
 

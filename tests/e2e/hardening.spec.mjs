@@ -380,3 +380,65 @@ test("churn: attributes changed at random on several widgets for 20 s", async ({
   expect(await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing))).toEqual(Array(6).fill(true));
   clean(seen);
 });
+
+test("6. the element's API holds against its own events and odd arguments", async ({ page }) => {
+  const seen = watch(page);
+  // Handlers of wms-ready have the last word over autoplay: pausing pauses, removing stops the loop.
+  const html = `<!doctype html><meta charset="utf-8"><title>ready</title>
+<script>
+  window.readyAt = {};
+  document.addEventListener("wms-ready", (e) => {
+    const el = e.target;
+    window.readyAt[el.id] = { playing: el.playing, damping: el.params().damping };
+    if (el.id === "paused") el.pause();
+    if (el.id === "gone") { window.gone = el; el.remove(); }
+  });
+</script>
+<washing-machine-sim id="paused" preset="spin" panels="scene" autoplay></washing-machine-sim>
+<washing-machine-sim id="gone" preset="spin" panels="scene" autoplay></washing-machine-sim>
+<washing-machine-sim id="plain" preset="spin" panels="scene" autoplay></washing-machine-sim>
+<script type="module">
+  import "/washing-machine-sim.js";
+  document.getElementById("plain").setParams({ damping: 321 }); // before the wasm: applied at the start
+</script>`;
+  await page.route("**/ready.html", (route) => route.fulfill({ contentType: "text/html", body: html }));
+  await page.goto("/ready.html");
+  await expect.poll(() => page.evaluate(() => Object.keys(window.readyAt).sort().join())).toBe("gone,paused,plain");
+  await page.waitForTimeout(600);
+  const after = await page.evaluate(() => {
+    const p = document.getElementById("paused");
+    return { ready: window.readyAt, paused: { playing: p.playing, t: p.sim.time }, gone: { connected: window.gone.isConnected, frames: window.gone.frameCount } };
+  });
+  // The event comes once the widget has started: with the parameters set before it, and already playing.
+  expect(after.ready.plain).toEqual({ playing: true, damping: 321 });
+  expect(after.paused).toEqual({ playing: false, t: 0 });
+  await page.waitForTimeout(500);
+  expect(await page.evaluate(() => window.gone.frameCount)).toBe(after.gone.frames); // no more frames
+  expect(after.gone.connected).toBe(false);
+
+  // setParams reads its argument once: a Proxy that answers differently the second time changes all or nothing.
+  const w = page.locator("#plain");
+  const once = await w.evaluate((el) => {
+    let n = 0;
+    const p = new Proxy({ damping: 300 }, { getOwnPropertyDescriptor(t, k) { if (++n > 1) throw new Error("trap"); return Reflect.getOwnPropertyDescriptor(t, k); } });
+    let threw = "";
+    try {
+      el.setParams(p);
+    } catch (err) {
+      threw = err.message;
+    }
+    return { threw, sim: el.sim.params().damping, shown: el.current.damping, box: el.shadowRoot.querySelector(`#${el.id_}-damping-n`)?.value };
+  });
+  expect(once).toEqual({ threw: "", sim: 300, shown: 300, box: "300" });
+  const always = await w.evaluate((el) => {
+    const p = new Proxy({ damping: 200 }, { ownKeys() { throw new Error("no keys"); } });
+    try {
+      el.setParams(p);
+      return "accepted";
+    } catch (err) {
+      return `${err.message} | ${el.sim.params().damping} | ${el.current.damping}`;
+    }
+  });
+  expect(always).toBe("setParams: reading its argument threw no keys; nothing was changed | 300 | 300");
+  clean(seen);
+});
