@@ -83,6 +83,13 @@
 //! `stopDrum` with `runDownTime = 0`) is the limit of a short ramp, whose
 //! forcing does the work `½ m_T (Δẏ₊² − Δẏ₋²)` on the velocity jump: that is
 //! counted as motor work. `reset()` zeroes all three sums.
+//!
+//! With `floorContact: "unilateral"` the books stand still (every energy
+//! value reads NaN: the fixed floor's spring, which also pulls, is not the
+//! unilateral one's). When the floor is fixed again, whatever `E_v` gained
+//! or lost meanwhile, motor, dashpot, flights and parameter changes
+//! together, enters `parameterWork` as one jump at that instant, so the
+//! balance holds again from there with the same `E_v(0)`.
 
 use crate::integrator::{Frame, GL8};
 use crate::spin::two_sum;
@@ -133,6 +140,9 @@ pub struct Ledger {
     pub loss: Sum,
     /// Jumps of `E_v` at parameter changes, J.
     pub jumps: Sum,
+    /// While `floorContact` is "unilateral" (the books stand still): the
+    /// `E_v(0)` they implied when it began, `E_v − (W_motor − D + jumps)`, J.
+    pub held: Option<f64>,
 }
 
 impl Ledger {

@@ -575,6 +575,21 @@ impl Simulation {
         } else {
             ledger.jumps.add(crate::energy::vibration(m, k, after) - e_before);
         }
+        // Across a stretch with feet that may leave the floor the books stood
+        // still: what E_v did meanwhile becomes one jump (see crate::energy).
+        match (self.params.floor_contact, next.floor_contact) {
+            (FloorContact::Fixed, FloorContact::Unilateral) => {
+                let old = &self.ledger;
+                ledger.held = Some(e_before - (old.work.value() - old.loss.value() + old.jumps.value()));
+            }
+            (FloorContact::Unilateral, FloorContact::Fixed) => {
+                if let Some(e0) = ledger.held.take() {
+                    let books = ledger.work.value() - ledger.loss.value() + ledger.jumps.value();
+                    ledger.jumps.add(crate::energy::vibration(m, k, after) - e0 - books);
+                }
+            }
+            _ => {}
+        }
         *self = candidate;
         Ok(())
     }

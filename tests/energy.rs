@@ -297,3 +297,52 @@ fn energy_is_not_reported_for_feet_that_leave_the_floor() {
     let e = sim.energy();
     assert!(e.motor_work.is_finite() && e.damping_loss > 0.0, "{e:?}");
 }
+
+#[test]
+fn the_balance_holds_again_after_a_stretch_with_feet_that_may_leave_the_floor() {
+    // A hopping machine: 1 s on a fixed floor, 0.5 s free to leave it (the
+    // books stand still, E_v changes), then fixed again. From there the
+    // balance holds with the same E_v(0): the stretch's whole change of E_v
+    // is one jump in parameterWork at the switch back.
+    use washing_machine_sim::floor::FloorContact;
+    let p = Params { clothes_mass: 4.0, eccentricity: 0.25, drum_speed: 146.0, spin_up_time: 0.0, ..Params::default() };
+    let mut sim = Simulation::new(p).unwrap();
+    let e0 = sim.energy().vibration;
+    for _ in 0..60 {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    sim.set_params_and_floor(&[], Some(FloorContact::Unilateral)).unwrap();
+    let mut hops = 0.0;
+    for _ in 0..30 {
+        sim.step(1.0 / 60.0).unwrap();
+        hops = f64::max(hops, sim.clearance());
+    }
+    assert!(hops > 0.0, "the machine never left the floor");
+    // A parameter change in the stretch is inside the same jump, not counted twice.
+    sim.set_params(&[(Param::Stiffness, 1.2e5)]).unwrap();
+    for _ in 0..6 {
+        sim.step(1.0 / 60.0).unwrap();
+    }
+    let before = sim.energy();
+    assert!(before.vibration.is_nan());
+    sim.set_params_and_floor(&[], Some(FloorContact::Fixed)).unwrap();
+    let mut worst: f64 = 0.0;
+    for _ in 0..60 {
+        sim.step(1.0 / 60.0).unwrap();
+        let (err, scale) = balance_error(&sim, e0);
+        worst = worst.max(err / scale);
+    }
+    assert!(worst <= 1e-10, "{worst:e}");
+    // Again after a second stretch, and a reset clears what was held.
+    sim.set_params_and_floor(&[], Some(FloorContact::Unilateral)).unwrap();
+    sim.step(0.3).unwrap();
+    sim.set_params_and_floor(&[], Some(FloorContact::Fixed)).unwrap();
+    sim.step(0.2).unwrap();
+    let (err, scale) = balance_error(&sim, e0);
+    assert!(err / scale <= 1e-10, "{:e}", err / scale);
+    sim.set_params_and_floor(&[], Some(FloorContact::Unilateral)).unwrap();
+    sim.reset();
+    sim.set_params_and_floor(&[], Some(FloorContact::Fixed)).unwrap();
+    let e = sim.energy();
+    assert_eq!((e.motor_work, e.damping_loss, e.parameter_work), (0.0, 0.0, 0.0), "{e:?}");
+}
