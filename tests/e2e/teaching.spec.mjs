@@ -128,7 +128,18 @@ test("the equation panel typesets the model in MathML, and its numbers follow a 
   await expect(first).not.toContainText("800");
   // y_eq with its numbers: y0 − m_T g / k.
   const d = await widget(page).evaluate((el) => el.derived);
-  await expect(panel.locator("math").nth(1)).toContainText(String(Number(d.equilibrium.toPrecision(4))));
+  await expect(panel.locator(".eq-line").nth(1)).toContainText(String(Number(d.equilibrium.toPrecision(4))));
+  // Every line fits the panel, at a desktop's width and at a phone's: long ones wrap between their segments.
+  for (const width of [1280, 390]) {
+    await page.setViewportSize({ width, height: 900 });
+    await page.waitForTimeout(100);
+    const over = await panel.evaluate((p) => {
+      const body = p.querySelector(".eq-body");
+      const box = body.getBoundingClientRect();
+      return [...body.querySelectorAll("math")].map((m) => m.getBoundingClientRect()).filter((r) => r.right > box.right + 0.5 || r.left < box.left - 0.5).length + (body.scrollWidth > body.clientWidth + 1 ? 100 : 0);
+    });
+    expect(over, `${width} px`).toBe(0);
+  }
   await page.screenshot({ path: "test-results/equation-panel.png", fullPage: true });
 });
 

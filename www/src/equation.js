@@ -46,6 +46,22 @@ function mn(v, digits = 4) {
   return m("mrow", {}, m("mn", {}, sci[1].replace(/^-/, "−")), mo("×"), m("msup", {}, m("mn", {}, "10"), m("mn", {}, exp)));
 }
 
+/**
+ * One equation as a line that may wrap: each segment (a list of MathML
+ * nodes) is a math element of its own, and a narrow panel breaks the line
+ * between them (MathML Core has no line breaking), with the continuation
+ * indented. The first segment holds the left side and its first right side;
+ * the next ones start with their own "=" (or follow a ",").
+ * @param {...Node[]} segments
+ */
+function line(...segments) {
+  return h(
+    "div",
+    { class: "eq-line" },
+    ...segments.map((seg) => m("math", { displaystyle: "true" }, m("mrow", {}, ...seg))),
+  );
+}
+
 export class EquationPanel {
   constructor() {
     this.numbers = false;
@@ -78,50 +94,38 @@ export class EquationPanel {
       : [sub("m", "T"), dy("¨"), mo("+"), mi("c"), dy("˙"), mo("+"), mi("k"), dy()];
     const forcing = paren(m("msup", {}, thetaDot("˙"), m("mn", {}, "2")), fn("sin", mi("θ")), mo("−"), thetaDot("¨"), fn("cos", mi("θ")));
     const rhs = n ? [mn(mce), mo("·"), forcing] : [sub("m", "c"), mi("e"), forcing];
-    const motion = m("math", { display: "block" }, m("mrow", {}, ...lhs, mo("="), ...rhs));
+    const motion = line(lhs, [mo("="), ...rhs]);
 
     const sag = mT * p.gravity / p.stiffness;
-    const eq = m(
-      "math",
-      { display: "block" },
-      m(
-        "mrow",
-        {},
-        sub("y", "eq"),
-        mo("="),
-        ...(n
-          ? [mn(p.freeLength), mo("−"), m("mfrac", {}, m("mrow", {}, mn(mT), mo("·"), mn(p.gravity)), mn(p.stiffness)), mo("="), mn(p.freeLength), mo("−"), mn(sag), mo("="), mn(d.equilibrium), mtext("\u00a0m")]
-          : [m("msub", {}, mi("y"), m("mn", {}, "0")), mo("−"), m("mfrac", {}, m("mrow", {}, sub("m", "T"), mi("g")), mi("k"))]),
-      ),
-    );
+    const eq = n
+      ? line(
+          [sub("y", "eq"), mo("="), mn(p.freeLength), mo("−"), m("mfrac", {}, m("mrow", {}, mn(mT), mo("·"), mn(p.gravity)), mn(p.stiffness))],
+          [mo("="), mn(p.freeLength), mo("−"), mn(sag)],
+          [mo("="), mn(d.equilibrium), mtext("\u00a0m")],
+        )
+      : line([sub("y", "eq"), mo("="), m("msub", {}, mi("y"), m("mn", {}, "0")), mo("−"), m("mfrac", {}, m("mrow", {}, sub("m", "T"), mi("g")), mi("k"))]);
 
     const stiff = () => n ? m("mrow", {}, mn(p.stiffness), mo("−"), mn(mT), mo("·"), m("msup", {}, mn(w), m("mn", {}, "2"))) : m("mrow", {}, mi("k"), mo("−"), sub("m", "T"), m("msup", {}, mi("ω"), m("mn", {}, "2")));
     const cw = () => n ? m("mrow", {}, mn(p.damping), mo("·"), mn(w)) : m("mrow", {}, mi("c"), mi("ω"));
     const top = n ? m("mrow", {}, mn(mce), mo("·"), m("msup", {}, mn(w), m("mn", {}, "2"))) : m("mrow", {}, sub("m", "c"), mi("e"), m("msup", {}, mi("ω"), m("mn", {}, "2")));
     const x = d.steadyAmplitude;
     const xValue = x === Infinity ? [mo("→"), mi("∞", true), mtext("\u2003(no steady motion: Δy grows ∝ t)")] : [mo("="), mn(x * 1000), mtext("\u00a0mm")];
-    const amp = m(
-      "math",
-      { display: "block" },
-      m("mrow", {}, mi("X"), mo("="), m("mfrac", {}, top, m("msqrt", {}, m("msup", {}, paren(stiff()), m("mn", {}, "2")), mo("+"), m("msup", {}, paren(cw()), m("mn", {}, "2")))), ...(n ? xValue : [])),
+    const amp = line(
+      [mi("X"), mo("="), m("mfrac", {}, top, m("msqrt", {}, m("msup", {}, paren(stiff()), m("mn", {}, "2")), mo("+"), m("msup", {}, paren(cw()), m("mn", {}, "2"))))],
+      ...(n ? [xValue] : []),
     );
-    const phase = m(
-      "math",
-      { display: "block" },
-      m("mrow", {}, mi("φ"), mo("="), fn("atan2", paren(cw(), mo(","), stiff())), ...(n ? [mo("="), mn((d.phase * 180) / Math.PI), mtext("°")] : [])),
-    );
-    const steady = m(
-      "math",
-      { display: "block" },
-      m("mrow", {}, dy(), mo("→"), mi("X"), fn("sin", paren(mi("ω"), mi("t"), mo("−"), mi("φ"))), ...(n ? [mtext(",\u2003"), mi("ω"), mo("="), mn(w), mtext("\u00a0rad/s")] : [])),
-    );
+    const phase = line([mi("φ"), mo("="), fn("atan2", paren(cw(), mo(","), stiff()))], ...(n ? [[mo("="), mn((d.phase * 180) / Math.PI), mtext("°")]] : []));
+    const wave = [dy(), mo("→"), mi("X"), fn("sin", paren(mi("ω"), mi("t"), mo("−"), mi("φ")))];
+    const steady = n ? line([...wave, mo(",")], [mi("ω"), mo("="), mn(w), mtext("\u00a0rad/s")]) : line(wave);
     // With feet that may leave the floor: the motion with no floor force (R = 0).
     const flight = p.floorContact === "unilateral" && [
       h("p", { class: "eq-label" }, "While the feet are off the floor (the floor force R = 0):"),
-      m(
-        "math",
-        { display: "block" },
-        m("mrow", {}, ...(n ? [mn(mT), dot(mi("y"), "¨"), mo("="), mo("−"), mn(mT * p.gravity), mo("+"), mn(mce), mo("·")] : [sub("m", "T"), dot(mi("y"), "¨"), mo("="), mo("−"), sub("m", "T"), mi("g"), mo("+"), sub("m", "c"), mi("e")]), paren(m("msup", {}, thetaDot("˙"), m("mn", {}, "2")), fn("sin", mi("θ")), mo("−"), thetaDot("¨"), fn("cos", mi("θ")))),
+      line(
+        n ? [mn(mT), dot(mi("y"), "¨")] : [sub("m", "T"), dot(mi("y"), "¨")],
+        [
+          ...(n ? [mo("="), mo("−"), mn(mT * p.gravity), mo("+"), mn(mce), mo("·")] : [mo("="), mo("−"), sub("m", "T"), mi("g"), mo("+"), sub("m", "c"), mi("e")]),
+          paren(m("msup", {}, thetaDot("˙"), m("mn", {}, "2")), fn("sin", mi("θ")), mo("−"), thetaDot("¨"), fn("cos", mi("θ"))),
+        ],
       ),
     ];
     this.body.replaceChildren(

@@ -126,10 +126,16 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
 }
 .transport { display: grid; gap: 8px; align-content: start; }
 /* The equation panel (equation.js): MathML in a math font where the system has one; wide lines scroll. */
-.equation math { font-family: math, "STIX Two Math", "Cambria Math", "Latin Modern Math", "DejaVu Math TeX Gyre", serif; font-size: 1.05em; margin: 2px 0; }
-.equation .eq-body { overflow-x: auto; padding: 2px 0; }
+.equation math { font-family: math, "STIX Two Math", "Cambria Math", "Latin Modern Math", "DejaVu Math TeX Gyre", serif; font-size: 1.05em; }
+.equation .eq { display: flex; flex-direction: column; }
+.equation .eq-body { overflow-x: auto; padding: 2px 0; container-type: inline-size; }
+/* A phone's column: smaller, so that a fraction with its numbers still fits. */
+@container (max-width: 440px) { .equation .eq-line math { font-size: 0.85em; } }
+/* An equation's segments wrap where the panel is narrow; continuations are indented. */
+.equation .eq-line { display: flex; flex-wrap: wrap; align-items: baseline; column-gap: 0.3em; row-gap: 4px; margin: 4px 0; padding-left: 24px; }
+.equation .eq-line > math:first-child { margin-left: -24px; }
 .equation .eq-label, .equation .eq-units { margin: 8px 0 2px; font-size: 13px; color: var(--wms-muted); }
-.equation .eq-toggle { float: right; }
+.equation .eq-toggle { align-self: flex-end; }
 .energy canvas { aspect-ratio: 4.2 / 1; min-height: 210px; }
 .ratio canvas { aspect-ratio: 2.2 / 1; }
 @container (max-width: 480px) { .ratio canvas { aspect-ratio: 1.3 / 1; } }
