@@ -604,9 +604,10 @@ export class StripChart {
     ctx.fillStyle = c.accent;
     const over1 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.dy[i]), 1.8 * sc, null);
     if (P.compared) {
-      // The comparison's Δy, thinner and in its own colour, over the run's (under it, it was lost where they cross).
+      // The comparison's Δy, over the run's (under it, it was lost where they
+      // cross) and a hair line, so that the run's own trace still shows around it.
       ctx.fillStyle = c.compare;
-      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.cmpDy[i]), 1.3 * sc, null);
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev1, a, b, (i) => P.yDy(d.cmpDy[i]), 0.9 * sc, null);
     }
     ctx.restore();
     clip(spans[1]);
@@ -620,7 +621,7 @@ export class StripChart {
     const over2 = band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.floor[i]), 1.5 * sc, null);
     if (P.compared) {
       ctx.fillStyle = c.compare;
-      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.cmpFloor[i]), 1.2 * sc, null);
+      band(ctx, buf, d.t, k0, k1, colDt, from, L.dev2, a, b, (i) => P.yF(d.cmpFloor[i]), 0.9 * sc, null);
     }
     ctx.restore();
     // Where a fixed axis cuts the data off: a mark along the pane's edge.

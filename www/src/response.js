@@ -231,6 +231,7 @@ export class ResponsePlot {
 
 
     // The legend, in as many right-aligned rows as the width needs.
+    /** @type {[string, string, string][]} */
     const items = [
       ["line", "theory X(r)", c.ok],
       ["dot", "now, theory", c.ok],
@@ -247,21 +248,34 @@ export class ResponsePlot {
     const sw = size * 1.5; // swatch width
     const gapX = size * 0.9;
     const avail = w - 8;
-    /** @type {{kind: string, text: string, color: string, w: number}[][]} */
-    const rows = [[]];
-    let rowW = 0;
-    for (const [kind, text, color] of items) {
-      const iw = sw + 4 + labelWidth(ctx, text, size);
-      if (rows.at(-1).length && rowW + gapX + iw > avail) {
-        rows.push([]);
-        rowW = 0;
-      }
-      rowW += (rows.at(-1).length ? gapX : 0) + iw;
-      rows.at(-1).push({ kind, text, color, w: iw });
-    }
     const lineH = size * 1.35;
-    const top = Math.ceil(rows.length * lineH + size * 0.6 + 6);
     const bottom = Math.ceil(size * 3.0);
+    /** @param {[string, string, string][]} list */
+    const layOut = (list) => {
+      /** @type {{kind: string, text: string, color: string, w: number}[][]} */
+      const rows = [[]];
+      let rowW = 0;
+      for (const [kind, text, color] of list) {
+        const iw = sw + 4 + labelWidth(ctx, text, size);
+        if (rows.at(-1).length && rowW + gapX + iw > avail) {
+          rows.push([]);
+          rowW = 0;
+        }
+        rowW += (rows.at(-1).length ? gapX : 0) + iw;
+        rows.at(-1).push({ kind, text, color, w: iw });
+      }
+      return rows;
+    };
+    // A short plot keeps at least about half its height for the curves: the
+    // legend drops the marks the caption also explains, least needed first.
+    let shown = items;
+    let rows = layOut(shown);
+    for (const kind of ["small", "dash", "dot"]) {
+      if (h - Math.ceil(rows.length * lineH + size * 0.6 + 6) - bottom >= Math.max(70, h * 0.45)) break;
+      shown = shown.filter((it) => it[0] !== kind);
+      rows = layOut(shown);
+    }
+    const top = Math.ceil(rows.length * lineH + size * 0.6 + 6);
     const ph = Math.max(10, h - top - bottom);
     const count = Math.max(1, Math.min(4, Math.floor(ph / (size * 1.5))));
     const leftTicks = ticks(0, yMax * 1000, count);

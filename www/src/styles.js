@@ -225,7 +225,7 @@ export const DARK = `
     --wms-grid: #363e4a;
     --wms-accent: #58a6ff;
     --wms-accent-2: #f0883e;
-    --wms-compare: #c4b5fd;
+    --wms-compare: #a78bfa;
     --wms-ok: #3fb950;
     --wms-warn: #ff7b72;
     --wms-machine: #2b3440;
