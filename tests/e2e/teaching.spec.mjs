@@ -425,3 +425,26 @@ test("transmissibility and phase panels: theory at known points, measured from t
   expect(Math.abs(out.atOne.a - 90)).toBeLessThan(0.5);
   expect(out.drawn).toBe(true);
 });
+
+test("the energy panel's words fit a phone's column, and a drum at rest is said as such", async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 900 });
+  await page.goto("/index.html?preset=free&panels=energy+controls");
+  await ready(page);
+  await page.waitForTimeout(1200);
+  const narrow = await widget(page).evaluate((el) => {
+    el.pause();
+    return { lines: el.energy.lines.map((l) => l[0]), words: el.energy.describe() };
+  });
+  // Cut in two where they did not fit: the balance and T, U each take two lines here.
+  expect(narrow.lines.length).toBeGreaterThan(4);
+  expect(narrow.lines).toContain("the drum stands still: the motor puts in nothing");
+  expect(narrow.words).not.toMatch(/—|NaN/);
+  expect(narrow.words).not.toContain("whole drum periods");
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.waitForTimeout(400);
+  const wide = await widget(page).evaluate((el) => {
+    el.singleStep();
+    return el.energy.lines.map((l) => l[0]);
+  });
+  expect(wide.length).toBe(3); // balance, the drum at rest, T and U: one line each
+});

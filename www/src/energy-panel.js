@@ -25,7 +25,7 @@
 // and each costs a text rendering (about 0.15 ms a string in Firefox and
 // WebKit): with every panel shown they were most of the widget's frame.
 
-import { stampLabel, textSize, TextSlot } from "./label.js";
+import { stampLabel, textSize, labelWidth, TextSlot } from "./label.js";
 import { Layer, restoreRect } from "./canvas.js";
 import { fmt } from "./numbers.js";
 
@@ -43,13 +43,15 @@ export class EnergyPanel {
     this.e0 = NaN;
     this.hist = new Float64Array(STRIDE * HISTORY);
     this.n = 0;
-    this.slots = Array.from({ length: 8 }, () => new TextSlot());
+    this.slots = Array.from({ length: 12 }, () => new TextSlot());
+    /** The lines of words under the bars as last laid out: [text, baseline y, colour], CSS px. @type {[string, number, string][]} */
+    this.lines = [];
     /** The words that stay, and the rectangles the last frame drew over them (CSS px). */
     this.layer = new Layer();
     /** @type {{x: number, y: number, w: number, h: number}[]} */
     this.rects = []; // the bars the last frame drew
     /** Each text slot's words as drawn, and where (CSS px; null: nothing). @type {({text: string, again: boolean, x: number, y: number, w: number, h: number} | null)[]} */
-    this.texts = Array.from({ length: 8 }, () => null);
+    this.texts = Array.from({ length: 12 }, () => null);
     this.textAt = -Infinity; // performance.now() of the last new numbers
     this.drawnT = NaN; // the simulated time of the last draw
     /** The numbers last drawn, for the description and tests. */
@@ -170,21 +172,46 @@ export class EnergyPanel {
     const scale = Math.max(Math.abs(W), Math.abs(D), Math.abs(dE), 1e-300);
     rows.forEach(([, v, color], i) => {
       const y = rowH * (i + 0.6);
-      ctx.fillStyle = color;
       const bar = { x: x0, y: y - size * 0.45, w: Math.max((Math.abs(v) / scale) * len, 1), h: size * 0.9 };
-      ctx.fillRect(bar.x, bar.y, bar.w, bar.h);
+      if (v < 0 && bar.w > 3) {
+        // A loss of stored energy: the bar's outline only, so it does not read as a gain as large.
+        ctx.strokeStyle = color;
+        ctx.lineWidth = 1.5;
+        ctx.strokeRect(bar.x + 0.75, bar.y + 0.75, bar.w - 1.5, bar.h - 1.5);
+      } else {
+        ctx.fillStyle = color;
+        ctx.fillRect(bar.x, bar.y, bar.w, bar.h);
+      }
       rects.push(bar);
       put(i, j(v), x0 + len + valueW, y + size * 0.35, "right");
     });
-    let y = rowH * 3.6;
-    const balance = Math.abs(L.residual) <= 1e-9 * Math.max(scale, 1e-12);
-    put(3, `E_v − E_v(0) − (W − D${jumps ? " + changes" : ""}) = ${fmt(L.residual, 2)} J${balance ? ": the books balance" : ""}`, 8, y, "left", balance ? c.muted : c.warn);
-    y += size * 1.5;
-    if (span > 0) put(4, `mean power over the last ${fmt(Math.round((span * o.speed) / (2 * Math.PI)))} cycles: motor ${j(L.pIn, "W")}, dashpot ${j(L.pOut, "W")}`, 8, y, "left", c.fg);
-    y += size * 1.5;
-    if (Number.isFinite(o.theory)) put(5, `steady state, theory: both ½ c ω² X² = ${j(o.theory, "W")}`, 8, y, "left", c.muted);
-    y += size * 1.5;
-    if (y < hh) put(6, `T = ${j(T)}, U = ${j(U)} (T includes the drum's ${j(rotor)})`, 8, y, "left", c.muted);
+    // The lines of words under the bars, laid out when there are new numbers:
+    // one that does not fit the width is cut in two where `cut` says, the
+    // second part indented (a phone's column). Slots 3 on, one per line.
+    if (newText) {
+      const balance = Math.abs(L.residual) <= 1e-9 * Math.max(scale, 1e-12);
+      /** @type {[string, string, string][]} text, where to cut it, colour */
+      const said = [[`E_v − E_v(0) − (W − D${jumps ? " + changes" : ""}) = ${fmt(L.residual, 2)} J${balance ? ": the books balance" : ""}`, ": ", balance ? c.muted : c.warn]];
+      if (span > 0) said.push([`mean power over the last ${fmt(Math.round((span * o.speed) / (2 * Math.PI)))} cycles: motor ${j(L.pIn, "W")}, dashpot ${j(L.pOut, "W")}`, ": ", c.fg]);
+      else if (!(o.speed > 0)) said.push(["the drum stands still: the motor puts in nothing", "", c.fg]);
+      if (Number.isFinite(o.theory) && o.speed > 0) said.push([`steady state, theory: both ½ c ω² X² = ${j(o.theory, "W")}`, ": ", c.muted]);
+      said.push([`T = ${j(T)}, U = ${j(U)} (T includes the drum's ${j(rotor)})`, " (", c.muted]);
+      // Measured with the digits as 0, so a new number seldom asks for a new measurement.
+      const fits = (t) => labelWidth(null, t.replace(/[0-9]/g, "0"), size) <= w - 16;
+      this.lines = [];
+      let y = rowH * 3.6;
+      for (const [text, cut, color] of said) {
+        const at = cut ? text.indexOf(cut) : -1;
+        // ": " ends the first part; " (" starts the second.
+        const opens = cut.startsWith(" ");
+        const parts = fits(text) || at < 0 ? [text] : [opens ? text.slice(0, at) : text.slice(0, at + cut.trimEnd().length), `\u2003${text.slice(at + (opens ? 1 : cut.length))}`];
+        for (const part of parts) {
+          if (y < hh && this.lines.length + 3 < this.slots.length) this.lines.push([part, y, color]);
+          y += size * 1.5;
+        }
+      }
+    }
+    this.lines.forEach(([text, y, color], i) => put(3 + i, text, 8, y, "left", color));
   }
 
   /**
@@ -223,6 +250,9 @@ export class EnergyPanel {
   describe() {
     const L = this.last;
     if (Number.isNaN(L.W)) return "No energy bookkeeping while the feet may leave the floor.";
-    return `Since the reset the motor did ${j(L.W)} of work on the vertical motion and the dashpot dissipated ${j(L.D)}; the stored energy changed by ${j(L.dE)}. Over the last ${fmt(L.span, 3)} s of whole drum periods the motor put in ${j(L.pIn, "W")} on average and the dashpot took out ${j(L.pOut, "W")}.`;
+    const books = `Since the reset the motor did ${j(L.W)} of work on the vertical motion and the dashpot dissipated ${j(L.D)}; the stored energy changed by ${j(L.dE)}.`;
+    // No whole drum period to average over (the drum at rest, or less than a turn so far): no mean powers to say.
+    if (!(L.span > 0)) return books;
+    return `${books} Over the last ${fmt(L.span, 3)} s of whole drum periods the motor put in ${j(L.pIn, "W")} on average and the dashpot took out ${j(L.pOut, "W")}.`;
   }
 }
