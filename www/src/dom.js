@@ -43,7 +43,7 @@ function append(parent, children) {
  */
 export function rich(text) {
   const out = [];
-  const re = /_\{([^}]*)\}|_([\p{L}\p{N}]+)|(\p{L})\u0307/gu;
+  const re = /_\{([^}]*)\}|_([\p{L}\p{Nd}]+)|(\p{L})\u0307/gu;
   let last = 0;
   for (const m of text.matchAll(re)) {
     if (m.index > last) out.push(document.createTextNode(text.slice(last, m.index)));
@@ -67,7 +67,7 @@ function dotted(base) {
 
 /** A label as a screen reader should hear it in an attribute or a live message: "m_T" → "m T", "θ̇" stays. @param {string} text */
 export function plain(text) {
-  return text.replace(/_\{([^}]*)\}|_([\p{L}\p{N}]+)/gu, (_, a, b) => ` ${a ?? b}`);
+  return text.replace(/_\{([^}]*)\}|_([\p{L}\p{Nd}]+)/gu, (_, a, b) => ` ${a ?? b}`);
 }
 
 /** Sets an element's text by its one text node's `.data` (no node replaced: WebKit scrolls the page on a replaced one). @param {Element} el @param {string} text */

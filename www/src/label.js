@@ -50,7 +50,7 @@ export function parse(text) {
         sub = text.slice(j + 1, end < 0 ? text.length : end);
         j = end < 0 ? text.length : end + 1;
       } else {
-        while (j < text.length && /[\p{L}\p{N}]/u.test(text[j])) sub += text[j++];
+        while (j < text.length && /[\p{L}\p{Nd}]/u.test(text[j])) sub += text[j++]; // not ² or ³: they go on the whole symbol
       }
       if (sub) {
         flush();
