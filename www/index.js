@@ -1,19 +1,15 @@
 // The standalone page (index.html): its settings live in the address bar,
-// ?preset=…&drumSpeed=…&timeScale=…&magnification=…, so a link shares them.
+// ?preset=…&drumSpeed=…&timeScale=…&magnification=…&panels=…, so a link shares them.
 // Only the element's own attribute names are applied, and each value goes
 // through the element's own checks (it reports a bad one inside itself); any
 // other key is shown on the page and never applied, so a link cannot set an
 // event handler or a style.
-import { applyQuery } from "./washing-machine-sim.js";
+import { applyQuery, queryAfterChange } from "./washing-machine-sim.js";
 
 const el = /** @type {HTMLElement} */ (document.getElementById("sim"));
 applyQuery(el, /** @type {HTMLElement} */ (document.getElementById("url-problems")), location.search);
 
+// A student's change rewrites what it changed and keeps the rest of the link (panels, theme, compare-…).
 el.addEventListener("wms-change", (e) => {
-  const { preset, params, timeScale, magnification } = /** @type {CustomEvent} */ (e).detail;
-  const u = new URLSearchParams({ preset });
-  for (const [k, v] of Object.entries(params)) u.set(k, typeof v === "number" ? String(Number(v.toPrecision(6))) : String(v));
-  u.set("timeScale", String(timeScale));
-  u.set("magnification", String(magnification));
-  history.replaceState(null, "", `?${u}`);
+  history.replaceState(null, "", queryAfterChange(location.search, /** @type {CustomEvent} */ (e).detail));
 });

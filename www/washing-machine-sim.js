@@ -55,7 +55,7 @@ import { HousingDrag } from "./src/drag.js";
 import { Cursors } from "./src/cursor.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
-export const { attributesFromQuery, ignoredKeysMessage, applyQuery } = attrs;
+export const { attributesFromQuery, ignoredKeysMessage, applyQuery, queryAfterChange } = attrs;
 
 const { ATTR_TO_KEY, PARAM_KEYS, ALL_PANELS } = attrs;
 const SLIDER_NAMES = FIELDS.map((f) => f.key);

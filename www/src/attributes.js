@@ -92,6 +92,29 @@ export function attributesFromQuery(search) {
   return { apply: [...apply], ignored };
 }
 
+/**
+ * The standalone page's query after a student's change (`wms-change`'s
+ * detail): the preset, every parameter, the time scale and the magnification
+ * as they are now, and every other key of the link (panels, theme,
+ * compare-…, the axes, even keys the page ignored) kept as it was, so the
+ * address goes on sharing what the link shared.
+ * @param {string} search
+ * @param {{preset: string, params: Record<string, number | string>, timeScale: number, magnification: number}} detail
+ */
+export function queryAfterChange(search, { preset, params, timeScale, magnification }) {
+  // Whatever spells the same thing (drum-speed, drumSpeed, Damping, time-scale) is rewritten once.
+  const rewritten = (k) => {
+    const attr = attributeForKey(k) ?? "";
+    return ["preset", "time-scale", "magnification"].includes(attr) || Object.hasOwn(params, ATTR_TO_KEY.get(attr) ?? "");
+  };
+  const u = new URLSearchParams({ preset });
+  for (const [k, v] of Object.entries(params)) u.set(k, typeof v === "number" ? String(Number(v.toPrecision(6))) : String(v));
+  u.set("timeScale", String(timeScale));
+  u.set("magnification", String(magnification));
+  for (const [k, v] of new URLSearchParams(search)) if (!rewritten(k)) u.append(k, v);
+  return `?${u}`;
+}
+
 /** The page's sentence about query keys it ignored (at most five quoted). @param {string[]} ignored */
 export function ignoredKeysMessage(ignored) {
   const shown = ignored.slice(0, 5).map(quote);
