@@ -280,6 +280,16 @@ test("Escape while dragging, and a click that never moved, put everything back a
   await page.mouse.down();
   await page.mouse.up();
   expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null });
+  // The scene hidden while the housing is held: the drag ends as if cancelled, not at the clamp.
+  const h3 = await housing(page);
+  await page.mouse.move(h3.x, h3.y);
+  await page.mouse.down();
+  await page.mouse.move(h3.x, h3.y - 30, { steps: 3 });
+  expect((await state(page)).held).not.toBeNull();
+  await page.evaluate(() => document.querySelector("washing-machine-sim").setAttribute("panels", "chart controls"));
+  await page.mouse.move(h3.x, h3.y - 40, { steps: 2 });
+  await page.mouse.up();
+  expect(await state(page)).toMatchObject({ params: before.params, playing: true, held: null });
   expect(await changes(page)).toEqual([]);
   expect(errors).toEqual([]);
 });

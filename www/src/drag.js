@@ -152,6 +152,8 @@ export class HousingDrag {
       return;
     }
     if (e.pointerId !== this.press.id) return;
+    // The scene hidden (or the widget stopped) under the pointer: nothing left to hold.
+    if (!this.usable()) return this.cancel();
     const y = this.y(e);
     if (Math.abs(y - this.press.y0) >= this.press.slop) this.press.moved = true;
     this.hold(y);
@@ -195,7 +197,7 @@ export class HousingDrag {
   up(e) {
     const press = this.press;
     if (!press || e.pointerId !== press.id) return;
-    if (!press.moved) return this.cancel();
+    if (!press.moved || !this.usable()) return this.cancel();
     this.move(e);
     const dy = Number(/** @type {number} */ (this.held).toPrecision(4));
     this.end(this.over(e) ? "grab" : "");
