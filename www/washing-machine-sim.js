@@ -459,7 +459,7 @@ export class WashingMachineSim extends HTMLElement {
       const key = ATTR_TO_KEY.get(attr);
       if (!key) continue;
       const raw = this.getAttribute(attr) ?? "";
-      const r = attrs.readParam(key, raw);
+      const r = attrs.readParam(key, raw, undefined, this.sim);
       if (r.problem) this.note(attr, `${r.problem} (attribute ${attr})`);
       else {
         overrides[key] = r.value;
@@ -482,7 +482,7 @@ export class WashingMachineSim extends HTMLElement {
       if (other) return this.paramAttribute(other);
       raw = String(presetParams(this.preset)[key]);
     }
-    const r = attrs.readParam(key, raw);
+    const r = attrs.readParam(key, raw, undefined, this.sim);
     if (r.problem) return this.note(attr, `${r.problem} (attribute ${attr})`);
     try {
       this.sim.setParams({ [key]: r.value });
@@ -652,7 +652,8 @@ export class WashingMachineSim extends HTMLElement {
   /** A number box's text, parsed as written, times `scale` (1/RPM for the rpm box). */
   typed(key, input, label, scale) {
     const shown = scale === 1 ? labelWithUnit(key) : label;
-    const r = attrs.readParam(key, input.value, shown);
+    // The range only in the box's own unit (the rpm box's would be in rad/s).
+    const r = attrs.readParam(key, input.value, shown, scale === 1 ? this.sim : null);
     if (r.problem) return this.inputProblem(key, input, r.problem);
     const v = Number(r.value) * scale;
     this.setParam(key, v, input, input.value, shown, scale === 1 ? "" : ` (that is ${fmt(v)} rad/s)`);

@@ -95,7 +95,7 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
   // A value that is not a number at all: no comparison either (not "the same design").
   await w.evaluate((el) => el.setAttribute("compare-damping", "lots"));
   const lots = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim, label: el.compareLabel }));
-  expect(lots).toEqual({ text: expect.stringContaining('Damping c: "lots" is not a number (attribute compare-damping)'), on: false, label: "" });
+  expect(lots).toEqual({ text: expect.stringContaining('Damping c: "lots" is not a number; it must be ≥ 0 and ≤ 1e8 N·s/m (attribute compare-damping)'), on: false, label: "" });
   // Fixed: the comparison starts mid-run from the run's own state.
   await w.evaluate((el) => el.setAttribute("compare-damping", "200"));
   const s = await w.evaluate((el) => ({ on: !!el.comparison.sim, t: el.comparison.sim.time, tMain: el.sim.time, problems: el.shadowRoot.querySelector("[data-problems]").textContent }));

@@ -259,13 +259,17 @@ test.describe("5. numbers are parsed as a user writes them", () => {
     for (const raw of ["lots", "0x10", "1_000", "Infinity"]) {
       await box.fill(raw);
       await box.press("Enter");
-      await expect(msg).toHaveText(`Damping c (N·s/m): "${raw}" is not a number`);
+      // What is wrong, and what the simulation accepts.
+      await expect(msg).toHaveText(`Damping c (N·s/m): "${raw}" is not a number; it must be ≥ 0 and ≤ 1e8 N·s/m`);
       await expect(box).toHaveAttribute("aria-invalid", "true");
       expect(await w.evaluate((el) => el.sim.params().damping)).toBe(damping0);
     }
     await box.fill("");
     await box.press("Enter");
-    await expect(msg).toHaveText('Damping c (N·s/m): "" is empty: type a number');
+    await expect(msg).toHaveText('Damping c (N·s/m): "" is empty: type a number; it must be ≥ 0 and ≤ 1e8 N·s/m');
+    await box.fill("1e999");
+    await box.press("Enter");
+    await expect(msg).toHaveText('Damping c (N·s/m): "1e999" is too large to be a number here; it must be ≥ 0 and ≤ 1e8 N·s/m');
     await box.fill("-5");
     await box.press("Enter");
     await expect(msg).toContainText('Damping c (N·s/m): "-5" is out of range');

@@ -178,13 +178,30 @@ export function readList(name, raw, allowed) {
  * student sees it: `Damping c: "lots" is not a number`.
  * @param {string} key @param {string} raw
  */
-export function readParam(key, raw, label = PARAM_LABELS.get(key) ?? key) {
+export function readParam(key, raw, label = PARAM_LABELS.get(key) ?? key, sim = null) {
   if (key === "floorContact") {
     const word = raw.trim();
     return FLOOR_CONTACTS.includes(word) ? { value: word } : { problem: `${label}: ${quote(raw)} must be ${FLOOR_CONTACTS.join(" or ")}` };
   }
   const n = parseNumber(raw);
-  return n.ok ? { value: n.value } : { problem: `${label}: ${quote(raw)} ${n.why}` };
+  if (n.ok) return { value: n.value };
+  // With the simulation at hand, the range it accepts too, in its own words.
+  const range = sim ? rangeWords(sim, key) : "";
+  return { problem: `${label}: ${quote(raw)} ${n.why}${range ? `; ${range}` : ""}` };
+}
+
+/**
+ * What `sim` accepts for `key`, as its refusal of a non-number says it
+ * ("it must be ≥ 0 and ≤ 1e8 N·s/m"), or "". A refused set changes nothing.
+ * @param {{ setParams(v: Record<string, number>): void }} sim @param {string} key
+ */
+export function rangeWords(sim, key) {
+  try {
+    sim.setParams({ [key]: NaN });
+  } catch (err) {
+    return /(it must be [^]*)$/.exec(err instanceof Error ? err.message : "")?.[1] ?? "";
+  }
+  return "";
 }
 
 /**

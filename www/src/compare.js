@@ -78,7 +78,7 @@ export class Comparison {
       if (!key) continue;
       any = true;
       const raw = el.getAttribute(attr) ?? "";
-      const r = readParam(key, raw);
+      const r = readParam(key, raw, undefined, /** @type {any} */ (el).sim);
       if (r.problem) problems.push([attr, `${r.problem} (attribute ${attr})`]);
       else {
         overrides[key] = r.value;
