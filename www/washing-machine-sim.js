@@ -562,6 +562,8 @@ export class WashingMachineSim extends HTMLElement {
     wms.classList.toggle("full", attrs.DEFAULT_PANELS.every((p) => panels.includes(p)));
     wms.classList.toggle("has-equation", panels.includes("equation"));
     wms.classList.toggle("has-energy", panels.includes("energy"));
+    wms.classList.toggle("has-transmissibility", panels.includes("transmissibility"));
+    wms.classList.toggle("has-phase", panels.includes("phase"));
     this.shown = {
       scene: panels.includes("scene"),
       chart: panels.includes("chart"),

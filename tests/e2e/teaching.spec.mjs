@@ -448,3 +448,20 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   });
   expect(wide.length).toBe(3); // balance, the drum at rest, T and U: one line each
 });
+
+test("with every panel, the wide layout stacks them in reading order: figures, response and buttons, equation and energy, transmissibility and phase, controls", async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto("/index.html?preset=spinup&panels=scene+chart+response+controls+equation+energy+transmissibility+phase");
+  await ready(page);
+  const box = (sel) => widget(page).locator(sel).first().evaluate((e) => { const r = e.getBoundingClientRect(); return { top: r.top, left: r.left, bottom: r.bottom }; });
+  const [scene, response, equation, energy, tr, phase, controls] = await Promise.all(
+    ['[data-panel="scene"]', '[data-panel="response"]', '[data-panel="equation"]', '[data-panel="energy"]', '[data-panel="transmissibility"]', '[data-panel="phase"]', ".controls"].map(box),
+  );
+  expect(scene.bottom).toBeLessThanOrEqual(response.top);
+  expect(response.bottom).toBeLessThanOrEqual(equation.top);
+  expect(energy.top).toBe(equation.top); // side by side
+  expect(Math.max(equation.bottom, energy.bottom)).toBeLessThanOrEqual(tr.top);
+  expect(phase.top).toBe(tr.top);
+  expect(phase.left).toBeGreaterThan(tr.left);
+  expect(Math.max(tr.bottom, phase.bottom)).toBeLessThanOrEqual(controls.top);
+});

@@ -7,6 +7,25 @@
 // (`adoptedStyleSheets`), never as a <style> element, so a page whose policy
 // is `style-src 'self'` styles it too. The sheets are made once and shared by
 // every widget on the page.
+/**
+ * The full layout's areas for each choice of the optional panels: under the
+ * scene, chart, response and buttons, a row for the equation and the energy
+ * (side by side when both are shown), a row for the transmissibility and
+ * phase plots (the same), then the controls. Every row is one a panel fills:
+ * a panel without an area of its own would be placed in the first empty one
+ * (the error row at the top).
+ */
+const FULL_AREAS = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]
+  .filter((bits) => bits)
+  .map((bits) => {
+    const has = ["equation", "energy", "transmissibility", "phase"].filter((_, i) => bits & (1 << i));
+    const pair = (a, b) => (has.includes(a) && has.includes(b) ? `"${a} ${b}"` : has.includes(a) ? `"${a} ${a}"` : has.includes(b) ? `"${b} ${b}"` : "");
+    const rows = ['"error error"', '"scene chart"', '"response transport"', pair("equation", "energy"), pair("transmissibility", "phase"), '"controls controls"'];
+    const classes = ["equation", "energy", "transmissibility", "phase"].map((p) => (has.includes(p) ? `.has-${p}` : `:not(.has-${p})`)).join("");
+    return `  .wms.full${classes} { grid-template-areas: ${rows.filter(Boolean).join(" ")}; }`;
+  })
+  .join("\n");
+
 export const CSS = `
 :host {
   --wms-bg: #ffffff;
@@ -110,13 +129,12 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
   .wms.full .transport { grid-area: transport; }
   .wms.full .controls { grid-area: controls; }
   .wms.full .error { grid-area: error; }
-  .wms.full.has-equation { grid-template-areas: "error error" "scene chart" "response transport" "equation equation" "controls controls"; }
-  .wms.full.has-energy { grid-template-areas: "error error" "scene chart" "response transport" "energy energy" "controls controls"; }
-  .wms.full.has-equation.has-energy { grid-template-areas: "error error" "scene chart" "response transport" "equation energy" "controls controls"; }
+${FULL_AREAS}
   .wms.full .equation { grid-area: equation; }
   .wms.full .energy { grid-area: energy; }
+  .wms.full .ratio.transmissibility { grid-area: transmissibility; }
+  .wms.full .ratio.phase { grid-area: phase; }
   .wms:not(.full) .equation, .wms:not(.full) .energy { grid-column: 1 / -1; }
-  .wms.full .ratio { grid-column: 1 / -1; }
   .wms:not(.full) { grid-template-columns: 1fr; }
   .wms:not(.full)[data-figs="2"], .wms:not(.full)[data-figs="3"] { grid-template-columns: 1fr 1fr; }
   .wms:not(.full).has-scene[data-figs="2"], .wms:not(.full).has-scene[data-figs="3"] { grid-template-columns: minmax(260px, 2fr) 3fr; }
@@ -137,7 +155,7 @@ canvas { display: block; width: 100%; touch-action: manipulation; }
 .equation .eq-label, .equation .eq-units { margin: 8px 0 2px; font-size: 13px; color: var(--wms-muted); }
 .equation .eq-toggle { align-self: flex-end; }
 .energy canvas { aspect-ratio: 4.2 / 1; min-height: 210px; }
-.ratio canvas { aspect-ratio: 2.2 / 1; }
+.ratio canvas { aspect-ratio: 2.2 / 1; max-height: 380px; }
 @container (max-width: 480px) { .ratio canvas { aspect-ratio: 1.3 / 1; } }
 @container (max-width: 480px) { .energy canvas { aspect-ratio: 1.4 / 1; } }
 .bar { display: flex; flex-wrap: wrap; gap: 6px; align-items: center; }
