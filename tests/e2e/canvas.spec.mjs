@@ -423,3 +423,41 @@ test("the energy panel: bars every frame, numbers at most four times a second wh
   expect(r.texts).toBeLessThanOrEqual(Math.ceil(r.seconds * 4) + 1);
   expect(r.differ, "pixels unlike a full repaint once paused").toBe(0);
 });
+
+test("a canvas the browser gives back blank (a lost 2D context, restored) is painted whole again, static parts too", async ({ page }) => {
+  await page.goto("/index.html?preset=resonance&panels=scene+chart+response+controls+energy+transmissibility");
+  await ready(page);
+  await still(page, 1.5);
+  await frames(page, 2);
+  const out = await page.evaluate(async () => {
+    const el = document.querySelector("washing-machine-sim");
+    const result = {};
+    for (const panel of ["scene", "chart", "response", "energy", "transmissibility"]) {
+      const canvas = el.shadowRoot.querySelector(`.${panel} canvas`);
+      const g = canvas.getContext("2d");
+      const pixels = () => g.getImageData(0, 0, canvas.width, canvas.height).data;
+      const before = pixels();
+      // Pixels that differ by more than half a channel (a stroke drawn again over its own edge differs a little).
+      const differ = (a) => {
+        let n = 0;
+        for (let i = 0; i < a.length; i += 4) if (Math.max(...[0, 1, 2, 3].map((k) => Math.abs(a[i + k] - before[i + k]))) > 128) n++;
+        return n;
+      };
+      // What a restored context holds: nothing. Then the event the browser sends.
+      g.save();
+      g.setTransform(1, 0, 0, 1, 0, 0);
+      g.clearRect(0, 0, canvas.width, canvas.height);
+      g.restore();
+      const blank = differ(pixels());
+      canvas.dispatchEvent(new Event("contextrestored"));
+      await new Promise(requestAnimationFrame);
+      await new Promise(requestAnimationFrame);
+      result[panel] = { blank, after: differ(pixels()), size: before.length / 4 };
+    }
+    return result;
+  });
+  for (const [panel, r] of Object.entries(out)) {
+    expect(r.blank, `${panel}: the blank canvas differs`).toBeGreaterThan(0.01 * r.size);
+    expect(r.after, `${panel}: pixels that differ after the repaint`).toBeLessThan(0.002 * r.size);
+  }
+});

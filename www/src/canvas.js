@@ -27,6 +27,18 @@ export class Surface {
     /** The scene's feet as last drawn (scene.js), CSS px. @type {{floorY: number, footY: number, xs: number[], half: number} | null} */
     this.feet = null;
     this.onResize = onResize;
+    /**
+     * Counts the times the browser gave this canvas back blank after taking
+     * its memory (a lost 2D context, restored: `contextrestored`, in
+     * Chromium under memory pressure). Every layer drawn for it is keyed on
+     * it, so the next draw repaints the whole picture, not just what moved.
+     */
+    this.epoch = 0;
+    canvas.addEventListener("contextrestored", () => {
+      this.epoch++;
+      this.reset();
+      onResize();
+    });
     this.observer = new ResizeObserver((entries) => {
       this.box = measure(entries[entries.length - 1]);
       if (!this.raf) this.raf = requestAnimationFrame(() => this.applyBox());
@@ -143,6 +155,8 @@ export class Layer {
     this.canvas = document.createElement("canvas");
     this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext("2d"));
     this.key = "";
+    // Given back blank (see Surface.epoch): drawn again at the next use.
+    this.canvas.addEventListener("contextrestored", () => (this.key = ""));
   }
   /**
    * True if the layer must be redrawn for surface `s` and `key`; it is then
@@ -150,7 +164,7 @@ export class Layer {
    * @param {Surface} s @param {string} key
    */
   stale(s, key) {
-    const k = `${s.canvas.width}x${s.canvas.height}:${s.width}x${s.height}:${key}`;
+    const k = `${s.canvas.width}x${s.canvas.height}:${s.width}x${s.height}:${s.epoch}:${key}`;
     if (k === this.key) return false;
     this.key = k;
     if (this.canvas.width !== s.canvas.width || this.canvas.height !== s.canvas.height) {

@@ -175,6 +175,7 @@ export function stampLabel(ctx, text, x, y, scale, o) {
     if (stamps.size > 400) stamps.clear();
     const c = document.createElement("canvas");
     const g = /** @type {CanvasRenderingContext2D} */ (c.getContext("2d"));
+    c.addEventListener("contextrestored", () => stamps.delete(key)); // given back blank: drawn again when next asked for
     const w = labelWidth(g, text, o.size, o.weight);
     const pad = 2;
     const hCss = o.size * 1.6;
@@ -204,6 +205,7 @@ export class TextSlot {
     this.canvas = document.createElement("canvas");
     this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext("2d"));
     this.key = "";
+    this.canvas.addEventListener("contextrestored", () => (this.key = "")); // given back blank: drawn again
     this.w = 0;
     this.pad = 2;
     this.base = 0;
