@@ -32,3 +32,9 @@ test("keys the page ignored stay in the address, still ignored", () => {
   assert.equal(q.get("onclick"), "alert(1)");
   assert.deepEqual(attributesFromQuery(`?${q}`).ignored, ["onclick"]);
 });
+
+test("a comparison's key in camelCase is the compare- attribute", () => {
+  const { apply, ignored } = attributesFromQuery("?compareStiffness=1e6&compareDrumSpeed=50&compareNothing=1");
+  assert.deepEqual(apply, [["compare-stiffness", "1e6"], ["compare-drumspeed", "50"]]);
+  assert.deepEqual(ignored, ["compareNothing"]);
+});

@@ -71,7 +71,10 @@ const KNOWN = new Set(ELEMENT_ATTRIBUTES);
 export function attributeForKey(key) {
   const name = key.toLowerCase();
   if (name === "timescale") return "time-scale";
-  return KNOWN.has(name) ? name : null;
+  if (KNOWN.has(name)) return name;
+  // The page's camelCase for a comparison: compareStiffness is compare-stiffness.
+  const cmp = /^compare(?!-)(.+)$/.exec(name);
+  return cmp && KNOWN.has(`compare-${cmp[1]}`) ? `compare-${cmp[1]}` : null;
 }
 
 /**
