@@ -51,3 +51,9 @@ for (const r of [0.5, 1, 2]) {
     sim.free();
   });
 }
+
+test("a machine at rest at equilibrium has no measured phase", async () => {
+  const { phaseLag } = await import("../../www/src/measure.js");
+  assert.ok(Number.isNaN(phaseLag(0, 0, 1.2, 40)));
+  assert.ok(Number.isFinite(phaseLag(1e-9, 0, 1.2, 40)));
+});

@@ -81,10 +81,11 @@ export class PeakTracker {
 
 /**
  * The phase lag of Δy behind the forcing F0 sin θ, rad in (−π, π], from one
- * state: Δy (m), Δẏ (m/s), θ (rad), θ̇ (rad/s). NaN with the drum at rest.
+ * state: Δy (m), Δẏ (m/s), θ (rad), θ̇ (rad/s). NaN with the drum at rest,
+ * and for a machine at rest at equilibrium (no motion has a phase).
  */
 export function phaseLag(y, v, theta, w) {
-  if (!(w > 0)) return NaN;
+  if (!(w > 0) || (y === 0 && v === 0)) return NaN;
   const re = v / w; // X e^{i(θ − φ)} = Δẏ/θ̇ + iΔy
   const c = Math.cos(theta);
   const s = Math.sin(theta);
