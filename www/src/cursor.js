@@ -261,7 +261,7 @@ class Overlay {
     this.label = box({
       font: "12px/1.35 system-ui, sans-serif",
       fontVariantNumeric: "tabular-nums",
-      whiteSpace: "nowrap",
+      width: "max-content",
       padding: "2px 6px",
       borderRadius: "4px",
       borderWidth: "1px",
@@ -301,6 +301,8 @@ class Overlay {
       set(this.hl.style, "transform", `translate(${row.x}px, ${y}px)`);
       set(this.dot.style, "transform", `translate(${g.x - 4.5}px, ${g.y - 4.5}px)`);
     }
+    // No wider than the plot: a line too long breaks between its values.
+    set(this.label.style, "maxWidth", `${Math.max(80, area.w - 4)}px`);
     this.text(g.lines);
     // Beside the line, on the side with more room (kept inside the plot),
     // and in the half of its row away from the point (never over the value
@@ -327,7 +329,10 @@ class Overlay {
             l.map(([term], k) => {
               const v = document.createTextNode("");
               this.values.push(v);
-              return [k ? " · " : "", term ? [...rich(term), " = "] : "", v];
+              // Each "term = value" stays on one line; the " · " between them may break.
+              const pair = h("span", {}, term ? [...rich(term), " = "] : "", v);
+              pair.style.whiteSpace = "nowrap";
+              return [k ? " · " : "", pair];
             }),
           ),
         ),
