@@ -154,6 +154,14 @@ test("a host change applies mid-run through setParams, without a restart; a refu
   expect(refused.k).toBeGreaterThan(0);
   expect(refused.model).toBe(null); // the model goes back to what the widget runs: the preset's value
   // A new preset restarts the run; the model's overrides (clothesMass) stay on top of it.
+  // Paused first, so that the restart reads as t = 0 however long the page takes (the new
+  // preset's faster clock overtook the old run's time on a loaded machine).
+  const paused = await page.evaluate(() => {
+    const w = document.querySelector("washing-machine-sim");
+    w.pause();
+    return w.sim.time;
+  });
+  expect(paused).toBeGreaterThan(0);
   await page.evaluate(() => window.host.model.hostSet({ stiffness: null, preset: "hop" }));
   await page.waitForFunction(() => window.host.model.get("params")?.eccentricity === 0.25);
   const hop = await page.evaluate(() => {
@@ -162,7 +170,7 @@ test("a host change applies mid-run through setParams, without a restart; a refu
   });
   expect(hop.preset).toBe("hop");
   expect(hop.clothes).toBe(1.5);
-  expect(hop.time).toBeLessThan(after.time);
+  expect(hop.time).toBe(0);
 });
 
 test("typing 100 into drum speed sets 100 rad/s, writes it back and saves; no key or press reaches the host", async ({ page }) => {
