@@ -118,10 +118,6 @@ function measure(e) {
 }
 
 /**
- * An offscreen picture with a surface's backing size, redrawn only when its
- * key (what it depends on: size, theme, scales…) changes.
- */
-/**
  * Rectangle `r` (CSS px) as whole device pixels of surface `s`, a pixel more
  * on each side (for anti-aliased edges), clipped to the backing store; null
  * if nothing is left.
@@ -150,6 +146,60 @@ export function restoreRect(s, from, r) {
   s.ctx.drawImage(from, d.x0, d.y0, w, h, d.x0, d.y0, w, h);
 }
 
+/**
+ * A measured trail's repaint, shared by the response and the ratio plots.
+ * Its final points (all but the last, which still moves) are stroked into
+ * `base`, a copy of the static `layer`, when `rebuild` says so (a new layer,
+ * new colours, a cleared trail, or 32 more final points); then the whole
+ * surface shows the base. Otherwise only the rectangles `marks` (CSS px,
+ * what the last frame drew over the base) are put back from it. Leaves the
+ * surface's CSS-px transform set.
+ * @param {Surface} s @param {Layer} layer @param {Layer} base @param {boolean} rebuild
+ * @param {{x: number, y: number, w: number, h: number}[]} marks
+ * @param {(g: CanvasRenderingContext2D) => void} strokeFinal strokes the final points, CSS px
+ */
+export function restoreTrail(s, layer, base, rebuild, marks, strokeFinal) {
+  const ctx = s.ctx;
+  if (rebuild) {
+    base.key = "";
+    base.stale(s, "base");
+    base.ctx.setTransform(1, 0, 0, 1, 0, 0);
+    base.ctx.drawImage(layer.canvas, 0, 0);
+    base.ctx.setTransform(s.scale, 0, 0, s.scaleY, 0, 0);
+    strokeFinal(base.ctx);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
+    ctx.drawImage(base.canvas, 0, 0);
+  } else {
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    for (const r of marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
+  }
+  s.reset();
+}
+
+/**
+ * The box (CSS px) around points [from, to] of a trail (`r`, `v`) as `X`, `Y`
+ * place them, `pad` wider on every side (room for the line's width and joins).
+ * @param {Float64Array} r @param {Float64Array} v @param {number} from @param {number} to
+ * @param {(r: number) => number} X @param {(v: number) => number} Y @param {number} pad
+ */
+export function trailBox(r, v, from, to, X, Y, pad) {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let i = Math.max(0, from); i <= to; i++) {
+    const x = X(r[i]);
+    const y = Y(v[i]);
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
+  }
+  return { x: x0 - pad, y: y0 - pad, w: x1 - x0 + 2 * pad, h: y1 - y0 + 2 * pad };
+}
+
+/**
+ * An offscreen picture with a surface's backing size, redrawn only when its
+ * key (what it depends on: size, theme, scales…) changes.
+ */
 export class Layer {
   constructor() {
     this.canvas = document.createElement("canvas");

@@ -18,7 +18,7 @@
 // comparison (compare.js) its TR or φ is drawn too, thinner, in its colour,
 // over the same r axis (the student's ω_n).
 
-import { ticks, tickLabel, Layer, restoreRect } from "./canvas.js";
+import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
 
 const LO = 1e-2; // TR axis, log scale
@@ -185,37 +185,10 @@ export class RatioPlot {
       g.stroke();
     };
     // The box around points [from, to], with room for the line's mitred joins.
-    const around = (from, to) => {
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (let i = Math.max(0, from); i <= to; i++) {
-        const x = xOf(t.r[i]);
-        const y = yOf(t.v[i]);
-        x0 = Math.min(x0, x);
-        x1 = Math.max(x1, x);
-        y0 = Math.min(y0, y);
-        y1 = Math.max(y1, y);
-      }
-      return { x: x0 - 11, y: y0 - 11, w: x1 - x0 + 22, h: y1 - y0 + 22 };
-    };
-    const k = s.scale;
-    const ky = s.scaleY;
-    let based = d ? d.based : 0;
-    if (!d || settled < d.based || d.colors !== colors || settled - d.based >= 32) {
-      based = settled;
-      base.key = "";
-      base.stale(s, "base");
-      base.ctx.setTransform(1, 0, 0, 1, 0, 0);
-      base.ctx.drawImage(this.layer.canvas, 0, 0);
-      base.ctx.setTransform(k, 0, 0, ky, 0, 0);
-      trail(base.ctx, 0, based - 1);
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
-      ctx.drawImage(base.canvas, 0, 0);
-    } else {
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      for (const r of d.marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
-    }
-    s.reset();
+    const around = (from, to) => trailBox(t.r, t.v, from, to, xOf, yOf, 11);
+    const rebuild = !d || settled < d.based || d.colors !== colors || settled - d.based >= 32;
+    const based = rebuild ? settled : d.based;
+    restoreTrail(s, this.layer, base, rebuild, d?.marks ?? [], (g) => trail(g, 0, based - 1));
     const marks = [];
     // The trail beyond the base, then the measured point and the live point on the curve.
     if (t.n > 1) {

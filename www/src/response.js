@@ -4,7 +4,7 @@
 // from the simulation (steadyAmplitudeAt), the live point and the trace of the
 // measured amplitude from the motion.
 
-import { ticks, tickLabel, Layer, restoreRect } from "./canvas.js";
+import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "./canvas.js";
 import { textSize, drawLabel, labelWidth } from "./label.js";
 
 export class ResponsePlot {
@@ -137,37 +137,10 @@ export class ResponsePlot {
       g.restore();
     };
     /** The box around points [from, to] and the line's width, CSS px. */
-    const around = (from, to) => {
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (let i = Math.max(0, from); i <= to; i++) {
-        const x = X(t.r[i]);
-        const y = Y(t.x[i]);
-        x0 = Math.min(x0, x);
-        x1 = Math.max(x1, x);
-        y0 = Math.min(y0, y);
-        y1 = Math.max(y1, y);
-      }
-      return { x: x0 - 2, y: y0 - 2, w: x1 - x0 + 4, h: y1 - y0 + 4 };
-    };
-    const k = s.scale;
-    const ky = s.scaleY;
-    let based = d ? d.based : 0;
-    if (!d || d.key !== this.layer.key || settled < d.based || settled - d.based >= 32) {
-      based = settled;
-      base.key = "";
-      base.stale(s, "base");
-      base.ctx.setTransform(1, 0, 0, 1, 0, 0);
-      base.ctx.drawImage(this.layer.canvas, 0, 0);
-      base.ctx.setTransform(k, 0, 0, ky, 0, 0);
-      trail(base.ctx, 0, based - 1);
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
-      ctx.drawImage(base.canvas, 0, 0);
-    } else {
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      for (const r of d.marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
-    }
-    s.reset();
+    const around = (from, to) => trailBox(t.r, t.x, from, to, X, Y, 2);
+    const rebuild = !d || d.key !== this.layer.key || settled < d.based || settled - d.based >= 32;
+    const based = rebuild ? settled : d.based;
+    restoreTrail(s, this.layer, base, rebuild, d?.marks ?? [], (g) => trail(g, 0, based - 1));
     /** @type {{x: number, y: number, w: number, h: number}[]} */
     const marks = [];
     const mark = (x, y, r) => marks.push({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
