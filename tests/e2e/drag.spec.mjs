@@ -53,6 +53,20 @@ const recordChanges = (page) =>
       window.__changes.push({ time: el.sim.time, displacement: el.sim.displacement, velocity: el.sim.velocity, params: el.sim.params(), playing: el.playing }),
     );
   });
+/**
+ * Loads index.html with `preset`, plays it (true), pauses it (false) or leaves
+ * it as the preset starts (null), and records its wms-change events; returns
+ * the page's errors, checked at the end of each test.
+ */
+async function open(page, preset, play) {
+  const errors = watchErrors(page);
+  await page.goto(`/index.html?preset=${preset}`);
+  await ready(page);
+  if (play !== null) await page.evaluate((on) => (on ? document.querySelector("washing-machine-sim").play() : document.querySelector("washing-machine-sim").pause()), play);
+  await recordChanges(page);
+  return errors;
+}
+
 /** Waits until the page has not scrolled for 10 frames. */
 const settle = (page) =>
   page.evaluate(
@@ -197,10 +211,7 @@ for (const c of CASES) {
 }
 
 test("with the drum turning, the release starts a forced vibration from the dragged Δy(0), at rest", async ({ page }) => {
-  const errors = watchErrors(page);
-  await page.goto("/index.html?preset=spin");
-  await ready(page);
-  await recordChanges(page);
+  const errors = await open(page, "spin", null);
   const before = await page.evaluate(() => document.querySelector("washing-machine-sim").sim.params());
   expect(before.initialVelocity).not.toBe(0); // the preset starts on its steady motion
   const h = await housing(page);
@@ -225,11 +236,7 @@ test("with the drum turning, the release starts a forced vibration from the drag
 });
 
 test("a drag that starts outside the housing does nothing; the cursor offers grab only over the housing", async ({ page }) => {
-  const errors = watchErrors(page);
-  await page.goto("/index.html?preset=free");
-  await ready(page);
-  await page.evaluate(() => document.querySelector("washing-machine-sim").play());
-  await recordChanges(page);
+  const errors = await open(page, "free", true);
   const canvas = page.locator("washing-machine-sim .scene canvas");
   await expect(canvas).toHaveAccessibleDescription(/The housing can be dragged up or down/);
   const h = await housing(page);
@@ -253,11 +260,7 @@ test("a drag that starts outside the housing does nothing; the cursor offers gra
 });
 
 test("Escape while dragging, and a click that never moved, put everything back as it was", async ({ page }) => {
-  const errors = watchErrors(page);
-  await page.goto("/index.html?preset=free");
-  await ready(page);
-  await page.evaluate(() => document.querySelector("washing-machine-sim").play());
-  await recordChanges(page);
+  const errors = await open(page, "free", true);
   const h = await housing(page);
   const before = await state(page);
   await page.mouse.move(h.x, h.y);
@@ -315,11 +318,7 @@ test.describe("touch", () => {
   }
 
   test("a finger drags the housing (the page does not scroll), one elsewhere on the scene scrolls the page, and a cancelled touch changes nothing", async ({ page }) => {
-    const errors = watchErrors(page);
-    await page.goto("/index.html?preset=free");
-    await ready(page);
-    await page.evaluate(() => document.querySelector("washing-machine-sim").pause());
-    await recordChanges(page);
+    const errors = await open(page, "free", false);
     const cdp = await page.context().newCDPSession(page);
 
     // Elsewhere on the scene: the page scrolls, the run is untouched.
