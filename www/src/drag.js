@@ -30,6 +30,7 @@
 import { housingOf } from "./scene.js";
 import { mm } from "./numbers.js";
 import { h, setText } from "./dom.js";
+import { rangeWords } from "./attributes.js";
 
 /** CSS px a press must move before it is a drag rather than a click. */
 const SLOP = { mouse: 3, touch: 6 };
@@ -42,23 +43,17 @@ const HINT = "The housing can be dragged up or down with a mouse, pen or finger;
 const ranges = new Map();
 
 /**
- * The range the simulation accepts for `key`, read from its refusal of a
- * non-finite value ("… it must be ≥ -1e3 and ≤ 1e3 m"); a refused set changes
- * nothing. Null if the message does not say.
+ * The range the simulation accepts for `key`, as numbers, from the words it
+ * refuses a non-number with ("it must be ≥ -1e3 and ≤ 1e3 m": attributes.js
+ * rangeWords). Null if they do not say.
  * @param {{ setParams(v: Record<string, number>): void }} sim @param {string} key
  */
 export function acceptedRange(sim, key) {
   if (!ranges.has(key)) {
-    let range = null;
-    try {
-      sim.setParams({ [key]: NaN });
-    } catch (err) {
-      const m = /≥ (\S+) and ≤ (\S+)/.exec(err instanceof Error ? err.message : String(err));
-      const min = Number(m?.[1]);
-      const max = Number(m?.[2]);
-      if (min < max) range = { min, max };
-    }
-    ranges.set(key, range);
+    const m = /≥ (\S+) and ≤ (\S+)/.exec(rangeWords(sim, key));
+    const min = Number(m?.[1]);
+    const max = Number(m?.[2]);
+    ranges.set(key, min < max ? { min, max } : null);
   }
   return ranges.get(key) ?? null;
 }
