@@ -4,20 +4,32 @@
 # washing_machine_sim_glue.js; the entry module washing_machine_sim.js is
 # src/facade.js, which re-exports it with every call checked in JS first (its
 # header says why). The .d.ts describes the entry module unchanged.
+#
+#   bash scripts/build-wasm.sh                 the web build, in www/pkg
+#   bash scripts/build-wasm.sh --names DIR     the web build with its name
+#                                              section kept, for
+#                                              benches/wasm-size.mjs
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 WMS_STEP=build-wasm
 cd "$ROOT"
+out=www/pkg features=() strip=(--strip-debug)
+case "${1:-}" in
+  "") ;;
+  --names) out=${2:?--names needs a directory} strip=(-g) && export CARGO_PROFILE_WASM_STRIP=none ;;
+  *) die "unknown argument $1 (see the top of scripts/build-wasm.sh)" ;;
+esac
 use_wasm_toolchain || die "no Rust here can build wasm32-unknown-unknown: run scripts/provision.sh (npm test does)."
-wasm-pack --quiet build --profile wasm --target web --out-dir www/pkg --no-pack >/dev/null
-mv www/pkg/washing_machine_sim.js www/pkg/washing_machine_sim_glue.js
-cp src/facade.js www/pkg/washing_machine_sim.js
-wasm=www/pkg/washing_machine_sim_bg.wasm
+case $out in /*) ;; *) out=$ROOT/$out ;; esac
+wasm-pack --quiet build --profile wasm --target web --out-dir "$out" --no-pack -- "${features[@]}" >/dev/null
+mv "$out/washing_machine_sim.js" "$out/washing_machine_sim_glue.js"
+cp src/facade.js "$out/washing_machine_sim.js"
+wasm=$out/washing_machine_sim_bg.wasm
 # Features as rustc emits them for wasm32-unknown-unknown; names and debug
 # info are dropped here rather than by `strip`, which would also drop the
 # target_features section that wasm-bindgen reads.
 node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-multivalue --enable-reference-types --strip-debug --strip-producers \
+  --enable-mutable-globals --enable-multivalue --enable-reference-types "${strip[@]}" --strip-producers \
   "$wasm" -o "$wasm.opt"
 mv "$wasm.opt" "$wasm"
-say "www/pkg: $(wc -c <"$wasm") bytes of wasm, $(gzip -9c "$wasm" | wc -c) gzipped"
+say "${out#"$ROOT"/}: $(wc -c <"$wasm") bytes of wasm, $(gzip -9c "$wasm" | wc -c) gzipped"
