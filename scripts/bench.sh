@@ -5,5 +5,5 @@ source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"
 bash scripts/provision.sh --web
 cargo bench --quiet --bench throughput
-bash scripts/build-wasm.sh
-node scripts/bench-wasm.mjs
+bash scripts/build-wasm.sh --bench target/pkg-bench
+node scripts/bench-wasm.mjs target/pkg-bench

@@ -6,6 +6,9 @@
 # header says why). The .d.ts describes the entry module unchanged.
 #
 #   bash scripts/build-wasm.sh                 the web build, in www/pkg
+#   bash scripts/build-wasm.sh --bench DIR     with the benchmark's Rk4Baseline
+#                                              export (cargo feature
+#                                              rk4-baseline), in DIR
 #   bash scripts/build-wasm.sh --names DIR     the web build with its name
 #                                              section kept, for
 #                                              benches/wasm-size.mjs
@@ -16,6 +19,7 @@ cd "$ROOT"
 out=www/pkg features=() strip=(--strip-debug)
 case "${1:-}" in
   "") ;;
+  --bench) out=${2:?--bench needs a directory} features=(--features rk4-baseline) ;;
   --names) out=${2:?--names needs a directory} strip=(-g) && export CARGO_PROFILE_WASM_STRIP=none ;;
   *) die "unknown argument $1 (see the top of scripts/build-wasm.sh)" ;;
 esac
@@ -24,6 +28,9 @@ case $out in /*) ;; *) out=$ROOT/$out ;; esac
 wasm-pack --quiet build --profile wasm --target web --out-dir "$out" --no-pack -- "${features[@]}" >/dev/null
 mv "$out/washing_machine_sim.js" "$out/washing_machine_sim_glue.js"
 cp src/facade.js "$out/washing_machine_sim.js"
+if [ ${#features[@]} -gt 0 ]; then
+  echo 'export const Rk4Baseline = guarded(glue.Rk4Baseline, "Rk4Baseline");' >>"$out/washing_machine_sim.js"
+fi
 wasm=$out/washing_machine_sim_bg.wasm
 # Features as rustc emits them for wasm32-unknown-unknown; names and debug
 # info are dropped here rather than by `strip`, which would also drop the

@@ -1,7 +1,7 @@
 // The JS API's entry module, `pkg/washing_machine_sim.js`: wasm-bindgen's
 // generated glue (renamed `washing_machine_sim_glue.js` by the build), with
-// every method and getter of `Simulation` and `Rk4Baseline` checked in JS
-// before it enters wasm.
+// every method and getter of `Simulation` (and of `Rk4Baseline`, in the
+// benchmark's build, which has it) checked in JS before it enters wasm.
 //
 // Why in JS: wasm-bindgen's glue passes the object's pointer straight to wasm.
 // On a freed object that pointer is 0 and the generated Rust shim throws, and
@@ -196,4 +196,5 @@ function guarded(cls, name) {
 }
 
 export const Simulation = guarded(glue.Simulation, "Simulation");
-export const Rk4Baseline = guarded(glue.Rk4Baseline, "Rk4Baseline");
+// The benchmark's build (scripts/build-wasm.sh --bench) appends its
+// `Rk4Baseline` export here, guarded the same way; the web build has none.

@@ -27,6 +27,7 @@ use crate::energy::ENERGY_FIELDS;
 use crate::floor::FloorContact;
 use crate::model::{Param, ParamError, Params, SPECS};
 use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
+#[cfg(feature = "rk4-baseline")]
 use crate::{rk4, spin::Spin};
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
@@ -548,7 +549,9 @@ impl Simulation {
 
 /// The benchmark's baseline: one plain RK4 step of length `dt` per call, on
 /// the same equation, with no substepping. Not for the widget: at spin speeds
-/// and frame steps it is inaccurate or unstable, which is the point.
+/// and frame steps it is inaccurate or unstable, which is the point. Only in
+/// builds with the `rk4-baseline` feature (scripts/bench-wasm.mjs's).
+#[cfg(feature = "rk4-baseline")]
 #[wasm_bindgen(js_name = Rk4Baseline)]
 pub struct Rk4Baseline {
     coeffs: crate::integrator::Coefficients,
@@ -557,6 +560,7 @@ pub struct Rk4Baseline {
     state: crate::integrator::State,
 }
 
+#[cfg(feature = "rk4-baseline")]
 #[wasm_bindgen(js_class = Rk4Baseline)]
 impl Rk4Baseline {
     #[wasm_bindgen(constructor)]
