@@ -258,7 +258,7 @@ pub(crate) fn constant_nodes(
     let mut velocity = [DVec4::ZERO; 8];
     let mut force = [DVec4::ZERO; 8];
     for j in 0..8 {
-        let (sn, cs) = (omega * (GL8[j].0 * h)).sin_cos();
+        let (sn, cs) = crate::trig::sin_cos(omega * (GL8[j].0 * h));
         // u sin θ and u cos θ a time τ on: S cos ωτ + C sin ωτ, C cos ωτ − S sin ωτ.
         velocity[j] = match frame {
             Frame::Housing => rows[j] * s,

@@ -307,7 +307,7 @@ impl Feet {
         let e = (-s * tau).exp();
         let (cc, ss) = if d > 0.0 {
             let w = d.sqrt();
-            let (sn, cs) = (w * tau).sin_cos();
+            let (sn, cs) = crate::trig::sin_cos(w * tau);
             (cs, sn / w)
         } else if d < 0.0 {
             // cosh and sinh from one exp (libm's would add to the wasm);
@@ -437,7 +437,7 @@ impl<'a> Stepper<'a> {
         // cancel: X within 1000 times u·max(1, r²) (|1 − r² + 2iζr| ≥ 1e-3).
         let scale = feet.offset * (omega * omega / feet.wn2).max(1.0);
         let steady = (x.is_finite() && x <= 1e3 * scale).then(|| {
-            let (sin_phi, cos_phi) = phi.sin_cos();
+            let (sin_phi, cos_phi) = crate::trig::sin_cos(phi);
             Steady { amplitude: x, sin_phi, cos_phi }
         });
         Stepper { feet, spin, integrator, steady, budget, log, record, propagator: (-1.0, [[0.0; 2]; 2]) }

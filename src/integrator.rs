@@ -451,7 +451,7 @@ impl Integrator {
             let (a, b) = (k * w1, k * w2);
             let hi = a + b;
             let lo = (b - (hi - a)) + k * wl;
-            let (sh, ch) = hi.sin_cos();
+            let (sh, ch) = crate::trig::sin_cos(hi);
             let (si, ci) = (sh + lo * ch, ch - lo * sh);
             let (sn, cs) = (s0 * ci + c0 * si, c0 * ci - s0 * si);
             let x = DVec4::new(z.x, z.y, u * sn, u * cs);

@@ -9,6 +9,7 @@
 //! * [`energy`]: kinetic and potential energy, the motor's work and the
 //!   dashpot's loss.
 //! * [`simulation`]: the step/reset/setParams object the page drives.
+//! * [`trig`]: `sin` and `cos`, without libm's large-argument reduction.
 //! * [`exact`] and [`rk4`]: closed-form references and a plain RK4 baseline,
 //!   for tests and benchmarks.
 //! * `wasm` (wasm32 only): the thin `#[wasm_bindgen]` facade, the `Simulation`
@@ -22,6 +23,7 @@ pub mod model;
 pub mod rk4;
 pub mod simulation;
 pub mod spin;
+pub mod trig;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

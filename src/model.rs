@@ -611,7 +611,8 @@ impl Params {
         if !x.is_finite() {
             return Err(SteadyStartError::UndampedResonance);
         }
-        let start = (-x * phi.sin(), x * w * phi.cos());
+        let (sin_phi, cos_phi) = crate::trig::sin_cos(phi);
+        let start = (-x * sin_phi, x * w * cos_phi);
         for (param, value) in [(Param::InitialDisplacement, start.0), (Param::InitialVelocity, start.1)] {
             if !param.spec().contains(value) {
                 return Err(SteadyStartError::OutOfRange { param, value, drum_speed: w, amplitude: x });

@@ -100,7 +100,7 @@ impl Angle {
     /// `sin(hi + lo) = sin hi + lo cos hi` (`lo² ≤ 1e-30` dropped).
     #[inline]
     pub fn sin_cos(self) -> (f64, f64) {
-        let (s, c) = self.hi.sin_cos();
+        let (s, c) = crate::trig::sin_cos(self.hi);
         (s + self.lo * c, c - self.lo * s)
     }
 }
