@@ -91,7 +91,7 @@ const KINDS = [
   ["wasm-bindgen: the exports' shims", /shim$|^(simulation|rk4baseline)_|^__wbg_/],
   ["wasm-bindgen and js-sys runtime", /^__wbindgen|wasm_bindgen|^__externref|js_sys|WasmAbi|WasmRefCell|WasmRet/],
   ["maths (libm: sin, cos, exp, atan2, hypot, ...)", /compiler_builtins.*math|^(hypot|fmax|fmin|exp|atan2?|sin|cos|round|fmod)$|washing_machine_sim::trig::/],
-  ["the allocator", /dlmalloc|__rdl_|__rust_(alloc|dealloc|realloc)|alloc_impl|handle_alloc_error|alloc_error_hook|washing_machine_sim::alloc::/],
+  ["the allocator", /dlmalloc|__rdl_|__rust_(alloc|dealloc|realloc)|alloc_impl|handle_alloc_error|alloc_error_hook|washing_machine_sim::heap::/],
   ["core::fmt and panicking", /fmt|panic|expect_failed|unwrap_failed|Payload|Any>::type_id/],
   ["messages built in Rust", /washing_machine_sim::(wasm::(describe|js_num|param_err|step_err|number_arg|omega_arg|clip|js_err|step_length)|model::(nearest_key|edit_distance))|to_ascii_lowercase|String>::push|Chars/],
 ];

@@ -13,11 +13,13 @@
 //! * [`exact`] and [`rk4`]: closed-form references and a plain RK4 baseline,
 //!   for tests and benchmarks.
 //! * `wasm` (wasm32 only): the thin `#[wasm_bindgen]` facade, the `Simulation`
-//!   class of the JS API.
+//!   class of the JS API, and `heap`, its small allocator.
 
 pub mod energy;
 pub mod exact;
 pub mod floor;
+#[cfg(target_arch = "wasm32")]
+mod heap;
 pub mod integrator;
 pub mod model;
 pub mod rk4;
@@ -26,6 +28,11 @@ pub mod spin;
 pub mod trig;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+
+/// The wasm build's allocator (see `src/heap.rs`); natively, the system's.
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static HEAP: heap::Pow2Heap = heap::Pow2Heap::new();
 
 pub use floor::FloorContact;
 pub use model::{Derived, Param, ParamError, Params, SteadyStartError};

@@ -2,6 +2,9 @@
 //! run through every path (spin-up ramp, ramp end, constant speed, new step
 //! lengths, a parameter change between steps, feet that leave the floor, a
 //! run-down, the energy getters).
+//!
+//! Native only: on wasm32 the crate brings its own allocator (src/heap.rs).
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
