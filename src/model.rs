@@ -230,7 +230,7 @@ pub const SPECS: [Spec; 14] = {
 /// `ω_n + c/m_T + ω`. It bounds the substeps per simulated second (about this
 /// many), so that no combination of in-range parameters can stall a step.
 pub const MAX_RATE: f64 = 1e5;
-const MAX_RATE_TEXT: &str = "1e5";
+pub(crate) const MAX_RATE_TEXT: &str = "1e5";
 
 /// How close to zero, in ulps of `k`, the exactly evaluated `k − m_T ω²`
 /// must be for undamped resonance (see [`Params::undamped_resonance`]).

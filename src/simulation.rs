@@ -841,6 +841,29 @@ mod tests {
     }
 
     #[test]
+    fn the_js_side_words_messages_with_these_keys_ranges_and_limits() {
+        // In wasm, src/read-params.js words the messages (issue 18): its
+        // tables must be SPECS, in order, and the texts of this file.
+        let js = include_str!("read-params.js");
+        let mut at = 0;
+        for s in &crate::model::SPECS {
+            let row = format!("[\"{}\", \"{}\"],", s.name, s.range);
+            at +=
+                js[at..].find(&row).unwrap_or_else(|| panic!("read-params.js lacks {row} after byte {at}")) + row.len();
+        }
+        for line in [
+            format!("[\"dt\", \"{STEP_RANGE}\", \"{STEP_RANGE} (simulated seconds to advance)\"],"),
+            format!("const WORK_LIMIT = \"{WORK_LIMIT_TEXT}\";"),
+            format!("const MAX_MAGNITUDE = \"{MAX_MAGNITUDE_TEXT}\";"),
+            format!("const MAX_RATE = \"{}\";", crate::model::MAX_RATE_TEXT),
+            format!("const FLOORS = [\"{}\", \"{}\"];", FloorContact::Fixed.name(), FloorContact::Unilateral.name()),
+        ] {
+            assert!(js.contains(&line), "read-params.js lacks {line}");
+        }
+        assert_eq!(WORK_LIMIT_TEXT.parse::<f64>(), Ok(WORK_LIMIT));
+    }
+
+    #[test]
     fn sampled_advance_matches_stepping_to_each_sample_time() {
         let mut p = Params::default();
         p.set(Param::SpinUpTime, 2.0).unwrap();

@@ -2,10 +2,13 @@
 //!
 //! It only translates and validates at the boundary: a params object becomes a
 //! list of `(Param, f64)` changes, checked key by key (unknown keys, non-numbers)
-//! before the physics sees them, and Rust errors become JS `Error`s whose
-//! message names the key, the value and the range. Every export returns a
-//! `Result` instead of panicking; a panic would still be reported to the console
-//! by the hook below rather than as a bare `unreachable` trap.
+//! by `src/read-params.js` before the physics sees them, and Rust errors become
+//! JS `Error`s whose message names the key, the value and the range. The
+//! messages are worded in JS too: this file passes an error code and its
+//! numbers ([`Fail`]), so that the wasm carries neither the sentences nor
+//! Rust's string formatting. Every export returns a `Result` instead of
+//! panicking; a panic would still be reported to the console by the hook
+//! below rather than as a bare `unreachable` trap.
 //!
 //! No JS exception may unwind through wasm: it would skip restoring the
 //! shadow-stack pointer and leave the object's borrow flag set, poisoning the
@@ -25,21 +28,19 @@
 
 use crate::energy::ENERGY_FIELDS;
 use crate::floor::FloorContact;
-use crate::model::{Param, ParamError, Params, SPECS};
-use crate::simulation::{StepError, SAMPLE_FIELDS, STEP_RANGE};
+use crate::model::{Param, ParamError, Params, SteadyStartError, SPECS};
+use crate::simulation::{StepError, SAMPLE_FIELDS};
 #[cfg(feature = "rk4-baseline")]
 use crate::{rk4, spin::Spin};
-use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
 fn install_panic_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
-            // Only the location: formatting the payload would pull Rust's
-            // float formatting into the download.
-            let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
-            web_sys::console::error_1(&format!("washing-machine-sim: internal error{at}").into());
+            // Only the location, worded in JS: no formatting in the wasm.
+            let (file, line) = info.location().map_or(("", 0), |l| (l.file(), l.line()));
+            internal_error(file, line);
         }));
     });
 }
@@ -47,156 +48,202 @@ fn install_panic_hook() {
 // A JS exception must never unwind through wasm: it would skip restoring the
 // shadow-stack pointer and leave the object's borrow flag set, poisoning the
 // instance. So the facade calls no import that can run user code except
-// through these two, which cannot throw: `Array.isArray` is `catch` (it
-// throws only for a revoked Proxy, and returns no JS value, so wasm-bindgen's
-// catch path leaks nothing), and `readParams` catches everything in JS.
-#[wasm_bindgen]
-extern "C" {
-    /// `Array.isArray(v)`.
-    #[wasm_bindgen(js_namespace = Array, js_name = isArray, catch)]
-    fn try_is_array(v: &JsValue) -> Result<bool, JsValue>;
-}
-
+// `readParams`, which catches everything in JS; the others run none.
 #[wasm_bindgen(module = "/src/read-params.js")]
 extern "C" {
-    /// `[true, key, value, …]` or `[false, message]`; see the file.
+    /// Reads a params object: the number of numeric changes it holds (fetch
+    /// them with `take_params`), or an `Error` naming what was wrong with it
+    /// (a key, a non-number, a getter that threw); see the file.
     #[wasm_bindgen(js_name = readParams)]
-    fn read_params(obj: &JsValue) -> Array;
-    /// `new Error(message)`, marked as returned by wasm (see src/facade.js).
-    #[wasm_bindgen(js_name = returnedError)]
-    fn returned_error(message: &str) -> JsValue;
-    /// A plain object of the comma-separated `keys` and `values`, and
-    /// `text_key: text` unless `text_key` is empty, built with defined (not
-    /// assigned) properties.
-    fn record(keys: &str, values: &[f64], text_key: &str, text: &str) -> JsValue;
+    fn read_params(obj: &JsValue, optional: bool) -> JsValue;
+    /// Writes the changes the last `read_params` found into `out`:
+    /// `[floor (−1: none, 0: fixed, 1: unilateral), index, value, …]`.
+    #[wasm_bindgen(js_name = takeParams)]
+    fn take_params(out: &mut [f64]);
+    /// The `Error` for [`Fail`] `code` with its numbers (and, for
+    /// [`Fail::NotANumber`], the value), worded in JS and marked as returned
+    /// by wasm (see src/facade.js).
+    fn fail(code: u32, numbers: &[f64], value: &JsValue) -> JsValue;
+    /// A plain object of `values` under the keys of record `kind` (0:
+    /// `params()`, whose `floorContact` is `floor`; 1: `derived()`; 2:
+    /// `steadyStart()`), built with defined (not assigned) properties.
+    fn record(kind: u32, values: &[f64], floor: u32) -> JsValue;
+    /// Reports a panic to the console (there should be none).
+    #[wasm_bindgen(js_name = internalError)]
+    fn internal_error(file: &str, line: u32);
 }
 
-/// Longest piece of user text quoted in a message.
-const QUOTE_LIMIT: usize = 80;
-
-fn clip(s: &str) -> String {
-    // By chars, not by slicing: a slice's char-boundary panic would pull
-    // core's Unicode tables (several KB) into the download.
-    let mut out: String = s.chars().take(QUOTE_LIMIT).collect();
-    if s.chars().nth(QUOTE_LIMIT).is_some() {
-        out.push('…');
-    }
-    out
+/// The refusals the wasm reports, by number: `MESSAGES` in
+/// src/read-params.js words each one from the numbers listed.
+#[derive(Clone, Copy)]
+enum Fail {
+    /// `[param, value]`
+    OutOfRange = 0,
+    /// `[rate, natural frequency, damping rate, drum speed]`
+    TooFast = 1,
+    /// `[amplitude, speed, param, value, …]`
+    ParamsWouldOverflow = 2,
+    /// `[]`
+    UndampedResonance = 3,
+    /// `[param, value, drum speed, amplitude]`
+    SteadyOutOfRange = 4,
+    /// `[arg, value]`
+    ArgOutOfRange = 5,
+    /// `[arg, value, limit, span, rate, unilateral]`
+    TooLong = 6,
+    /// `[arg, value, amplitude, speed]`
+    StepWouldOverflow = 7,
+    /// `[arg, value, switches]`
+    TooManySwitches = 8,
+    /// `[arg]`, and the value
+    NotANumber = 9,
+    /// `[omega]`
+    OmegaOutOfRange = 10,
+    /// An error that src/read-params.js refuses first (unknown keys,
+    /// non-numbers), so never sent.
+    Internal = 11,
 }
 
-/// What a non-number JS value was, for error messages. Runs no user code.
-fn describe(v: &JsValue) -> String {
-    if let Some(n) = v.as_f64() {
-        format!("the number {}", js_num(n))
-    } else if v.is_undefined() {
-        "undefined".into()
-    } else if v.is_null() {
-        "null".into()
-    } else if let Some(s) = v.as_string() {
-        format!("the string \"{}\"", clip(&s))
-    } else if let Some(b) = v.as_bool() {
-        format!("the boolean {b}")
-    } else if v.is_bigint() {
-        "a BigInt".into()
-    } else if v.is_symbol() {
-        "a Symbol".into()
-    } else if v.is_function() {
-        "a function".into()
-    } else {
-        match try_is_array(v) {
-            Ok(true) => "an array".into(),
-            Ok(false) => "an object".into(),
-            Err(_) => "a revoked Proxy".into(),
+/// A numeric argument's number in src/read-params.js's `ARGS`.
+#[derive(Clone, Copy)]
+enum Arg {
+    Dt = 0,
+    Until = 1,
+    Interval = 2,
+    FirstIndex = 3,
+    Omega = 4,
+}
+
+impl Arg {
+    /// The argument a [`StepError`] names.
+    fn named(name: &str) -> Arg {
+        match name {
+            "dt" => Arg::Dt,
+            "until" => Arg::Until,
+            "interval" => Arg::Interval,
+            _ => Arg::FirstIndex,
         }
     }
 }
 
-/// JavaScript's own `String(v)`, so that messages print numbers as JS users
-/// expect and the wasm carries no float-formatting code.
-fn js_num(v: f64) -> String {
-    js_sys::Number::from(v).to_string_with_radix(10).map(String::from).unwrap_or_default()
+fn err(code: Fail, numbers: &[f64]) -> JsValue {
+    fail(code as u32, numbers, &JsValue::UNDEFINED)
 }
 
-fn js_err(message: &str) -> JsValue {
-    returned_error(message)
+fn index(p: Param) -> f64 {
+    f64::from(p as u8)
 }
 
 fn param_err(e: ParamError) -> JsValue {
-    js_err(&e.message(&js_num))
+    match e {
+        ParamError::OutOfRange { param, value } => err(Fail::OutOfRange, &[index(param), value]),
+        ParamError::TooFast { rate, natural_frequency, damping_rate, drum_speed } => {
+            err(Fail::TooFast, &[rate, natural_frequency, damping_rate, drum_speed])
+        }
+        ParamError::WouldOverflow { changes, amplitude, speed } => {
+            // Each key at most once (src/simulation.rs), so 14 at most.
+            let mut numbers = [0.0; 2 + 2 * SPECS.len()];
+            numbers[0] = amplitude;
+            numbers[1] = speed;
+            let mut n = 2;
+            for (slot, &(param, value)) in numbers[2..].chunks_exact_mut(2).zip(changes.iter()) {
+                slot[0] = index(param);
+                slot[1] = value;
+                n += 2;
+            }
+            err(Fail::ParamsWouldOverflow, numbers.get(..n).unwrap_or(&numbers))
+        }
+        _ => err(Fail::Internal, &[]),
+    }
 }
 
 fn step_err(e: StepError) -> JsValue {
-    js_err(&e.message(&js_num))
-}
-
-/// The numeric changes of a params object, and its `floorContact` if given.
-type Changes = (Vec<(Param, f64)>, Option<FloorContact>);
-
-/// Reads a params object into validated-by-type changes. `undefined` and
-/// `null` are an empty object when `optional`. Keys are read as `Object.keys`
-/// would, by `readParams` in JS, so that a throwing getter or Proxy trap
-/// becomes an `Error` naming the key. `floorContact` is the one key whose
-/// value is a string: `"fixed"` or `"unilateral"`, nothing else.
-fn read_changes(value: &JsValue, optional: bool) -> Result<Changes, JsValue> {
-    if optional && (value.is_undefined() || value.is_null()) {
-        return Ok((Vec::new(), None));
-    }
-    if !value.is_object() || try_is_array(value) != Ok(false) {
-        return Err(param_err(ParamError::NotAnObject { got: describe(value) }));
-    }
-    // A fresh array built by readParams: indexing it runs no user code.
-    let read = read_params(value);
-    if !read.get(0).is_truthy() {
-        return Err(js_err(&read.get(1).as_string().unwrap_or_default()));
-    }
-    let pairs = (read.length() - 1) / 2;
-    let mut changes: Vec<(Param, f64)> = Vec::with_capacity(pairs as usize);
-    let mut floor = None;
-    for i in 0..pairs {
-        let name = read.get(1 + 2 * i).as_string().unwrap_or_default();
-        let v = read.get(2 + 2 * i);
-        if name == FLOOR_KEY {
-            let chosen = v.as_string().and_then(|s| FloorContact::from_name(&s));
-            floor = Some(chosen.ok_or_else(|| param_err(ParamError::FloorContact { got: describe(&v) }))?);
-            continue;
+    let arg = |name: &str| f64::from(Arg::named(name) as u8);
+    match e {
+        StepError::OutOfRange { name, value, .. } => err(Fail::ArgOutOfRange, &[arg(name), value]),
+        StepError::TooLong { name, value, limit, span, rate, unilateral } => {
+            err(Fail::TooLong, &[arg(name), value, limit, span, rate, f64::from(u8::from(unilateral))])
         }
-        let param = Param::from_name(&name).map_err(param_err)?;
-        let number = v.as_f64().ok_or_else(|| param_err(ParamError::NotANumber { param, got: describe(&v) }))?;
-        changes.push((param, number));
+        StepError::WouldOverflow { name, value, amplitude, speed } => {
+            err(Fail::StepWouldOverflow, &[arg(name), value, amplitude, speed])
+        }
+        StepError::TooManySwitches { name, value, switches } => {
+            err(Fail::TooManySwitches, &[arg(name), value, switches as f64])
+        }
     }
-    Ok((changes, floor))
 }
 
-/// The key of the floor model in params objects.
-const FLOOR_KEY: &str = "floorContact";
+fn steady_err(e: SteadyStartError) -> JsValue {
+    match e {
+        SteadyStartError::UndampedResonance => err(Fail::UndampedResonance, &[]),
+        SteadyStartError::OutOfRange { param, value, drum_speed, amplitude } => {
+            err(Fail::SteadyOutOfRange, &[index(param), value, drum_speed, amplitude])
+        }
+    }
+}
+
+/// The numeric changes of a params object (at most one per parameter), and
+/// its `floorContact` if given.
+struct Changes {
+    list: [(Param, f64); SPECS.len()],
+    len: usize,
+    floor: Option<FloorContact>,
+}
+
+impl Changes {
+    fn list(&self) -> &[(Param, f64)] {
+        self.list.get(..self.len).unwrap_or(&[])
+    }
+}
+
+/// Reads a params object into checked-by-type changes. `undefined` and
+/// `null` are an empty object when `optional`. Everything about the object
+/// itself (its keys, read as `Object.keys` would, so that a throwing getter
+/// or Proxy trap becomes an `Error` naming the key; the values' types;
+/// `floorContact`, `"fixed"` or `"unilateral"`) is checked by `readParams`
+/// in JS; the ranges are checked here.
+fn read_changes(value: &JsValue, optional: bool) -> Result<Changes, JsValue> {
+    let read = read_params(value, optional);
+    let Some(count) = read.as_f64() else { return Err(read) };
+    let mut raw = [0.0; 1 + 2 * SPECS.len()];
+    take_params(&mut raw);
+    let mut changes = Changes { list: [(Param::Damping, 0.0); SPECS.len()], len: 0, floor: None };
+    changes.floor = if raw[0] == 0.0 {
+        Some(FloorContact::Fixed)
+    } else if raw[0] == 1.0 {
+        Some(FloorContact::Unilateral)
+    } else {
+        None
+    };
+    for (slot, pair) in changes.list.iter_mut().zip(raw[1..].chunks_exact(2)).take(count as usize) {
+        let Some(spec) = SPECS.get(pair[0] as usize) else { return Err(err(Fail::Internal, &[])) };
+        *slot = (spec.param, pair[1]);
+        changes.len += 1;
+    }
+    Ok(changes)
+}
 
 /// A numeric argument: a JS number (NaN and ±∞ included; ranges are checked
 /// by the physics), or an `Error` naming the argument and its range.
-fn number_arg(name: &str, range: &str, v: &JsValue) -> Result<f64, JsValue> {
-    v.as_f64().ok_or_else(|| js_err(&format!("{name} must be a number {range}, got {}", describe(v))))
+fn number_arg(arg: Arg, v: &JsValue) -> Result<f64, JsValue> {
+    v.as_f64().ok_or_else(|| fail(Fail::NotANumber as u32, &[f64::from(arg as u8)], v))
 }
 
 fn params_from(value: &JsValue) -> Result<Params, JsValue> {
     let mut params = Params::default();
-    let (changes, floor) = read_changes(value, true)?;
-    for (param, v) in changes {
+    let changes = read_changes(value, true)?;
+    for &(param, v) in changes.list() {
         params.set(param, v).map_err(param_err)?;
     }
-    if let Some(f) = floor {
+    if let Some(f) = changes.floor {
         params.floor_contact = f;
     }
     params.check_rates().map_err(param_err)?;
     Ok(params)
 }
 
-/// `params()`'s keys, in the order of SPECS (tests/web.rs checks both lists).
-const PARAM_KEYS: &str = "washerMass,drumMass,clothesMass,drumInertia,eccentricity,stiffness,damping,\
-                          drumSpeed,gravity,freeLength,spinUpTime,runDownTime,initialDisplacement,initialVelocity";
-const DERIVED_KEYS: &str = "totalMass,equilibrium,naturalFrequency,dampingRatio,frequencyRatio,\
-                            forcingAmplitude,steadyAmplitude,phase,floorForceAmplitude,liftOffSpeed,dampedFrequency,logDecrement";
-
 fn step_length(dt: &JsValue) -> Result<f64, JsValue> {
-    number_arg("dt", &format!("{STEP_RANGE} (simulated seconds to advance)"), dt)
+    number_arg(Arg::Dt, dt)
 }
 
 /// Records one `advanceSampled` call can write (a frame needs a handful).
@@ -206,9 +253,10 @@ const SAMPLE_RECORDS: usize = 256;
 #[wasm_bindgen]
 pub struct Simulation {
     inner: crate::Simulation,
-    /// Where `advanceSampled` writes; allocated once, read by JS through a
-    /// `Float64Array` view on wasm memory.
-    records: Vec<f64>,
+    /// Where `advanceSampled` writes, read by JS through a `Float64Array`
+    /// view on wasm memory. In the object itself: one allocation per
+    /// Simulation, which the allocator (src/heap.rs) rounds up the least.
+    records: [f64; SAMPLE_RECORDS * SAMPLE_FIELDS],
     /// Where `energyRecord` writes.
     energy: [f64; ENERGY_FIELDS],
 }
@@ -221,17 +269,13 @@ impl Simulation {
     pub fn new(params: JsValue) -> Result<Simulation, JsValue> {
         install_panic_hook();
         let inner = crate::Simulation::new(params_from(&params)?).map_err(param_err)?;
-        Ok(Simulation { inner, records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: [0.0; ENERGY_FIELDS] })
+        Ok(Simulation { inner, records: [0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: [0.0; ENERGY_FIELDS] })
     }
 
     /// An independent machine in the same state, with the same parameters and
     /// energy books: a run to compare against from this instant on.
     pub fn copy(&self) -> Simulation {
-        Simulation {
-            inner: self.inner.clone(),
-            records: vec![0.0; SAMPLE_RECORDS * SAMPLE_FIELDS],
-            energy: self.energy,
-        }
+        Simulation { inner: self.inner.clone(), records: [0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: self.energy }
     }
 
     /// Advances exactly `dt` simulated seconds (0 < dt ≤ 10).
@@ -255,9 +299,9 @@ impl Simulation {
     /// One call per frame replaces a step and six getters per sample.
     #[wasm_bindgen(js_name = advanceSampled)]
     pub fn advance_sampled(&mut self, until: JsValue, interval: JsValue, first_index: JsValue) -> Result<u32, JsValue> {
-        let until = number_arg("until", "from the current time to 10 s later", &until)?;
-        let interval = number_arg("interval", "> 0 s", &interval)?;
-        let first_index = number_arg("firstIndex", "≥ 0", &first_index)?;
+        let until = number_arg(Arg::Until, &until)?;
+        let interval = number_arg(Arg::Interval, &interval)?;
+        let first_index = number_arg(Arg::FirstIndex, &first_index)?;
         let n = self.inner.advance_sampled(until, interval, first_index, &mut self.records).map_err(step_err)?;
         Ok(n as u32)
     }
@@ -278,15 +322,19 @@ impl Simulation {
     /// holds them to it); the state carries on unchanged.
     #[wasm_bindgen(js_name = setParams)]
     pub fn set_params(&mut self, partial: JsValue) -> Result<(), JsValue> {
-        let (changes, floor) = read_changes(&partial, false)?;
-        self.inner.set_params_and_floor(&changes, floor).map_err(param_err)
+        let changes = read_changes(&partial, false)?;
+        self.inner.set_params_and_floor(changes.list(), changes.floor).map_err(param_err)
     }
 
     /// All current parameters, as a plain object: the numbers, then
     /// `floorContact` (`"fixed"` or `"unilateral"`).
     pub fn params(&self) -> JsValue {
         let p = self.inner.params();
-        record(PARAM_KEYS, &SPECS.map(|s| p.get(s.param)), FLOOR_KEY, p.floor_contact.name())
+        let floor = match p.floor_contact {
+            FloorContact::Fixed => 0,
+            FloorContact::Unilateral => 1,
+        };
+        record(0, &SPECS.map(|s| p.get(s.param)), floor)
     }
 
     /// `{ totalMass, equilibrium, naturalFrequency, dampingRatio,
@@ -312,7 +360,7 @@ impl Simulation {
             d.damped_frequency,
             d.log_decrement,
         ];
-        record(DERIVED_KEYS, &values, "", "")
+        record(1, &values, 0)
     }
 
     /// Simulated time t, s.
@@ -423,8 +471,8 @@ impl Simulation {
     /// force reaches zero.
     #[wasm_bindgen(js_name = steadyStart)]
     pub fn steady_start(&self) -> Result<JsValue, JsValue> {
-        let (x0, v0) = self.inner.params().steady_start().map_err(|e| js_err(&e.message(&js_num)))?;
-        Ok(record("initialDisplacement,initialVelocity", &[x0, v0], "", ""))
+        let (x0, v0) = self.inner.params().steady_start().map_err(steady_err)?;
+        Ok(record(2, &[x0, v0], 0))
     }
 }
 
@@ -522,28 +570,20 @@ impl Simulation {
     }
 }
 
-/// `omega`'s range in messages.
-const OMEGA_RANGE: &str = "≥ 0 and finite (rad/s)";
-
 /// A drum speed argument, or an `Error` naming it, its value and range.
 fn omega_arg(omega: &JsValue) -> Result<f64, JsValue> {
-    let omega = number_arg("omega", OMEGA_RANGE, omega)?;
+    let omega = number_arg(Arg::Omega, omega)?;
     if omega.is_finite() && omega >= 0.0 {
         Ok(omega)
     } else {
-        Err(js_err(&format!("omega = {} is out of range: it must be {OMEGA_RANGE}", js_num(omega))))
+        Err(err(Fail::OmegaOutOfRange, &[omega]))
     }
 }
 
 impl Simulation {
     /// `(X, φ)` at `omega`, or an `Error` naming it.
     fn response_at(&self, omega: &JsValue) -> Result<(f64, f64), JsValue> {
-        let omega = number_arg("omega", OMEGA_RANGE, omega)?;
-        if omega.is_finite() && omega >= 0.0 {
-            Ok(self.inner.params().steady_response(omega))
-        } else {
-            Err(js_err(&format!("omega = {} is out of range: it must be {OMEGA_RANGE}", js_num(omega))))
-        }
+        Ok(self.inner.params().steady_response(omega_arg(omega)?))
     }
 }
 
