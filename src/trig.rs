@@ -85,7 +85,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 }
 
 /// `sin(x + y)` for `|x| ≲ π/4` and `|y|` below an ulp of `x` (`tail`:
-/// whether `y` is there at all).
+/// whether `y` is there at all). Inlined: the wasm build is optimised for
+/// size, and as calls the kernels made a spin-up's substeps (eight `sin_cos`
+/// each) a fifth slower than with libm's (built for speed); inlined, 3 %.
+#[inline(always)]
 fn k_sin(x: f64, y: f64, tail: bool) -> f64 {
     const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549);
     const S2: f64 = f64::from_bits(0x3F81_1111_1110_F8A6);
@@ -104,7 +107,9 @@ fn k_sin(x: f64, y: f64, tail: bool) -> f64 {
     }
 }
 
-/// `cos(x + y)` for `|x| ≲ π/4` and `|y|` below an ulp of `x`.
+/// `cos(x + y)` for `|x| ≲ π/4` and `|y|` below an ulp of `x` (inlined, as
+/// [`k_sin`]).
+#[inline(always)]
 fn k_cos(x: f64, y: f64) -> f64 {
     const C1: f64 = f64::from_bits(0x3FA5_5555_5555_554C);
     const C2: f64 = f64::from_bits(0xBF56_C16C_16C1_5177);
