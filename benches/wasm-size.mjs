@@ -93,7 +93,7 @@ const KINDS = [
   ["maths (libm: sin, cos, exp, atan2, hypot, ...)", /compiler_builtins.*math|^(hypot|fmax|fmin|exp|atan2?|sin|cos|round|fmod)$|washing_machine_sim::trig::/],
   ["the allocator", /dlmalloc|__rdl_|__rust_(alloc|dealloc|realloc)|alloc_impl|handle_alloc_error|alloc_error_hook|washing_machine_sim::heap::/],
   ["core::fmt and panicking", /fmt|panic|expect_failed|unwrap_failed|Payload|Any>::type_id/],
-  ["messages built in Rust", /washing_machine_sim::(wasm::(describe|js_num|param_err|step_err|number_arg|omega_arg|clip|js_err|step_length)|model::(nearest_key|edit_distance))|to_ascii_lowercase|String>::push|Chars/],
+  ["error messages and codes built in Rust", /washing_machine_sim::(wasm::(describe|js_num|param_err|step_err|steady_err|err|number_arg|omega_arg|clip|js_err|step_length)|model::(nearest_key|edit_distance))|to_ascii_lowercase|String>::push|Chars/],
 ];
 const kinds = new Map(KINDS.map(([k]) => [k, 0]));
 kinds.set("other (the physics and the exports' bodies)", 0);

@@ -94,7 +94,6 @@
 use crate::integrator::{Frame, GL8};
 use crate::spin::two_sum;
 use glam::{DMat2, DMat4, DVec2, DVec4};
-use std::sync::OnceLock;
 
 /// Values in one record of [`Energy::record`]: `T`, `U`, `E_v`, `W_motor`,
 /// `D`, parameter work (J), motor power, damping power (W), rotor energy (J).
@@ -286,25 +285,6 @@ fn lagrange(i: usize, y: f64) -> f64 {
     GL8.iter().enumerate().filter(|&(m, _)| m != i).map(|(_, &(xm, _))| (y - xm) / (xi - xm)).product()
 }
 
-/// `x_j w_m L_i(σ_m x_j)` at `[j][m][i]`: Gauss–Legendre on `[0, x_j]` of the
-/// Lagrange basis (`σ_m`, `w_m` the nodes and weights on [0, 1]), the part of
-/// [`ramp_nodes`]' inner integrals that does not depend on the substep.
-/// Computed once, on first use (as a constant it would add 4 KB to the wasm).
-fn inner_rule() -> &'static [[[f64; 8]; 8]; 8] {
-    static RULE: OnceLock<[[[f64; 8]; 8]; 8]> = OnceLock::new();
-    RULE.get_or_init(|| {
-        let mut table = [[[0.0; 8]; 8]; 8];
-        for (j, plane) in table.iter_mut().enumerate() {
-            for (m, row) in plane.iter_mut().enumerate() {
-                for (i, v) in row.iter_mut().enumerate() {
-                    *v = GL8[j].0 * GL8[m].1 * lagrange(i, GL8[m].0 * GL8[j].0);
-                }
-            }
-        }
-        table
-    })
-}
-
 /// Weights for a ramp substep of length `h` with the scaled homogeneous
 /// matrix `m` (the forcing enters the scaled velocity).
 pub(crate) fn ramp_nodes(m: DMat2, h: f64, damping: f64) -> RampNodes {
@@ -324,15 +304,20 @@ pub(crate) fn ramp_nodes(m: DMat2, h: f64, damping: f64) -> RampNodes {
         *gn = term.y;
         terms = n + 1;
     }
-    let g = &g[..terms];
+    let g = g.get(..terms).unwrap_or(&g); // (terms ≤ g.len(): no bounds check)
     let response = |t: f64| g.iter().rev().fold(0.0, |acc, &c| acc * t + c);
     // inner_ji = ∫₀^{τ_j} g(τ_j − σ) L_i(σ) dσ, by Gauss–Legendre on [0, τ_j]
-    // (the integrand is a degree-7 polynomial times g: exact to round-off).
+    // (the integrand is a degree-7 polynomial times g: exact to round-off),
+    // with the weights x_j w_m L_i(σ_m x_j) (σ_m, w_m the nodes and weights on
+    // [0, 1]) formed here, once per new substep length: a table of them, as
+    // a constant, would add 4 KB to the wasm, and kept in a `OnceLock` it
+    // brought the lock's panic (and Rust's formatting) into it.
     let mut inner = [[0.0; 8]; 8];
-    for (j, row) in inner.iter_mut().enumerate() {
-        for (m, rule) in inner_rule()[j].iter().enumerate() {
-            let g = h * response(GL8[j].0 * (1.0 - GL8[m].0));
-            for (c, &weight) in row.iter_mut().zip(rule.iter()) {
+    for (row, &(x, _)) in inner.iter_mut().zip(GL8.iter()) {
+        for &(sigma, w) in GL8.iter() {
+            let g = h * response(x * (1.0 - sigma));
+            for (i, c) in row.iter_mut().enumerate() {
+                let weight = x * w * lagrange(i, sigma * x);
                 *c += weight * g;
             }
         }

@@ -194,6 +194,49 @@ pub struct Switch {
     pub to: Regime,
 }
 
+/// The list [`crate::Simulation::record_switches`] keeps: a `Vec`. In the
+/// wasm build a type with no values instead, so that nothing is recorded:
+/// the JS API never records, and a growable `Vec` would bring its
+/// capacity-overflow panic, and with it Rust's string formatting, into the
+/// download (the wasm has no panic path at all; see `src/wasm.rs`).
+#[cfg(not(target_arch = "wasm32"))]
+pub type SwitchLog = Vec<Switch>;
+/// See [`SwitchLog`].
+#[cfg(target_arch = "wasm32")]
+pub type SwitchLog = NoSwitches;
+
+/// The wasm build's [`SwitchLog`]: it has no values.
+#[cfg(target_arch = "wasm32")]
+#[derive(Clone, Debug, PartialEq)]
+pub enum NoSwitches {}
+
+#[cfg(target_arch = "wasm32")]
+impl NoSwitches {
+    pub fn push(&mut self, _: Switch) {
+        match *self {}
+    }
+    pub fn truncate(&mut self, _: usize) {
+        match *self {}
+    }
+    pub fn clear(&mut self) {
+        match *self {}
+    }
+    pub fn len(&self) -> usize {
+        match *self {}
+    }
+    pub fn is_empty(&self) -> bool {
+        match *self {}
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+impl std::ops::Deref for NoSwitches {
+    type Target = [Switch];
+    fn deref(&self) -> &[Switch] {
+        match *self {}
+    }
+}
+
 /// The machine's constants for the floor: `m_T`, `k`, `c`, `g` and derived.
 #[derive(Clone, Copy, Debug)]
 pub struct Feet {
@@ -398,7 +441,7 @@ pub struct Stepper<'a> {
     /// Work units left in this call.
     pub budget: f64,
     pub log: &'a mut FloorLog,
-    pub record: Option<&'a mut Vec<Switch>>,
+    pub record: Option<&'a mut SwitchLog>,
     /// The homogeneous propagator of the last length asked for (none yet:
     /// length −1).
     propagator: (f64, [[f64; 2]; 2]),
@@ -428,7 +471,7 @@ impl<'a> Stepper<'a> {
         integrator: &'a mut Integrator,
         budget: f64,
         log: &'a mut FloorLog,
-        record: Option<&'a mut Vec<Switch>>,
+        record: Option<&'a mut SwitchLog>,
     ) -> Stepper<'a> {
         let feet = Feet::new(params);
         let omega = spin.omega1;

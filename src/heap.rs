@@ -66,8 +66,9 @@ fn class(layout: Layout) -> Option<usize> {
 impl State {
     /// Pushes a block of class `c` onto its list.
     unsafe fn push(&mut self, c: usize, block: *mut u8) {
-        unsafe { (block as *mut *mut u8).write(self.free[c]) };
-        self.free[c] = block;
+        // (c < CLASSES always: `%` spares a bounds check.)
+        unsafe { (block as *mut *mut u8).write(self.free[c % CLASSES]) };
+        self.free[c % CLASSES] = block;
     }
 
     /// A new block of class `c`, from the top of the heap or new pages.
@@ -125,11 +126,11 @@ unsafe impl GlobalAlloc for Pow2Heap {
         }
         // SAFETY: single-threaded, and nothing here re-enters the allocator.
         let state = unsafe { &mut *self.0.get() };
-        let block = state.free[c];
+        let block = state.free[c % CLASSES];
         if block.is_null() {
             unsafe { state.fresh(c) }
         } else {
-            state.free[c] = unsafe { (block as *mut *mut u8).read() };
+            state.free[c % CLASSES] = unsafe { (block as *mut *mut u8).read() };
             block
         }
     }

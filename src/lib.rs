@@ -35,5 +35,5 @@ pub mod wasm;
 static HEAP: heap::Pow2Heap = heap::Pow2Heap::new();
 
 pub use floor::FloorContact;
-pub use model::{Derived, Param, ParamError, Params, SteadyStartError};
+pub use model::{Asked, Derived, Param, ParamError, Params, SteadyStartError};
 pub use simulation::{Simulation, StepError, MAX_MAGNITUDE, MAX_STEP, WORK_LIMIT};

@@ -243,7 +243,9 @@ const EXACT_D_BELOW: f64 = 1e100;
 
 impl Param {
     pub fn spec(self) -> &'static Spec {
-        SPECS.iter().find(|s| s.param == self).expect("every Param has a Spec")
+        // SPECS is in the order of the enum (a test checks it); indexed by
+        // the discriminant, no lookup can fail.
+        &SPECS[self as usize % SPECS.len()]
     }
 
     pub fn name(self) -> &'static str {
@@ -280,10 +282,44 @@ pub enum ParamError {
     /// ([`crate::simulation::MAX_MAGNITUDE`]): the changes asked for (each
     /// key once, with its last value), and the amplitude (m) and peak speed
     /// (m/s) the motion would have had.
-    WouldOverflow { changes: Vec<(Param, f64)>, amplitude: f64, speed: f64 },
+    WouldOverflow { changes: Box<Asked>, amplitude: f64, speed: f64 },
     /// `floorContact` was not one of its allowed strings (`got` describes
     /// what it was).
     FloorContact { got: String },
+}
+
+/// The changes a refused call asked for ([`ParamError::WouldOverflow`]):
+/// each key once, with its last value, in the order first asked. At most one
+/// per parameter, so a fixed array (boxed in the error), whose allocation
+/// cannot overflow: the wasm build has no allocation that could panic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Asked {
+    list: [(Param, f64); SPECS.len()],
+    len: usize,
+}
+
+impl Default for Asked {
+    fn default() -> Self {
+        Asked { list: [(Param::WasherMass, 0.0); SPECS.len()], len: 0 }
+    }
+}
+
+impl Asked {
+    /// Records `param = value`: a new value for a key already asked for
+    /// replaces its old one.
+    pub fn set(&mut self, param: Param, value: f64) {
+        let len = self.len.min(self.list.len());
+        if let Some(c) = self.list[..len].iter_mut().find(|c| c.0 == param) {
+            c.1 = value;
+        } else if let Some(slot) = self.list.get_mut(len) {
+            *slot = (param, value);
+            self.len = len + 1;
+        }
+    }
+
+    pub fn as_slice(&self) -> &[(Param, f64)] {
+        self.list.get(..self.len).unwrap_or(&[])
+    }
 }
 
 impl ParamError {
@@ -321,7 +357,12 @@ impl ParamError {
                  beyond what the simulation can represent (its amplitude √(Δy² + (Δẏ/ω_n)²) would be {} m and \
                  its peak speed {} m/s, and both must stay ≤ {}); nothing changed. Change less at once, add \
                  damping, or reset() first",
-                changes.iter().map(|&(p, v)| format!("{} to {}", p.name(), num(v))).collect::<Vec<_>>().join(", "),
+                changes
+                    .as_slice()
+                    .iter()
+                    .map(|&(p, v)| format!("{} to {}", p.name(), num(v)))
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 num(*amplitude),
                 num(*speed),
                 crate::simulation::MAX_MAGNITUDE_TEXT
@@ -688,11 +729,14 @@ impl Params {
         let mut edges = [0.0, f64::INFINITY, f64::INFINITY];
         let mut n = 1;
         for x in cuts {
-            if x > 0.0 && x.is_finite() {
+            // (n < 3 always: the test, and the min below, only spare the
+            // wasm its bounds checks.)
+            if x > 0.0 && x.is_finite() && n < edges.len() {
                 edges[n] = x;
                 n += 1;
             }
         }
+        let n = n.min(edges.len());
         let rises = big_a > 0.0 || (big_a == 0.0 && (big_b > 0.0 || (big_b == 0.0 && big_c > 0.0)));
         for i in 0..n {
             let lo = edges[i];
@@ -838,6 +882,28 @@ mod tests {
         assert!(msg.starts_with("gravity = Infinity is out of range"), "{msg}");
         assert!(p.set(Param::Damping, 0.0).is_ok());
         assert!(p.set(Param::ClothesMass, 0.0).is_err());
+    }
+
+    #[test]
+    fn specs_are_in_the_order_of_the_enum() {
+        // Param::spec indexes SPECS by the discriminant.
+        for (i, s) in SPECS.iter().enumerate() {
+            assert_eq!(s.param as usize, i, "{}", s.name);
+            assert_eq!(s.param.spec().name, s.name);
+        }
+    }
+
+    #[test]
+    fn asked_keeps_each_key_once_with_its_last_value() {
+        let mut asked = Asked::default();
+        for (p, v) in [(Param::Stiffness, 1.0), (Param::Damping, 2.0), (Param::Stiffness, 3.0)] {
+            asked.set(p, v);
+        }
+        assert_eq!(asked.as_slice(), [(Param::Stiffness, 3.0), (Param::Damping, 2.0)]);
+        for s in &SPECS {
+            asked.set(s.param, 9.0);
+        }
+        assert_eq!(asked.as_slice().len(), SPECS.len());
     }
 
     #[test]

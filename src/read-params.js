@@ -351,15 +351,6 @@ export function fail(code, n, v) {
   return returned(message);
 }
 
-/** A panic's report (there should be none: see src/wasm.rs). */
-export function internalError(/** @type {string} */ file, /** @type {number} */ line) {
-  try {
-    console.error(`washing-machine-sim: internal error${file ? ` at ${file}:${line}` : ""}`);
-  } catch {
-    // nowhere to report it
-  }
-}
-
 /** Keys of the records wasm builds: params(), derived(), steadyStart(). */
 const RECORDS = [PARAMS.map((p) => p[0]), DERIVED, STEADY];
 

@@ -48,9 +48,9 @@
 //! centre of mass's `ż` stays continuous).
 
 use crate::energy::{Energy, Ledger};
-use crate::floor::{self, FloorContact, FloorLog, Regime, Switch};
+use crate::floor::{self, FloorContact, FloorLog, Regime, Switch, SwitchLog};
 use crate::integrator::{Coefficients, Integrator, State, DISPLACEMENT, VELOCITY};
-use crate::model::{js_number, Derived, Param, ParamError, Params};
+use crate::model::{js_number, Asked, Derived, Param, ParamError, Params};
 use crate::spin::Spin;
 use std::fmt;
 
@@ -191,7 +191,7 @@ pub struct Simulation {
     /// Hops, switches and the last touchdown (`floorContact: "unilateral"`).
     floor: FloorLog,
     /// Every switch since [`Simulation::record_switches`] turned this on.
-    switches: Option<Vec<Switch>>,
+    switches: Option<SwitchLog>,
     /// Work units left in the present call (unilateral mode counts them).
     budget: f64,
 }
@@ -329,7 +329,7 @@ impl Simulation {
 
     /// What a refused call restores.
     fn saved(&self) -> (f64, State, FloorLog, usize, Ledger) {
-        (self.time, self.state, self.floor, self.switches.as_ref().map_or(0, Vec::len), self.ledger)
+        (self.time, self.state, self.floor, self.switches.as_ref().map_or(0, |list| list.len()), self.ledger)
     }
 
     fn restore(&mut self, (time, state, floor, recorded, ledger): (f64, State, FloorLog, usize, Ledger)) {
@@ -445,14 +445,19 @@ impl Simulation {
                 return Err(refuse(self, e));
             }
             let speed = self.drum_speed_now();
-            record.copy_from_slice(&[
+            let values = [
                 self.time,
                 self.displacement(),
                 self.floor_force(),
                 self.forcing(),
                 speed,
                 self.params.steady_response(speed).0,
-            ]);
+            ];
+            // (Not `copy_from_slice`, whose length check is a panic the wasm
+            // would carry, with Rust's formatting.)
+            for (slot, v) in record.iter_mut().zip(values) {
+                *slot = v;
+            }
             count += 1;
         }
         // Full with another sample due: leave the rest for the next call.
@@ -553,14 +558,11 @@ impl Simulation {
         let mut candidate = self.clone();
         candidate.apply(next);
         if let Some((amplitude, speed)) = beyond_limits(candidate.housing(), candidate.integrator.natural_frequency()) {
-            let mut asked: Vec<(Param, f64)> = Vec::new();
+            let mut asked = Asked::default();
             for &(param, value) in changes {
-                match asked.iter_mut().find(|c| c.0 == param) {
-                    Some(c) => c.1 = value,
-                    None => asked.push((param, value)),
-                }
+                asked.set(param, value);
             }
-            return Err(ParamError::WouldOverflow { changes: asked, amplitude, speed });
+            return Err(ParamError::WouldOverflow { changes: Box::new(asked), amplitude, speed });
         }
         // E_v jumps with the parameters (its own sum) and with an instant
         // speed change's velocity impulse (the vanishing ramp's motor work).
@@ -766,9 +768,17 @@ impl Simulation {
 
     /// Keeps a list of every switch from now on (`true`), or stops (`false`).
     /// For tests and tools: the list grows, so the stepping path allocates
-    /// while it is on.
+    /// while it is on. (Not in the wasm build, which records nothing: see
+    /// [`crate::floor::SwitchLog`].)
     pub fn record_switches(&mut self, on: bool) {
-        self.switches = on.then(Vec::new);
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.switches = on.then(Vec::new);
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = on;
+        }
     }
 
     /// The switches recorded since [`Simulation::record_switches`] (or the

@@ -7,8 +7,13 @@
 //! messages are worded in JS too: this file passes an error code and its
 //! numbers ([`Fail`]), so that the wasm carries neither the sentences nor
 //! Rust's string formatting. Every export returns a `Result` instead of
-//! panicking; a panic would still be reported to the console by the hook
-//! below rather than as a bare `unreachable` trap.
+//! panicking, and the wasm has no panic path at all: every index is provably
+//! in range or taken with `get`, nothing is unwrapped, no `Vec` grows and no
+//! `std::sync` lock is taken in the code it reaches, so std's panic
+//! machinery, and `core::fmt` with it, stays out of the download
+//! (tests/js/wasm.test.mjs checks that the build holds no panic's source
+//! location). Should a panic path come back, the panic would trap
+//! (`unreachable`) and src/facade.js would stop the module, saying so.
 //!
 //! No JS exception may unwind through wasm: it would skip restoring the
 //! shadow-stack pointer and leave the object's borrow flag set, poisoning the
@@ -34,17 +39,6 @@ use crate::simulation::{StepError, SAMPLE_FIELDS};
 use crate::{rk4, spin::Spin};
 use wasm_bindgen::prelude::*;
 
-fn install_panic_hook() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        std::panic::set_hook(Box::new(|info| {
-            // Only the location, worded in JS: no formatting in the wasm.
-            let (file, line) = info.location().map_or(("", 0), |l| (l.file(), l.line()));
-            internal_error(file, line);
-        }));
-    });
-}
-
 // A JS exception must never unwind through wasm: it would skip restoring the
 // shadow-stack pointer and leave the object's borrow flag set, poisoning the
 // instance. So the facade calls no import that can run user code except
@@ -68,9 +62,6 @@ extern "C" {
     /// `params()`, whose `floorContact` is `floor`; 1: `derived()`; 2:
     /// `steadyStart()`), built with defined (not assigned) properties.
     fn record(kind: u32, values: &[f64], floor: u32) -> JsValue;
-    /// Reports a panic to the console (there should be none).
-    #[wasm_bindgen(js_name = internalError)]
-    fn internal_error(file: &str, line: u32);
 }
 
 /// The refusals the wasm reports, by number: `MESSAGES` in
@@ -146,10 +137,10 @@ fn param_err(e: ParamError) -> JsValue {
             numbers[0] = amplitude;
             numbers[1] = speed;
             let mut n = 2;
-            for (slot, &(param, value)) in numbers[2..].chunks_exact_mut(2).zip(changes.iter()) {
-                slot[0] = index(param);
-                slot[1] = value;
-                n += 2;
+            for (i, &(param, value)) in changes.as_slice().iter().take(SPECS.len()).enumerate() {
+                numbers[2 + 2 * i] = index(param);
+                numbers[3 + 2 * i] = value;
+                n = 4 + 2 * i;
             }
             err(Fail::ParamsWouldOverflow, numbers.get(..n).unwrap_or(&numbers))
         }
@@ -215,11 +206,13 @@ fn read_changes(value: &JsValue, optional: bool) -> Result<Changes, JsValue> {
     } else {
         None
     };
-    for (slot, pair) in changes.list.iter_mut().zip(raw[1..].chunks_exact(2)).take(count as usize) {
-        let Some(spec) = SPECS.get(pair[0] as usize) else { return Err(err(Fail::Internal, &[])) };
-        *slot = (spec.param, pair[1]);
-        changes.len += 1;
+    let len = (count as usize).min(SPECS.len());
+    for (i, slot) in changes.list.iter_mut().enumerate().take(len) {
+        let (Some(&key), Some(&value)) = (raw.get(1 + 2 * i), raw.get(2 + 2 * i)) else { break };
+        let Some(spec) = SPECS.get(key as usize) else { return Err(err(Fail::Internal, &[])) };
+        *slot = (spec.param, value);
     }
+    changes.len = len;
     Ok(changes)
 }
 
@@ -267,7 +260,6 @@ impl Simulation {
     /// keys take the documented defaults. Throws on a bad key or value.
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue) -> Result<Simulation, JsValue> {
-        install_panic_hook();
         let inner = crate::Simulation::new(params_from(&params)?).map_err(param_err)?;
         Ok(Simulation { inner, records: [0.0; SAMPLE_RECORDS * SAMPLE_FIELDS], energy: [0.0; ENERGY_FIELDS] })
     }
