@@ -48,3 +48,19 @@ test("freed in any order, batches of widgets reuse the same memory", () => {
   for (let round = 0; round < 40; round++) batch();
   assert.equal(bytes(), before, "wasm memory grew");
 });
+
+test("a getter that makes wasm memory grow while setParams reads its object loses nothing", () => {
+  // readParams hands its numbers to wasm through a view made after the
+  // reading (takeParams), so a memory that grew meanwhile is no matter.
+  const sim = new Simulation();
+  const made = [];
+  const grow = () => {
+    const before = bytes();
+    while (bytes() === before) made.push(new Simulation());
+  };
+  sim.setParams({ stiffness: 2e5, get damping() { grow(); return 5; }, drumSpeed: 33 });
+  assert.deepEqual([sim.params().stiffness, sim.params().damping, sim.params().drumSpeed], [2e5, 5, 33]);
+  const other = new Simulation({ get washerMass() { grow(); return 40; }, gravity: 3 });
+  assert.deepEqual([other.params().washerMass, other.params().gravity], [40, 3]);
+  for (const s of [sim, other, ...made]) s.free();
+});
