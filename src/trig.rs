@@ -16,7 +16,7 @@
 //! of `y` in every case, which only matters where `x` lies within 1e-16 of a
 //! multiple of π/2 and `sin x` itself is that small). The drum angle keeps
 //! below 2^20 π/2 in all but long runs (1.6e6 rad is 160 s at the top drum
-//! speed, 25 min at the default), and is a double-double there anyway, whose
+//! speed, 4 h at the default 1000 rpm), and is a double-double there anyway, whose
 //! low part is added by [`crate::spin::Angle::sin_cos`] as before.
 //!
 //! Natively the simulation uses this too (not glibc's `sin`), so that the
