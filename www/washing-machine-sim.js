@@ -18,8 +18,8 @@
 //
 // Screen readers get one live region (src/live.js), each canvas described in
 // words and the data as hidden tables (src/describe.js), refreshed with the
-// readouts (at most four times a second, the words once a second), never per
-// frame.
+// readouts on one clock shared by every widget on the page (src/loop.js: four
+// times a second, the words once a second), never per frame.
 //
 // The element conducts: the DOM is in src/markup.js, the frame loop in
 // src/loop.js, the physics all in the wasm `Simulation`: per frame one
@@ -43,7 +43,7 @@ import { widgetDom, showProblems, setHeadingLevel, TIME_SCALES } from "./src/mar
 import { styleSheets } from "./src/styles.js";
 import { h, rich, plain, setText } from "./src/dom.js";
 import { fmt, amplitude, mm, whole } from "./src/numbers.js";
-import { run, pace } from "./src/loop.js";
+import { run, pace, EVERY } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
@@ -151,7 +151,6 @@ export class WashingMachineSim extends HTMLElement {
     this.ghost = false; // the ghost attribute: keep the previous run faintly after a change
     /** The scene's label boxes in the last frame (CSS px), for tests. */
     this.sceneBoxes = [];
-    this.lastReadout = 0;
     this.dTheta = 0;
     this.derived = null;
     this.trail = null;
@@ -188,8 +187,10 @@ export class WashingMachineSim extends HTMLElement {
     // out once with them; every canvas measured, then every one sized.
     const adopted = this.adoptTheme();
     const boxes = this.surfaces.map((s) => s.start());
-    this.surfaces.forEach((s, i) => s.fit(boxes[i]));
-    if (adopted) this.guard(() => this.draw());
+    // A canvas re-attached may come back without its pixels (an engine may
+    // drop a detached canvas's bitmap): every one is painted whole again.
+    this.surfaces.forEach((s, i) => s.fit(boxes[i]) || s.generation++);
+    if (adopted || this.sim) this.guard(() => this.draw());
     watchPrint(this);
     // A widget moved in the page keeps its simulation; only a new one starts.
     loadWasm().then(
@@ -975,12 +976,17 @@ export class WashingMachineSim extends HTMLElement {
     this.draw();
   }
 
-  /** Called by the shared loop with the wall-clock frame time, s; a throw halts this widget only. */
-  frame(dt) {
+  /**
+   * Called by the shared loop with the wall-clock frame time, s, and what the
+   * frame is for beside the motion (src/loop.js: numbers on canvas and in the
+   * DOM change only on its readout clock); a throw halts this widget only.
+   * @param {number} dt @param {import("./src/loop.js").Tick} tick
+   */
+  frame(dt, tick = EVERY) {
     const t0 = performance.now();
     this.advance(dt * this.timeScale);
-    this.draw();
-    this.readouts(false);
+    this.draw(tick);
+    if (tick.readouts) this.readouts(false, tick.words);
     this.frameCosts[this.frameCount++ % this.frameCosts.length] = performance.now() - t0;
   }
 
@@ -1126,7 +1132,12 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   // ---- drawing ----------------------------------------------------------------
-  draw() {
+  /**
+   * Paints every shown panel; numbers drawn on canvas (the scene's clock, the
+   * energy books) are new only when `tick.readouts` (always, outside the loop).
+   * @param {import("./src/loop.js").Tick} tick
+   */
+  draw(tick = EVERY) {
     if (!this.sim || !this.derived) return;
     const sim = this.sim;
     const c = this.colors;
@@ -1147,6 +1158,7 @@ export class WashingMachineSim extends HTMLElement {
         equilibrium: d.equilibrium,
         mayFly: p.floorContact === "unilateral",
         clearance: sim.clearance,
+        newText: tick.readouts,
       });
     }
     if (this.shown.chart) {
@@ -1178,7 +1190,7 @@ export class WashingMachineSim extends HTMLElement {
       }
     }
     if (this.shown.energy && memory) {
-      this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow });
+      this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow, newText: tick.readouts });
     }
     this.cursors?.draw();
     if (Number.isNaN(this.firstFrameAt)) {
@@ -1188,11 +1200,13 @@ export class WashingMachineSim extends HTMLElement {
     }
   }
 
-  /** Text readouts, at most 4 times a second unless forced (each change costs a layout). */
-  readouts(force) {
+  /**
+   * Text readouts: forced (a change, a step, a print), or in the frames the
+   * shared clock marks (src/loop.js, through frame), with the screen reader's words too when
+   * `words` (each change costs a layout of the page).
+   */
+  readouts(force, words = force) {
     const now = performance.now();
-    if (!force && now - this.lastReadout < 250) return;
-    this.lastReadout = now;
     const sim = this.sim;
     const p = this.current;
     const d = this.derived;
@@ -1207,12 +1221,10 @@ export class WashingMachineSim extends HTMLElement {
     writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing);
     if (said.length) this.announce(said.join(" "));
     const compare = this.comparison.sim ? { sim: this.comparison.sim, label: this.compareLabel } : null;
-    this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop, compare }, force);
-    // The energy panel's words, at most once a second like the others'.
-    if (this.shown.energy && (force || !(now - (this.energyDescribed ?? -Infinity) < 1000))) {
-      this.energyDescribed = now;
-      setText(this.$('[data-describe="energy"]'), this.energy.describe());
-    }
+    if (!words) return;
+    this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop, compare });
+    // The energy panel's words, with the others'.
+    if (this.shown.energy) setText(this.$('[data-describe="energy"]'), this.energy.describe());
   }
 
   /** Says `text` in the widget's one live region (rate-limited there). */

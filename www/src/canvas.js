@@ -28,17 +28,17 @@ export class Surface {
     this.feet = null;
     this.onResize = onResize;
     /**
-     * Counts the times the browser gave this canvas back blank after taking
-     * its memory (a lost 2D context, restored: `contextrestored`, in
-     * Chromium under memory pressure). Every layer drawn for it is keyed on
-     * it, so the next draw repaints the whole picture, not just what moved.
+     * Counts the times this canvas's pixels may have been lost: its backing
+     * store resized (which clears it, as hiding the widget with
+     * `display: none` and showing it again does, 1×1 and back), given back
+     * blank (a lost 2D context, restored: `contextrestored`, in Chromium
+     * under memory pressure), or the element re-attached. Every layer drawn
+     * for it is keyed on it (`Layer.stale`), so the next draw after any of
+     * these repaints the whole picture, not just what moved: no panel can
+     * keep a partial repaint over pixels that are gone.
      */
-    this.epoch = 0;
-    canvas.addEventListener("contextrestored", () => {
-      this.epoch++;
-      this.reset();
-      onResize();
-    });
+    this.generation = 0;
+    canvas.addEventListener("contextrestored", () => this.invalidate());
     this.observer = new ResizeObserver((entries) => {
       this.box = measure(entries[entries.length - 1]);
       if (!this.raf) this.raf = requestAnimationFrame(() => this.applyBox());
@@ -50,6 +50,8 @@ export class Surface {
    * one backing store does not make the next measurement lay the page out again.
    */
   start() {
+    ratioWatchers.add(this);
+    if (!ratioQuery) watchRatio();
     // Observing the device-pixel box also reports a change of devicePixelRatio (zoom, another screen).
     try {
       this.observer.observe(this.canvas, { box: "device-pixel-content-box" });
@@ -66,9 +68,16 @@ export class Surface {
     return { w, h, bw: Math.round(w * dpr), bh: Math.round(h * dpr) };
   }
   stop() {
+    ratioWatchers.delete(this);
     this.observer.disconnect();
     if (this.raf) cancelAnimationFrame(this.raf);
     this.raf = 0;
+  }
+  /** The pixels may be gone: the next draw paints everything, and one is asked for now. */
+  invalidate() {
+    this.generation++;
+    this.reset();
+    this.onResize();
   }
   applyBox() {
     this.raf = 0;
@@ -89,6 +98,7 @@ export class Surface {
     this.height = box.h;
     this.scale = bw / Math.max(box.w, 1e-9);
     this.scaleY = bh / Math.max(box.h, 1e-9);
+    this.generation++; // setting the size cleared the canvas
     this.reset();
     return true;
   }
@@ -99,6 +109,29 @@ export class Surface {
   /** Clears to transparent in CSS-pixel coordinates. */
   clear() {
     this.ctx.clearRect(0, 0, this.width, this.height);
+  }
+}
+
+/**
+ * Surfaces that follow devicePixelRatio. Where an engine does not report a
+ * new ratio through the device-pixel box (Chromium's emulated ratio, older
+ * WebKit), a media query on the present ratio does: every surface is then
+ * measured again in the next frame.
+ * @type {Set<Surface>}
+ */
+const ratioWatchers = new Set();
+/** @type {MediaQueryList | null} */
+let ratioQuery = null;
+function watchRatio() {
+  ratioQuery?.removeEventListener("change", onRatio);
+  ratioQuery = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+  ratioQuery.addEventListener("change", onRatio);
+}
+function onRatio() {
+  watchRatio();
+  for (const s of ratioWatchers) {
+    s.box = s.layoutBox();
+    if (!s.raf) s.raf = requestAnimationFrame(() => s.applyBox());
   }
 }
 
@@ -149,29 +182,31 @@ export function restoreRect(s, from, r) {
 /**
  * A measured trail's repaint, shared by the response and the ratio plots.
  * Its final points (all but the last, which still moves) are stroked into
- * `base`, a copy of the static `layer`, when `rebuild` says so (a new layer,
- * new colours, a cleared trail, or 32 more final points); then the whole
- * surface shows the base. Otherwise only the rectangles `marks` (CSS px,
- * what the last frame drew over the base) are put back from it. Leaves the
+ * `base`, a copy of the static `layer`, when `rebuild` says so (32 more
+ * final points, or `whole`). With `whole` (a new layer, new colours, a
+ * cleared trail) the surface then shows all of the base; otherwise only the
+ * rectangles `marks` (CSS px, what the last frame drew over the base) are
+ * put back from it, so a new base costs the surface nothing. Leaves the
  * surface's CSS-px transform set.
- * @param {Surface} s @param {Layer} layer @param {Layer} base @param {boolean} rebuild
+ * @param {Surface} s @param {Layer} layer @param {Layer} base @param {boolean} rebuild @param {boolean} whole
  * @param {{x: number, y: number, w: number, h: number}[]} marks
  * @param {(g: CanvasRenderingContext2D) => void} strokeFinal strokes the final points, CSS px
  */
-export function restoreTrail(s, layer, base, rebuild, marks, strokeFinal) {
+export function restoreTrail(s, layer, base, rebuild, whole, marks, strokeFinal) {
   const ctx = s.ctx;
-  if (rebuild) {
+  if (rebuild || whole) {
     base.key = "";
     base.stale(s, "base");
     base.ctx.setTransform(1, 0, 0, 1, 0, 0);
     base.ctx.drawImage(layer.canvas, 0, 0);
     base.ctx.setTransform(s.scale, 0, 0, s.scaleY, 0, 0);
     strokeFinal(base.ctx);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
+  }
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  if (whole) {
     ctx.clearRect(0, 0, s.canvas.width, s.canvas.height);
     ctx.drawImage(base.canvas, 0, 0);
   } else {
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
     for (const r of marks) restoreRect(s, base.canvas, r); // whole device pixels around what was drawn
   }
   s.reset();
@@ -205,7 +240,7 @@ export class Layer {
     this.canvas = document.createElement("canvas");
     this.ctx = /** @type {CanvasRenderingContext2D} */ (this.canvas.getContext("2d"));
     this.key = "";
-    // Given back blank (see Surface.epoch): drawn again at the next use.
+    // Given back blank (see Surface.generation): drawn again at the next use.
     this.canvas.addEventListener("contextrestored", () => (this.key = ""));
   }
   /**
@@ -214,7 +249,7 @@ export class Layer {
    * @param {Surface} s @param {string} key
    */
   stale(s, key) {
-    const k = `${s.canvas.width}x${s.canvas.height}:${s.width}x${s.height}:${s.epoch}:${key}`;
+    const k = `${s.canvas.width}x${s.canvas.height}:${s.width}x${s.height}:${s.generation}:${key}`;
     if (k === this.key) return false;
     this.key = k;
     if (this.canvas.width !== s.canvas.width || this.canvas.height !== s.canvas.height) {

@@ -4,18 +4,23 @@
 // sample time), so the trace does not depend on the display's frame rate.
 // Memory is a fixed ring buffer.
 //
-// Drawing costs little more than the new columns per frame:
+// Drawing costs the new columns per frame, and nothing more:
 //  - a static layer (axes, horizontal grid, labels, legends, the weight
 //    line, a ghost of the previous run) is redrawn only when the size,
 //    theme, scales or options change;
-//  - the panes' insides scroll: one column per device pixel, anchored to
-//    absolute simulated time, so each frame they are shifted left by whole
-//    columns (a copy) and only the columns that came in, and the last few
-//    whose look depends on them, are painted again, over the static layer's
-//    copy of them (everything static inside a pane is the same in every
-//    column). A ghost is not, so with one the traces scroll in a layer of
-//    their own, composited over the static layer;
-//  - the time tick labels are stamped from cached bitmaps;
+//  - one column per device pixel, anchored to absolute simulated time. The
+//    time axis stands still while the trace runs from left to right, and
+//    when it reaches the right edge the axis jumps on by a quarter of the
+//    window (JUMP), as myPhysicsLab's time graphs do: each frame paints only
+//    the columns that came in, and the last few whose look depends on them,
+//    over the static layer's copy of them (everything static inside a pane
+//    is the same in every column), and a jump repaints the chart whole once.
+//    A scrolling axis would write every pixel of both panes in every frame
+//    (a copy of the panes, which is what Firefox and WebKit pay for by area).
+//    A ghost is not the same in every column, so with one the traces are
+//    painted in a layer of their own and the columns painted are composited
+//    over the static layer;
+//  - the time tick labels are stamped from cached bitmaps, in a jump only;
 //  - a frame with nothing new draws nothing.
 // Each column of a trace is the band from its lowest to its highest sample
 // (joined to its neighbours), widened by the line's half width across the
@@ -23,6 +28,9 @@
 
 import { ticks, tickLabel, Layer } from "./canvas.js";
 import { textSize, drawLabel, stampLabel, labelWidth } from "./label.js";
+
+/** The share of the pane by which the time axis jumps on when the trace reaches its right edge. */
+export const JUMP = 0.25;
 
 export const CHANNELS = ["t", "dy", "floor", "forcing", "speed", "theory", "glued", "cmpDy", "cmpFloor"];
 
@@ -181,7 +189,11 @@ export class StripChart {
     if (!(W > 0)) return;
     const colDt = o.window / W;
     const last = Math.max(0, Math.floor(o.now / colDt + 1e-9));
-    const from = Math.max(0, last - (W - 1));
+    // The time axis moves on in jumps of a quarter of the pane (JUMP): the
+    // first column shown is a multiple of it, and the trace runs on to the
+    // right edge before the axis jumps.
+    const J = Math.max(1, Math.ceil(W * JUMP));
+    const from = Math.max(0, Math.ceil((last - (W - 1)) / J) * J);
     const t0 = from * colDt;
     const first = buf.firstAfter(t0 - colDt);
 
@@ -280,64 +292,57 @@ export class StripChart {
       bg: /** @type {HTMLCanvasElement | null} */ (null),
     };
     const m = s.ctx;
-    const full = plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from < this.shownFrom || last - this.painted > W;
-    const shift = from - this.shownFrom;
+    // A new axis (a jump, new scales or size, a step back) repaints the panes whole; else only the columns that came in.
+    const full = plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from !== this.shownFrom || last - this.painted > W;
     // Columns whose look depends on the last one painted, which may have gained samples.
     const dirty = full ? from : Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale));
     this.plotKey = plotKey;
     m.setTransform(1, 0, 0, 1, 0, 0);
+    const whole = staticChanged || full || this.mode !== (ghost ? "layered" : "direct");
+    const a = whole ? from : dirty;
     if (!ghost) {
-      // Straight onto the canvas: shift the panes' insides (not their
-      // frames) left, and paint the new columns over the static layer's
-      // copy of them. Everything static inside a pane is the same in every
-      // column (horizontal lines, shading), so the shift cannot smear it.
+      // Straight onto the canvas: the columns painted again over the static
+      // layer's copy of them (everything static inside a pane is the same in
+      // every column: horizontal lines, shading).
       P.bg = this.static.canvas;
-      if (staticChanged || full || this.mode !== "direct") {
+      if (whole) {
         m.clearRect(0, 0, s.canvas.width, s.canvas.height);
         m.drawImage(this.static.canvas, 0, 0);
-        this.paint(m, P, from, last);
-        this.stats.full++;
-      } else {
-        if (shift > 0) for (const p of [L.in1, L.in2]) blit(m, p, shift);
-        this.paint(m, P, dirty, last);
-        this.stats.partial++;
       }
+      this.paint(m, P, a, last);
       this.mode = "direct";
     } else {
       // With a ghost (static, under the traces, not the same in every
-      // column) the traces scroll in a layer of their own, composited over
-      // the static layer.
+      // column) the traces are painted in a layer of their own, and only
+      // the columns painted are composited over the static layer.
       const ctx = this.plot.ctx;
       this.plot.stale(s, "plot");
       ctx.setTransform(1, 0, 0, 1, 0, 0);
-      if (full || this.mode !== "layered") {
-        ctx.clearRect(0, 0, this.plot.canvas.width, this.plot.canvas.height);
-        this.paint(ctx, P, from, last);
-        this.stats.full++;
-      } else {
-        if (shift > 0) for (const p of [L.in1, L.in2]) blit(ctx, p, shift);
-        this.paint(ctx, P, dirty, last);
-        this.stats.partial++;
-      }
-      if (staticChanged || this.mode !== "layered") {
+      if (whole) ctx.clearRect(0, 0, this.plot.canvas.width, this.plot.canvas.height);
+      const spans = this.paint(ctx, P, a, last);
+      if (whole) {
         m.clearRect(0, 0, s.canvas.width, s.canvas.height);
         m.drawImage(this.static.canvas, 0, 0);
-      }
-      for (const r of [L.in1, L.in2]) {
-        m.clearRect(r.x, r.y, r.w, r.h);
-        m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
-        m.drawImage(this.plot.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+        m.drawImage(this.plot.canvas, 0, 0);
+      } else {
+        for (const r of spans) {
+          if (r.w <= 0) continue;
+          m.clearRect(r.x, r.y, r.w, r.h);
+          m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+          m.drawImage(this.plot.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
+        }
       }
       this.mode = "layered";
     }
+    if (whole) this.stats.full++;
+    else this.stats.partial++;
     this.shownFrom = from;
     this.painted = last;
+    s.reset();
+    if (!whole) return;
 
     // The time ticks under the lower pane, stamped; none where the axis title "t (s)" sits.
-    const r = L.devTicks2;
-    m.clearRect(r.x, r.y, r.w, r.h);
-    m.drawImage(this.static.canvas, r.x, r.y, r.w, r.h, r.x, r.y, r.w, r.h);
-    s.reset();
+    // They change only with the axis, so only in a whole repaint.
     this.frameBoxes = [];
     const scale = s.scale;
     for (const v of ticks(t0, t0 + o.window, 5)) {
@@ -381,7 +386,7 @@ export class StripChart {
     };
     const dev1 = dev(pane1);
     const dev2 = dev(pane2);
-    this.geom = { key, pane1, pane2, ticks1, ticks2, tTitle, dev1, dev2, in1: inner(dev1), in2: inner(dev2), devTicks2: dev(ticks2) };
+    this.geom = { key, pane1, pane2, ticks1, ticks2, tTitle, dev1, dev2, in1: inner(dev1), in2: inner(dev2) };
     return this.geom;
   }
 
@@ -552,7 +557,7 @@ export class StripChart {
    */
   paint(ctx, P, a, b) {
     const { L, c, from, colDt, buf, d } = P;
-    if (b < a) return;
+    if (b < a) return [];
     const s = P.s;
     // The columns' span inside each pane's frame, device px.
     const span = (dev, inn) => {
@@ -641,6 +646,7 @@ export class StripChart {
         }
       }
     }
+    return spans;
   }
 
   /**
@@ -672,18 +678,6 @@ export class StripChart {
       yF: (v) => (L.dev2.y + ((fHi - v) / (fHi - fLo)) * L.dev2.h) / s.scaleY,
     };
   }
-}
-
-/** Shifts the inside of pane rect `p` (device px) left by `shift` columns. */
-function blit(ctx, p, shift) {
-  if (shift >= p.w) return;
-  ctx.save();
-  ctx.beginPath();
-  ctx.rect(p.x, p.y, p.w - shift, p.h);
-  ctx.clip();
-  ctx.globalCompositeOperation = "copy";
-  ctx.drawImage(ctx.canvas, p.x + shift, p.y, p.w - shift, p.h, p.x, p.y, p.w - shift, p.h);
-  ctx.restore();
 }
 
 /** Scratch columns for `band`, grown once to the widest chart. */

@@ -1,8 +1,9 @@
 // The canvases in words, for screen readers: each canvas's description
 // (aria-describedby) says what it shows now, and visually hidden tables give
 // the response curve and the latest samples. Called from the element's
-// readouts path, never per frame; the words and the sample table change at
-// most once a second (RATE), the response table only when the parameters do.
+// readouts path, never per frame; the words and the sample table change on
+// the shared clock's words ticks (once a second, src/loop.js) or after a
+// change, the response table only when the parameters do.
 //
 //   scene:    "The housing moves ±4.9 mm (drawn ×10) …"
 //   chart:    "Δy oscillates ±4.9 mm at 39 rad/s, lagging the forcing by 90° …"
@@ -11,7 +12,6 @@
 import { h, setText } from "./dom.js";
 import { fmt, mm, whole } from "./numbers.js";
 
-const RATE = 1000; // ms between updates of the words
 const CURVE_POINTS = 20;
 const SAMPLE_ROWS = 10;
 
@@ -37,7 +37,6 @@ export class Describer {
   /** @param {(sel: string) => HTMLElement} $ the widget's query function */
   constructor($) {
     this.$ = $;
-    this.last = -Infinity;
     this.curve = /** @type {HTMLTableElement} */ (
       table("Frequency response: steady amplitude and phase lag against the frequency ratio", ["r = θ̇/ωn", "X (mm)", "φ (°)"], CURVE_POINTS + 1)
     );
@@ -73,17 +72,13 @@ export class Describer {
       const v = r <= rMax ? sim.steadyAmplitudeAt(r * wn) : 0;
       if (v > this.peak) [this.peak, this.peakR] = [v, r];
     }
-    this.last = -Infinity; // the words follow at once
   }
 
   /**
-   * The words, and the sample table, at most once a second unless forced.
+   * The words, and the sample table (the caller keeps the pace: src/loop.js's clock).
    * @param {{sim: any, samples: import("./chart.js").SampleBuffer, window: number, wn: number, measured: number, magnification: number, hop: boolean, compare?: {sim: any, label: string} | null}} s
    */
-  update({ sim, samples, window, wn, measured, magnification, hop, compare = null }, force = false) {
-    const now = performance.now();
-    if (!force && now - this.last < RATE) return;
-    this.last = now;
+  update({ sim, samples, window, wn, measured, magnification, hop, compare = null }) {
     const speed = sim.drumSpeedNow;
     const d = this.$;
     // What the chart shows: the largest |Δy| and the floor force's range over its window.

@@ -19,9 +19,10 @@
 //
 // One crossing per frame: `energyRecord()` fills nine numbers in wasm memory.
 //
-// The bars follow every frame; the numbers are written at most every
-// TEXT_EVERY ms while the run plays (as the readouts are), and at once when
-// it stands still or starts again. Sixty new strings a second cannot be read,
+// The bars follow every frame; the numbers are written on the readouts'
+// shared clock while the run plays (src/loop.js: every 250 ms, in every
+// widget's same frame), and at once when it stands still, starts again or is
+// painted whole (so a repaint shows the numbers of the state it shows). Sixty new strings a second cannot be read,
 // and each costs a text rendering (about 0.15 ms a string in Firefox and
 // WebKit): with every panel shown they were most of the widget's frame.
 
@@ -33,7 +34,6 @@ const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
 const HISTORY = 512; // frame ends kept for the mean powers (8.5 s at 60 frames/s)
 const STRIDE = 5; // t, W, D, P_motor, P_damping
 const SPAN = 4; // s: the mean powers' window, in whole drum periods
-const TEXT_EVERY = 250; // ms between new numbers while the run plays
 
 /** Joules (or watts) with 4 significant digits. */
 const j = (v, unit = "J") => `${fmt(v, 4)} ${unit}`;
@@ -52,7 +52,6 @@ export class EnergyPanel {
     this.rects = []; // the bars the last frame drew
     /** Each text slot's words as drawn, and where (CSS px; null: nothing). @type {({text: string, again: boolean, x: number, y: number, w: number, h: number} | null)[]} */
     this.texts = Array.from({ length: 12 }, () => null);
-    this.textAt = -Infinity; // performance.now() of the last new numbers
     this.drawnT = NaN; // the simulated time of the last draw
     /** The numbers last drawn, for the description and tests. */
     this.last = { W: NaN, D: NaN, dE: NaN, jumps: NaN, residual: NaN, pIn: NaN, pOut: NaN, span: 0, T: NaN, U: NaN, rotor: NaN };
@@ -62,7 +61,6 @@ export class EnergyPanel {
   reset() {
     this.e0 = NaN;
     this.n = 0;
-    this.textAt = -Infinity;
   }
 
   /** The record now. @param {WebAssembly.Memory} memory @param {{energyRecord(): number}} sim */
@@ -73,7 +71,8 @@ export class EnergyPanel {
   /**
    * Books the record at time `t` (every frame) and draws the panel.
    * @param {import("./canvas.js").Surface} s @param {Record<string, string>} c colours
-   * @param {Float64Array} r the energy record @param {{t: number, speed: number, theory: number}} o the drum speed now, rad/s; theory: ½ c ω² X², W
+   * @param {Float64Array} r the energy record @param {{t: number, speed: number, theory: number, newText: boolean}} o the drum speed now, rad/s; theory: ½ c ω² X², W;
+   *   newText: a readout tick (numbers may change while time runs on)
    */
   draw(s, c, r, o) {
     const [T, U, ev, W, D, jumps, pm, pd, rotor] = r;
@@ -121,12 +120,10 @@ export class EnergyPanel {
     const k = s.scale;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     const fresh = layer.stale(s, `${size}:${c.fg}:${c.muted}:${books}:${rowH}:${c.accent}:${c.warn}:${c.ok}`);
-    // New numbers: every TEXT_EVERY ms while time runs on, at once when it does not (paused, a step, a reset).
-    const now = performance.now();
+    // New numbers: on the readout clock while time runs on, at once when it does not (paused, a step, a reset).
     const still = !(o.t > this.drawnT); // no time passed since the last draw: paused, or a reset
     this.drawnT = o.t;
-    const newText = fresh || still || now - this.textAt >= TEXT_EVERY;
-    if (newText) this.textAt = now;
+    const newText = fresh || still || o.newText;
     const restore = (r) => restoreRect(s, layer.canvas, r);
     if (fresh) {
       const g = layer.ctx;

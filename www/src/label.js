@@ -209,7 +209,8 @@ export class TextSlot {
     this.w = 0;
     this.pad = 2;
     this.base = 0;
-    /** Where the last copy went on the target, CSS px (the whole small canvas). */
+    this.cw = 1; // device px of the small canvas that the text uses
+    /** Where the last copy went on the target, CSS px (the text's part of the small canvas). */
     this.drawn = { x: 0, y: 0, w: 0, h: 0 };
   }
   /** Same contract as stampLabel. @param {CanvasRenderingContext2D} ctx @param {string} text @param {number} scale */
@@ -226,6 +227,7 @@ export class TextSlot {
       this.w = labelWidth(g, text.replace(/[0-9]/g, "0"), o.size, o.weight);
       const cw = Math.max(1, Math.ceil((this.w + o.size * 0.5 + 2 * this.pad) * scale));
       const ch = Math.max(1, Math.ceil(o.size * 1.6 * scale));
+      this.cw = cw; // the text's part of the small canvas, which is kept as wide as the widest text so far
       if (this.canvas.width < cw || this.canvas.height !== ch) {
         this.canvas.width = Math.max(cw, Math.ceil(this.canvas.width * 1.25));
         this.canvas.height = ch;
@@ -240,8 +242,8 @@ export class TextSlot {
     const left = o.align === "right" ? x - this.w : o.align === "center" ? x - this.w / 2 : x;
     const dx = Math.round((left - this.pad) * scale) / scale;
     const dy = Math.round((y - this.base) * scale) / scale;
-    this.drawn = { x: dx, y: dy, w: this.canvas.width / scale, h: this.canvas.height / scale };
-    ctx.drawImage(this.canvas, dx, dy, this.drawn.w, this.drawn.h);
+    this.drawn = { x: dx, y: dy, w: this.cw / scale, h: this.canvas.height / scale };
+    ctx.drawImage(this.canvas, 0, 0, this.cw, this.canvas.height, dx, dy, this.drawn.w, this.drawn.h);
     return { x: left, y: y - o.size * 0.95, w: this.w, h: o.size * 1.2 };
   }
 }

@@ -18,11 +18,31 @@
 // writing in another expects real time, and an LMS iframe never has focus
 // while its parent page does.
 
+// One readout clock for every widget. Text in the DOM (readouts, the pace
+// note, the screen-reader words and tables) changes only in the frames this
+// clock marks, in all widgets together: each change makes the engine
+// recompute style and layout for the whole page, so forty widgets on phases
+// of their own would change the DOM in almost every frame. The numbers every
+// 250 ms (as often as a reader can follow them), the words every 1 s.
+
 const MAX_FRAME = 0.5; // s of wall time integrated per frame at most
+const READOUT_MS = 250;
+const WORDS_EVERY = 4; // readout ticks per update of the words (1 s)
+
+/**
+ * What a frame is for, beside the motion: readouts (numbers), and words too.
+ * @typedef {{ readouts: boolean, words: boolean }} Tick
+ */
+/** The frame being run: given to every widget's `frame`. @type {Tick} */
+const clock = { readouts: false, words: false };
+/** A frame outside the loop (a step, a redraw, a test's frame): everything is brought up to date. @type {Tick} */
+export const EVERY = Object.freeze({ readouts: true, words: true });
+let readoutAt = -Infinity;
+let readoutTicks = 0;
 const PACE_TIME = 3; // s, the memory of the pace averages
 export const PACE_OK = 0.9; // below this fraction of real time the widget says it is slow
 
-/** @typedef {{ frame(dt: number): void, halt(err: unknown): void }} Runner */
+/** @typedef {{ frame(dt: number, tick: Tick): void, halt(err: unknown): void }} Runner */
 
 /** @type {Set<Runner>} */
 const running = new Set();
@@ -51,10 +71,17 @@ function tick(now) {
     frames = frames * keep + 1;
   }
   lastFrame = now;
+  // A frame a little early (60 Hz frames are 16.7 ms, not 250 / 15) still counts.
+  clock.readouts = now - readoutAt >= READOUT_MS - 8;
+  clock.words = false;
+  if (clock.readouts) {
+    readoutAt = now;
+    clock.words = readoutTicks++ % WORDS_EVERY === 0;
+  }
   rafHandle = requestAnimationFrame(tick);
   for (const w of running) {
     try {
-      w.frame(dt);
+      w.frame(dt, clock);
     } catch (err) {
       running.delete(w);
       try {

@@ -186,9 +186,10 @@ export class RatioPlot {
     };
     // The box around points [from, to], with room for the line's mitred joins.
     const around = (from, to) => trailBox(t.r, t.v, from, to, xOf, yOf, 11);
-    const rebuild = !d || settled < d.based || d.colors !== colors || settled - d.based >= 32;
+    const whole = !d || settled < d.based || d.colors !== colors;
+    const rebuild = whole || settled - d.based >= 32;
     const based = rebuild ? settled : d.based;
-    restoreTrail(s, this.layer, base, rebuild, d?.marks ?? [], (g) => trail(g, 0, based - 1));
+    restoreTrail(s, this.layer, base, rebuild, whole, d?.marks ?? [], (g) => trail(g, 0, based - 1));
     const marks = [];
     // The trail beyond the base, then the measured point and the live point on the curve.
     if (t.n > 1) {

@@ -99,8 +99,20 @@ export class ResponsePlot {
     const { ctx, width: w, height: h } = s;
     if (!(w > 0 && h > 0)) return;
     const size = textSize(w);
-    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.accent}:${size}`)) {
+    // The target speed's ring stands still through a run, so it is part of
+    // the static picture (drawn again once, when the speed reaches it and it goes).
+    const ring = Math.abs(o.rTarget - o.rNow) > 1e-6 && o.rTarget >= this.rMin && o.rTarget <= this.rMax;
+    if (this.layer.stale(s, `${this.version}:${c.fg}:${c.accent}:${c.muted}:${size}:${ring ? o.rTarget : "-"}`)) {
       this.geometry = this.drawStatic(this.layer.ctx, w, h, c, size);
+      if (ring) {
+        const g = this.layer.ctx;
+        const { X: x, p: q } = this.geometry;
+        g.lineWidth = 1.5;
+        g.strokeStyle = c.muted;
+        g.beginPath();
+        g.arc(x(o.rTarget), q.y + q.h - 5, 4, 0, 2 * Math.PI);
+        g.stroke();
+      }
       this.lastFrame = "";
     }
     // Skip the redraw when nothing would move by half a pixel (steady running).
@@ -138,9 +150,10 @@ export class ResponsePlot {
     };
     /** The box around points [from, to] and the line's width, CSS px. */
     const around = (from, to) => trailBox(t.r, t.x, from, to, X, Y, 2);
-    const rebuild = !d || d.key !== this.layer.key || settled < d.based || settled - d.based >= 32;
+    const whole = !d || d.key !== this.layer.key || settled < d.based;
+    const rebuild = whole || settled - d.based >= 32;
     const based = rebuild ? settled : d.based;
-    restoreTrail(s, this.layer, base, rebuild, d?.marks ?? [], (g) => trail(g, 0, based - 1));
+    restoreTrail(s, this.layer, base, rebuild, whole, d?.marks ?? [], (g) => trail(g, 0, based - 1));
     /** @type {{x: number, y: number, w: number, h: number}[]} */
     const marks = [];
     const mark = (x, y, r) => marks.push({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
@@ -152,14 +165,6 @@ export class ResponsePlot {
     }
     // The markers are not clipped to the plot: the top margin leaves room
     // for a ring at the top of the scale.
-    ctx.lineWidth = 1.5;
-    if (Math.abs(o.rTarget - o.rNow) > 1e-6 && o.rTarget >= this.rMin && o.rTarget <= this.rMax) {
-      ctx.strokeStyle = c.muted;
-      ctx.beginPath();
-      ctx.arc(X(o.rTarget), p.y + p.h - 5, 4, 0, 2 * Math.PI);
-      ctx.stroke();
-      mark(X(o.rTarget), p.y + p.h - 5, 7);
-    }
     if (o.rNow >= this.rMin && o.rNow <= this.rMax) {
       // The live operating point on the curve: a dot with a thin dark rim
       // (no background-coloured rim, which cut a gap into the curve).

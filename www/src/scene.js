@@ -40,9 +40,10 @@ export function housingOf(s) {
  * @param {Record<string, string>} c colours
  * @param {{dy: number, magnification: number, theta: number, dTheta: number, eccentricity: number,
  *   floorForce: number, time: number, timeScale: number, sag: number, equilibrium: number,
- *   mayFly?: boolean, clearance?: number}} st
+ *   mayFly?: boolean, clearance?: number, newText?: boolean}} st
  *   sag m_T g / k and equilibrium y_eq = y0 − sag, m; with feet that may leave the floor
- *   (floorContact "unilateral"), clearance is the feet's height above the floor, m (0 on it)
+ *   (floorContact "unilateral"), clearance is the feet's height above the floor, m (0 on it);
+ *   newText: a readout tick, when the clock's "t = …" may change (else it stays until the next)
  * @returns {{text: string, x: number, y: number, w: number, h: number}[]} label boxes, CSS px
  */
 export function drawScene(s, c, st) {
@@ -145,10 +146,20 @@ export function drawScene(s, c, st) {
   s.feet = { floorY, footY, xs: [footL, footR], half: Math.min(12, bodyW * 0.08) };
   housings.set(s, { left, top, width: bodyW, height: bodyH, eqY, pxPerM, magnification: st.magnification, limit });
   const slots = state.slots;
-  const timeNow = `t = ${st.time.toFixed(2)} s`;
+  // The clock changes with the readouts (four times a second while the run
+  // plays): a number new every frame cannot be read, and its corner would
+  // join the housing in the area repainted each frame.
+  if (st.newText !== false || fresh || state.timeNow === undefined) state.timeNow = `t = ${st.time.toFixed(2)} s`;
+  const timeNow = state.timeNow;
   const frame = `${layer.key}|${c["machine-edge"]},${c.machine},${c.drum},${c.clothes},${c.accent},${c.warn},${c.fg}|${dyPx},${st.theta},${st.dTheta},${st.eccentricity},${hop},${lift},${footY},${timeNow},${st.clearance},${clipped},${!!st.mayFly}`;
   if (!fresh && frame === state.frame) return state.last;
   state.frame = frame;
+  // The clock's text is painted again only when it changes (or what moves
+  // below was restored over it), so between readouts its corner is not part
+  // of the area this frame writes.
+  const meets = (a, b) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+  const clockAgain = fresh || timeNow !== state.timeShown || (state.timeRect && state.rects.some((r) => meets(r, state.timeRect)));
+  const restoreRects = !fresh && clockAgain && state.timeRect ? [...state.rects, state.timeRect] : state.rects;
   // Back to the static picture: all of it on a new layer, else where the moving parts were.
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   if (fresh) {
@@ -157,7 +168,7 @@ export function drawScene(s, c, st) {
   } else {
     // Cleared, and only the layer's bands with something in them copied
     // back (copying is what costs, by area, in Firefox and WebKit).
-    for (const r of state.rects) {
+    for (const r of restoreRects) {
       const d = deviceRect(s, r);
       if (!d) continue;
       const { x0, y0, x1, y1 } = d;
@@ -275,7 +286,12 @@ export function drawScene(s, c, st) {
   };
   // The Δy label beside the arrow, on the housing's side of the dashed line, never on it.
   put(0, "Δy", ax + 7, dyPx >= 0 ? Math.min(eqY - size * 0.45, (eqY + bottom) / 2 + size * 0.35) : Math.max(eqY + size * 1.2, (eqY + bottom) / 2 + size * 0.35), "left", c.accent);
-  put(1, timeNow, 8, size * 1.3, "left", c.fg);
+  if (clockAgain) {
+    state.timeBox = { text: timeNow, ...slots[1].draw(ctx, timeNow, 8, size * 1.3, s.scale, { size, align: "left", color: c.fg, weight: "" }) };
+    state.timeRect = slots[1].drawn;
+    state.timeShown = timeNow;
+  }
+  boxes.push(state.timeBox);
   if (clipped) put(2, "(clipped)", w - 8, size * 2.6, "right", c.muted);
   if (hop) put(3, "F_floor < 0: the machine would hop", w / 2, size * 3.9, "center", c.warn, "600");
   else if (lift > 0) put(3, `in the air: ${fmt((st.clearance ?? 0) * 1000, 2)} mm above the floor`, w / 2, size * 3.9, "center", c.warn, "600");
