@@ -20,6 +20,9 @@ const swap = (from, to) => {
 // A data: icon keeps the browser from asking the server (or the disk) for one.
 swap('<link rel="icon" href="favicon.svg" type="image/svg+xml">', '<link rel="icon" href="data:,">');
 swap('<link rel="stylesheet" href="embed.css">', `<style>\n${css}</style>`);
+// Everything is inline: nothing to preload (a preload would be a request).
+html = html.replace(/<!-- The wasm and the element module[^>]*-->\n/, "").replace(/<link rel="(?:module)?preload"[^>]*>\n/g, "");
+if (/preload/.test(html)) throw new Error("a preload link is left in the single file");
 swap('<script type="module" src="embed.js"></script>', `<script type="module">${js}</script>`);
 // The page's fallback tells a reader who opened embed.html from disk to open
 // this file; this file's own fallback only says what it needs.
