@@ -124,7 +124,7 @@ export async function startSession(engine, log = () => {}) {
         await kill();
         killers.delete(kill);
       };
-      return { driver, stop };
+      return { driver, stop, pid: child.pid };
     } catch (e) {
       lastError = new Error(`${engine.name}: ${e.message}${stderr ? `\n${stderr.trim()}` : ""}`);
       log(`${engine.name}: session start failed (attempt ${attempt}): ${e.message}`);
