@@ -2,6 +2,7 @@
 // their JS (esbuild's binary loader): the single file
 // (scripts/single-file.mjs) and the anywidget module
 // (scripts/anywidget-bundle.mjs). Returns the bundle's text.
+// Not split: a dynamic import() of a module in the bundle is inlined.
 import { build } from "esbuild";
 import { fileURLToPath } from "node:url";
 

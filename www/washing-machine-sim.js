@@ -47,9 +47,6 @@ import { run, pace, EVERY } from "./src/loop.js";
 import { THEMES, resolveTheme, watchTheme, unwatchTheme } from "./src/theme.js";
 import { watchPrint, unwatchPrint } from "./src/print.js";
 import { download, responseCsv } from "./src/csv.js";
-import { EquationPanel } from "./src/equation.js";
-import { EnergyPanel } from "./src/energy-panel.js";
-import { RatioPlot, transmissibilityOf } from "./src/ratio-plot.js";
 import { Comparison, DESIGN_KEYS } from "./src/compare.js";
 import { HousingDrag } from "./src/drag.js";
 import { Cursors } from "./src/cursor.js";
@@ -83,6 +80,29 @@ const loadWasm = () =>
     .then((exports) => {
       memory = exports.memory;
     }));
+
+/**
+ * The optional panels, each a module of its own, loaded the first time a
+ * widget on the page shows one (`import()`: fetched once per page, whatever
+ * the number of widgets; the single-file and notebook builds carry them
+ * inline). Which modules a `panels` list needs, and each one once loaded.
+ */
+const OPTIONAL = {
+  equation: () => import("./src/equation.js"),
+  energy: () => import("./src/energy-panel.js"),
+  ratio: () => import("./src/ratio-plot.js"),
+};
+/** @type {{equation?: typeof import("./src/equation.js"), energy?: typeof import("./src/energy-panel.js"), ratio?: typeof import("./src/ratio-plot.js")}} */
+const optional = {};
+/** @type {Record<string, Promise<unknown>>} */
+const optionalLoads = {};
+/** @param {string[]} panels */
+const optionalFor = (panels) =>
+  /** @type {(keyof typeof OPTIONAL)[]} */ (["equation", "energy", "ratio"]).filter((m) => (m === "ratio" ? panels.includes("transmissibility") || panels.includes("phase") : panels.includes(m)));
+/** Loads the modules `panels` needs; resolves when every one is there. @param {string[]} panels */
+function loadOptional(panels) {
+  return Promise.all(optionalFor(panels).map((m) => (optionalLoads[m] ??= OPTIONAL[m]().then((mod) => (optional[m] = /** @type {any} */ (mod))))));
+}
 
 /** @type {Record<string, number> | null} */
 let defaults = null;
@@ -192,8 +212,9 @@ export class WashingMachineSim extends HTMLElement {
     this.surfaces.forEach((s, i) => s.fit(boxes[i]) || s.generation++);
     if (adopted || this.sim) this.guard(() => this.draw());
     watchPrint(this);
-    // A widget moved in the page keeps its simulation; only a new one starts.
-    loadWasm().then(
+    // A widget moved in the page keeps its simulation; only a new one starts,
+    // once the wasm and the optional panels it shows are there (loaded side by side).
+    Promise.all([loadWasm(), loadOptional(this.panelList())]).then(
       () => this.isConnected && (this.sim ? this.updateRunning() : this.start()),
       (err) => this.fail(err),
     );
@@ -285,14 +306,14 @@ export class WashingMachineSim extends HTMLElement {
     this.energySurface = surface("energy");
     this.trSurface = surface("transmissibility");
     this.phaseSurface = surface("phase");
-    this.trPlot = new RatioPlot("transmissibility");
-    this.phasePlot = new RatioPlot("phase");
-    this.energy = new EnergyPanel();
+    // The optional panels, made when first shown (see usePanels).
+    /** @type {import("./src/ratio-plot.js").RatioPlot | null} */ this.trPlot = null;
+    /** @type {import("./src/ratio-plot.js").RatioPlot | null} */ this.phasePlot = null;
+    /** @type {import("./src/energy-panel.js").EnergyPanel | null} */ this.energy = null;
+    /** @type {import("./src/equation.js").EquationPanel | null} */ this.equation = null;
     this.colors = null; // read by themeChanged once the sheets are adopted
     this.announcer = new Announcer($("[data-live]"));
     this.describer = new Describer($);
-    this.equation = new EquationPanel();
-    $("[data-equation]").replaceWith(this.equation.el);
     this.problemText = "";
     this.wire();
     this.wireDrag();
@@ -508,9 +529,8 @@ export class WashingMachineSim extends HTMLElement {
       this.advance(0);
       this.draw();
     } else if (name === "panels") {
-      const r = raw === null ? { value: attrs.DEFAULT_PANELS } : attrs.readList("panels", raw, ALL_PANELS);
-      this.note(name, r.problem);
-      this.showPanels(r.value);
+      this.note(name, raw === null ? undefined : attrs.readList("panels", raw, ALL_PANELS).problem);
+      this.showPanels(this.panelList());
     } else if (name === "sliders") {
       const r = raw === null ? { value: DEFAULT_SLIDERS } : attrs.readList("sliders", raw, SLIDER_NAMES);
       this.note(name, r.problem);
@@ -552,7 +572,40 @@ export class WashingMachineSim extends HTMLElement {
     this.draw();
   }
 
+  /** The panels the `panels` attribute asks for (the default ones when it is absent). */
+  panelList() {
+    const raw = this.getAttribute("panels");
+    return raw === null ? attrs.DEFAULT_PANELS : attrs.readList("panels", raw, ALL_PANELS).value;
+  }
+
+  /**
+   * Makes the optional panels of `panels` whose modules are loaded, and asks
+   * for the others; when those arrive they are made, given the present
+   * curves and drawn (their measured trails start then).
+   * @param {string[]} panels
+   */
+  usePanels(panels) {
+    const { equation, energy, ratio } = optional;
+    if (equation && panels.includes("equation") && !this.equation) {
+      this.equation = new equation.EquationPanel();
+      this.$("[data-equation]").replaceWith(this.equation.el);
+      if (this.current) this.equation.update(this.current, this.derived);
+    }
+    if (energy && panels.includes("energy")) this.energy ??= new energy.EnergyPanel();
+    if (ratio && (panels.includes("transmissibility") || panels.includes("phase")) && !this.trPlot) {
+      this.trPlot = new ratio.RatioPlot("transmissibility");
+      this.phasePlot = new ratio.RatioPlot("phase");
+      if (this.derived) {
+        for (const q of [this.trPlot, this.phasePlot]) q.setCurve(this.sim, this.derived.naturalFrequency, this.response.rMin, this.response.rMax);
+        this.showCompare();
+      }
+    }
+    const missing = optionalFor(panels).filter((m) => !optional[m]);
+    if (missing.length) loadOptional(panels).then(() => this.isConnected && this.sim && this.guard(() => (this.usePanels(this.panelList()), this.draw())), (err) => console.warn("washing-machine-sim: a panel could not be loaded:", err));
+  }
+
   showPanels(panels) {
+    this.usePanels(panels);
     for (const p of ALL_PANELS) {
       for (const el of this.root.querySelectorAll(`[data-panel="${p}"]`)) /** @type {HTMLElement} */ (el).hidden = !panels.includes(p);
     }
@@ -721,7 +774,7 @@ export class WashingMachineSim extends HTMLElement {
     const d = (this.derived = this.sim.derived());
     const p = (this.current = this.sim.params());
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
-    this.equation.update(p, d);
+    this.equation?.update(p, d);
     this.syncGlued(p);
     const lost = this.comparison.sync(p);
     if (lost) this.note("compare", lost);
@@ -732,7 +785,8 @@ export class WashingMachineSim extends HTMLElement {
       naturalFrequency: d.naturalFrequency,
       addTrail: (r, x, replace) => {
         this.response.addTrail(r, x, replace);
-        this.trPlot.addTrail(r, transmissibilityOf(p, x, r * d.naturalFrequency), replace);
+        if (!this.trPlot || !this.phasePlot || !optional.ratio) return;
+        this.trPlot.addTrail(r, optional.ratio.transmissibilityOf(p, x, r * d.naturalFrequency), replace);
         this.phasePlot.addTrail(r, (this.sampling.phaseNow() * 180) / Math.PI, replace);
       },
     };
@@ -751,7 +805,7 @@ export class WashingMachineSim extends HTMLElement {
     if (plot === this.response) {
       this.showCompare(); // over the new r axis
       // The same r axis for the transmissibility and phase views.
-      for (const q of [this.trPlot, this.phasePlot]) q.setCurve(this.sim, d.naturalFrequency, plot.rMin, plot.rMax);
+      for (const q of [this.trPlot, this.phasePlot]) q?.setCurve(this.sim, d.naturalFrequency, plot.rMin, plot.rMax);
     }
   }
 
@@ -764,10 +818,10 @@ export class WashingMachineSim extends HTMLElement {
     } else this.sim.reset();
     this.startGlued();
     this.note("compare", this.comparison.start(this.sim, this.runDown));
-    this.energy.reset();
+    this.energy?.reset();
     this.response.clearTrail();
-    this.trPlot.clearTrail();
-    this.phasePlot.clearTrail();
+    this.trPlot?.clearTrail();
+    this.phasePlot?.clearTrail();
     this.sampling.clearTrail();
     this.dTheta = 0;
     this.hopFlag.reset();
@@ -944,7 +998,7 @@ export class WashingMachineSim extends HTMLElement {
     if (this.derived) {
       const wn = this.derived.naturalFrequency;
       this.response.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, wn, this.compareLabel);
-      for (const q of [this.trPlot, this.phasePlot]) q.setCompare(g ? () => cmp.sim : null, wn, this.compareLabel);
+      for (const q of [this.trPlot, this.phasePlot]) q?.setCompare(g ? () => cmp.sim : null, wn, this.compareLabel);
     }
     for (const b of this.root.querySelectorAll('[data-act="pin"]')) setText(b, g ? "Remove the comparison" : "Pin this run");
     // The run's CSV names the comparison its columns came from, even after it is gone.
@@ -1180,16 +1234,17 @@ export class WashingMachineSim extends HTMLElement {
     if (this.shown.response) {
       this.response.draw(this.responseSurface, c, { rNow, xNow, rTarget: d.frequencyRatio, measured });
     }
-    if (this.shown.transmissibility || this.shown.phase) {
+    const ratio = optional.ratio;
+    if ((this.shown.transmissibility || this.shown.phase) && ratio && this.trPlot && this.phasePlot) {
       if (this.shown.transmissibility) {
-        this.trPlot.draw(this.trSurface, c, { rNow, theory: sim.transmissibilityAt(speed), measured: transmissibilityOf(p, measured, speed) });
+        this.trPlot.draw(this.trSurface, c, { rNow, theory: sim.transmissibilityAt(speed), measured: ratio.transmissibilityOf(p, measured, speed) });
       }
       if (this.shown.phase) {
         const phi = this.sampling.phaseNow();
         this.phasePlot.draw(this.phaseSurface, c, { rNow, theory: (sim.phaseAt(speed) * 180) / Math.PI, measured: Number.isFinite(measured) ? (phi * 180) / Math.PI : NaN });
       }
     }
-    if (this.shown.energy && memory) {
+    if (this.shown.energy && memory && this.energy) {
       this.energy.draw(this.energySurface, c, this.energy.read(memory, sim), { t: sim.time, speed, theory: 0.5 * p.damping * speed * speed * xNow * xNow, newText: tick.readouts });
     }
     this.cursors?.draw();
@@ -1224,7 +1279,7 @@ export class WashingMachineSim extends HTMLElement {
     if (!words) return;
     this.describer.update({ sim, samples: this.samples, window: this.sampling.window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop, compare });
     // The energy panel's words, with the others'.
-    if (this.shown.energy) setText(this.$('[data-describe="energy"]'), this.energy.describe());
+    if (this.shown.energy && this.energy) setText(this.$('[data-describe="energy"]'), this.energy.describe());
   }
 
   /** Says `text` in the widget's one live region (rate-limited there). */

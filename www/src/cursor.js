@@ -374,7 +374,9 @@ class PlotCursor {
     const hint = h("p", { class: "sr", id: hintId }, `Arrow keys move a read-off cursor and say the values under it; Shift for larger steps, Home and End for the ends, Escape hides it. ${reader.hint}`.trim());
     this.overlay.wrap.append(hint);
     canvas.setAttribute("aria-describedby", `${described} ${hintId}`);
-    const on = (type, fn) => canvas.addEventListener(type, (e) => el.sim && el.derived && el.guard(() => fn(e)));
+    // Nothing to read before the plot's module has loaded (the element's usePanels).
+    const loaded = () => !("plot" in reader) || !!reader.plot();
+    const on = (type, fn) => canvas.addEventListener(type, (e) => el.sim && el.derived && loaded() && el.guard(() => fn(e)));
     on("pointermove", (e) => this.pointer(e));
     on("pointerdown", (e) => {
       this.touch = e.pointerType === "touch";

@@ -1,0 +1,64 @@
+// Issue 18, panels loaded on demand: the optional panels' modules
+// (dist/src/equation.js, energy-panel.js, ratio-plot.js) are fetched only by
+// a page whose figures show them, once per page however many do, and a
+// panel added at run time arrives and draws.
+import { test, expect } from "@playwright/test";
+
+const ready = (page) =>
+  page.waitForFunction(() => {
+    const all = [...document.querySelectorAll("washing-machine-sim")];
+    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
+  });
+/** Requests for the optional modules, by file name. */
+function modules(page) {
+  const seen = /** @type {string[]} */ ([]);
+  page.on("request", (r) => {
+    const m = new URL(r.url()).pathname.match(/\/src\/([\w-]+\.js)$/);
+    if (m) seen.push(m[1]);
+  });
+  return seen;
+}
+
+test("a default figure fetches none of the optional panels' modules", async ({ page }) => {
+  const seen = modules(page);
+  await page.goto("/embed.html?preset=spinup");
+  await ready(page);
+  expect(seen).toEqual([]);
+});
+
+test("the textbook page's figures fetch each optional module once, and every optional panel they show is made", async ({ page }) => {
+  const seen = modules(page);
+  await page.goto("/textbook.html");
+  await ready(page);
+  expect(seen.sort()).toEqual(["energy-panel.js", "equation.js", "ratio-plot.js"]);
+  const missing = await page.evaluate(() =>
+    [...document.querySelectorAll("washing-machine-sim")].flatMap((el, i) =>
+      ["equation", "energy", "transmissibility", "phase"]
+        .filter((p) => (el.getAttribute("panels") ?? "").split(/[\s,]+/).includes(p))
+        .filter((p) => !(p === "equation" ? el.equation : p === "energy" ? el.energy : p === "transmissibility" ? el.trPlot : el.phasePlot))
+        .map((p) => `figure ${i}: ${p}`),
+    ),
+  );
+  expect(missing).toEqual([]);
+});
+
+test("a panel added at run time is loaded, given the present curve and drawn", async ({ page }) => {
+  const seen = modules(page);
+  await page.goto("/embed.html?preset=resonance");
+  await ready(page);
+  await page.evaluate(() => document.querySelector("washing-machine-sim").setAttribute("panels", "scene chart transmissibility"));
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").trPlot !== null);
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+  const r = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    const c = el.trSurface.canvas;
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ink++;
+    return { ink: ink / (c.width * c.height), curve: el.trPlot.rMax > 0, halted: el.halted };
+  });
+  expect(seen).toEqual(["ratio-plot.js"]);
+  expect(r.halted).toBe("");
+  expect(r.curve).toBe(true);
+  expect(r.ink).toBeGreaterThan(0.05);
+});
