@@ -55,8 +55,8 @@ for (const dpr of [1, 2]) {
       expect(r.median).toBeLessThan(0.12);
       // Whole repaints: the chart's axis jumps on by a quarter window (every
       // 1.25 s here, 8 in 10 s) and its scales step by 2^¼ as the amplitude
-      // grows and falls (about 30 in a spin-up); the response plot's trail
-      // and every other frame costs only what moved.
+      // grows and falls (44 whole-canvas copies in all, measured); every
+      // other frame costs only what moved.
       expect(r.mean).toBeLessThan(0.18);
       expect(r.copies).toBeLessThanOrEqual(50);
     });
