@@ -215,7 +215,13 @@ export class WashingMachineSim extends HTMLElement {
     // A widget moved in the page keeps its simulation; only a new one starts,
     // once the wasm and the optional panels it shows are there (loaded side by side).
     Promise.all([loadWasm(), loadOptional(this.panelList())]).then(
-      () => this.isConnected && (this.sim ? this.updateRunning() : this.start()),
+      () => {
+        if (!this.isConnected) return;
+        if (!this.sim) return this.start();
+        // Back in the page: panels asked for while it was out (their modules may have come meanwhile).
+        this.guard(() => (this.usePanels(this.panelList()), this.draw()));
+        this.updateRunning();
+      },
       (err) => this.fail(err),
     );
   }

@@ -285,6 +285,9 @@ test.describe("the read-off cursor", () => {
     ch = await crosshair(page, "chart");
     expect(ch.shown).toBe(true);
     expect(ch.text).toContain("Δy");
+    // End reads the newest sample, wherever the standing time axis has it (not its right edge, ahead of the data).
+    const newest = await w.evaluate((el) => el.samples.data.t[el.samples.at(el.samples.length - 1)]);
+    expect(Math.abs(num(ch.text, "t") - newest)).toBeLessThan(0.05);
     await expect(live).toContainText("Δy = ");
     await page.keyboard.press("ArrowDown");
     ch = await crosshair(page, "chart");

@@ -62,3 +62,30 @@ test("a panel added at run time is loaded, given the present curve and drawn", a
   expect(r.curve).toBe(true);
   expect(r.ink).toBeGreaterThan(0.05);
 });
+
+test("a widget taken out of the page while a panel's module loads makes the panel when it is put back", async ({ page }) => {
+  await page.route("**/src/*.js", async (route) => {
+    await new Promise((ok) => setTimeout(ok, 800)); // a slow network: the module arrives while the widget is out
+    await route.continue();
+  });
+  await page.goto("/embed.html?preset=resonance");
+  await ready(page);
+  const arrived = Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => page.waitForResponse(`**/src/${n}.js`)));
+  await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    const parent = el.parentElement;
+    el.setAttribute("panels", "scene chart energy transmissibility equation controls");
+    el.remove();
+    window.__put = () => parent.append(el);
+  });
+  await arrived;
+  // The modules evaluated while the widget is out (the same module instances the element imports).
+  await page.evaluate(() => Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => import(`/src/${n}.js`))));
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim") === null)).toBe(true);
+  await page.evaluate(() => window.__put());
+  await page.waitForFunction(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return el.trPlot && el.energy && el.equation;
+  });
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").halted)).toBe("");
+});

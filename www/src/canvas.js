@@ -114,9 +114,9 @@ export class Surface {
 
 /**
  * Surfaces that follow devicePixelRatio. Where an engine does not report a
- * new ratio through the device-pixel box (Chromium's emulated ratio, older
- * WebKit), a media query on the present ratio does: every surface is then
- * measured again in the next frame.
+ * new ratio through the device-pixel box (WebKit has no such box), a media
+ * query on the present ratio does: every surface is then measured again in
+ * the next frame. Not tested: Chromium's emulated ratio (CDP) fires neither.
  * @type {Set<Surface>}
  */
 const ratioWatchers = new Set();

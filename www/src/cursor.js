@@ -13,7 +13,7 @@
 // drag along the plot; the canvas lets vertical drags scroll the page) shows
 // it, and it stays until the plot loses focus. Keys, on the focused plot:
 // arrows move it (Shift, Page Up/Down: steps ten times longer; Home/End: the
-// ends; Up/Down on the chart: the other row), each move said in the widget's
+// ends, on the chart the left edge and the newest sample; Up/Down on the chart: the other row), each move said in the widget's
 // one live region; Escape hides it. On the response plot a click, a second
 // tap on the cursor, or Enter sets the drum speed to r ω_n through the
 // element's own setParam path (checked, in the number boxes, the CSV's log
@@ -81,7 +81,8 @@ class ChartReader {
   move(m, pos, key, big) {
     if (key === "ArrowUp" || key === "ArrowDown") return { ...pos, row: key === "ArrowUp" ? "dy" : "floor" };
     const step = big ? 0.1 : 0.01;
-    const u = { Home: 0, End: 1 }[key] ?? pos.u + (/Left|PageDown/.test(key) ? -step : step);
+    // End: the newest sample (the time axis runs on past it until its next jump), Home: the left edge.
+    const u = key === "Home" ? 0 : key === "End" ? this.start(m).u : pos.u + (/Left|PageDown/.test(key) ? -step : step);
     return { ...pos, u: clamp(u, 0, 1) };
   }
   /** The chart's values change with every sample: never the same reading twice. @param {any} _pos */
