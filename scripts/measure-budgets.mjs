@@ -30,7 +30,7 @@ import { gzipSync } from "node:zlib";
 import { readFile } from "node:fs/promises";
 import { serve } from "./serve.mjs";
 import { launchOptions } from "./browser.mjs";
-import { engines, startSession, stopAll, toolchainEnv } from "../tests/engines/drivers.mjs";
+import { engines, startSession, stopAll, toolchainEnv, viewport, widgetsDrawn } from "../tests/engines/drivers.mjs";
 import { start } from "../tests/engines/server.mjs";
 
 const DIST = process.env.WMS_DIST ?? "dist";
@@ -206,19 +206,8 @@ async function perEngine() {
     try {
       versions.push(`${engine.name} ${(await driver.getCapabilities()).get("browserVersion")}`);
       await driver.manage().setTimeouts({ script: 30_000, pageLoad: 30_000 });
-      const size = async (width, height) => {
-        for (let i = 0; i < 3; i++) {
-          const [iw, ih] = await driver.executeScript("return [innerWidth, innerHeight]");
-          if (iw === width && ih === height) return;
-          const r = await driver.manage().window().getRect();
-          await driver.manage().window().setRect({ x: 0, y: 0, width: r.width + width - iw, height: r.height + height - ih });
-        }
-      };
-      const ready = async () => {
-        for (let t0 = Date.now(); Date.now() - t0 < 20_000; await new Promise((ok) => setTimeout(ok, 100)))
-          if (await driver.executeScript('return [...document.querySelectorAll("washing-machine-sim")].every((el) => el.sim && Number.isFinite(el.firstFrameAt))')) return;
-        throw new Error(`${engine.name}: the widgets never drew`);
-      };
+      const size = (w, h) => viewport(driver, w, h);
+      const ready = () => widgetsDrawn(driver, engine.name, 20_000);
       const one = [], p95 = [], all = [], allP95 = [], fps = [], gap = [], script = [];
       // A fresh load of the spin-up, read after 5 s: its frameStats(), and with WMS_BUDGET_BREAKDOWN the spans.
       const spinUp = async (query, name) => {

@@ -19,7 +19,7 @@
 // WMS_CPU_ENGINES=chromium,firefox chooses engines, WMS_CPU_CASES cases;
 // WMS_DIST another build (compare two back to back: the machine is shared).
 import { readFileSync, readdirSync } from "node:fs";
-import { engines, startSession, stopAll, toolchainEnv } from "../tests/engines/drivers.mjs";
+import { engines, startSession, stopAll, toolchainEnv, viewport, widgetsDrawn } from "../tests/engines/drivers.mjs";
 import { serve } from "./serve.mjs";
 
 const SECONDS = Number(process.env.WMS_CPU_SECONDS ?? 5);
@@ -121,19 +121,8 @@ for (const engine of list) {
   try {
     versions.push(`${engine.name} ${(await driver.getCapabilities()).get("browserVersion")}`);
     await driver.manage().setTimeouts({ script: 60_000, pageLoad: 30_000 });
-    const size = async (width, height) => {
-      for (let i = 0; i < 3; i++) {
-        const [iw, ih] = await driver.executeScript("return [innerWidth, innerHeight]");
-        if (iw === width && ih === height) return;
-        const r = await driver.manage().window().getRect();
-        await driver.manage().window().setRect({ x: 0, y: 0, width: r.width + width - iw, height: r.height + height - ih });
-      }
-    };
-    const ready = async () => {
-      for (let t0 = Date.now(); Date.now() - t0 < 30_000; await new Promise((ok) => setTimeout(ok, 100)))
-        if (await driver.executeScript('const w = [...document.querySelectorAll("washing-machine-sim")]; return w.length > 0 && w.every((el) => el.sim && Number.isFinite(el.firstFrameAt))')) return;
-      throw new Error(`${engine.name}: the widgets never drew`);
-    };
+    const size = (w, h) => viewport(driver, w, h);
+    const ready = () => widgetsDrawn(driver, engine.name);
     for (const name of cases) {
       const [[w, h], path, script] = CASES[name];
       for (let run = 0; run < RUNS; run++) {

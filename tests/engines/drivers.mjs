@@ -144,3 +144,28 @@ for (const sig of ["SIGINT", "SIGTERM"]) process.on(sig, () => stopAll().finally
 process.on("exit", () => {
   for (const k of killers) k(); // best effort: SIGTERM is sent synchronously
 });
+
+/**
+ * For the benchmark scripts: sets the window so that the page's viewport is
+ * `width` × `height` CSS px (a window's frame differs by engine), in up to
+ * three tries. @param {import("selenium-webdriver").WebDriver} driver
+ */
+export async function viewport(driver, width, height) {
+  for (let i = 0; i < 3; i++) {
+    const [iw, ih] = await driver.executeScript("return [innerWidth, innerHeight]");
+    if (iw === width && ih === height) return;
+    const r = await driver.manage().window().getRect();
+    await driver.manage().window().setRect({ x: 0, y: 0, width: r.width + width - iw, height: r.height + height - ih });
+  }
+}
+
+/**
+ * For the benchmark scripts: waits until every widget on the page has drawn
+ * its first frame; throws naming the engine after `ms`.
+ * @param {import("selenium-webdriver").WebDriver} driver @param {string} name
+ */
+export async function widgetsDrawn(driver, name, ms = 30_000) {
+  for (let t0 = Date.now(); Date.now() - t0 < ms; await sleep(100))
+    if (await driver.executeScript('const w = [...document.querySelectorAll("washing-machine-sim")]; return w.length > 0 && w.every((el) => el.sim && Number.isFinite(el.firstFrameAt))')) return;
+  throw new Error(`${name}: the widgets never drew`);
+}
