@@ -607,6 +607,13 @@ export class WashingMachineSim extends HTMLElement {
       }
     }
     const missing = optionalFor(panels).filter((m) => !optional[m]);
+    // A panel whose module is on its way says so (for the seconds a slow network takes).
+    const made = { equation: this.equation, energy: this.energy, transmissibility: this.trPlot, phase: this.phasePlot };
+    for (const [p, obj] of Object.entries(made)) {
+      const box = this.$(`[data-panel="${p}"]`);
+      if (panels.includes(p) && !obj) box.setAttribute("aria-busy", "true");
+      else box.removeAttribute("aria-busy");
+    }
     if (missing.length) loadOptional(panels).then(() => this.isConnected && this.sim && this.guard(() => (this.usePanels(this.panelList()), this.draw())), (err) => console.warn("washing-machine-sim: a panel could not be loaded:", err));
   }
 

@@ -71,13 +71,17 @@ test("a widget taken out of the page while a panel's module loads makes the pane
   await page.goto("/embed.html?preset=resonance");
   await ready(page);
   const arrived = Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => page.waitForResponse(`**/src/${n}.js`)));
-  await page.evaluate(() => {
+  const busy = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     const parent = el.parentElement;
     el.setAttribute("panels", "scene chart energy transmissibility equation controls");
+    // While a module is on its way its panel says so.
+    const busy = [...el.shadowRoot.querySelectorAll('[aria-busy="true"]')].map((b) => b.getAttribute("data-panel")).sort();
     el.remove();
     window.__put = () => parent.append(el);
+    return busy;
   });
+  expect(busy).toEqual(["energy", "equation", "transmissibility"]);
   await arrived;
   // The modules evaluated while the widget is out (the same module instances the element imports).
   await page.evaluate(() => Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => import(`/src/${n}.js`))));
@@ -87,5 +91,7 @@ test("a widget taken out of the page while a panel's module loads makes the pane
     const el = document.querySelector("washing-machine-sim");
     return el.trPlot && el.energy && el.equation;
   });
+  // None says it is loading any more.
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelectorAll('[aria-busy="true"]').length)).toBe(0);
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").halted)).toBe("");
 });
