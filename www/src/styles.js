@@ -77,7 +77,7 @@ export const CSS = `
 .wms:not(.failed) { display: grid; gap: 10px; padding: 10px; grid-template-columns: 1fr; }
 .panel { background: var(--wms-panel); border-radius: 8px; padding: 8px; min-width: 0; contain: content; }
 .panel .heading { margin: 0 0 4px; font-size: 13px; font-weight: 600; color: var(--wms-muted); }
-.panel[aria-busy="true"]::after { content: "Loading…"; display: block; font-size: 13px; color: var(--wms-muted); }
+.panel[aria-busy="true"]::after { content: "Loading…"; position: absolute; top: 30px; left: 8px; font-size: 13px; color: var(--wms-muted); }
 sub { font-size: 0.75em; line-height: 0; vertical-align: -0.25em; }
 /* θ̇: the dot drawn above the letter (the combining mark is not shown by WebKit). */
 .dot { position: relative; display: inline-block; }
