@@ -101,7 +101,18 @@ const optionalFor = (panels) =>
   /** @type {(keyof typeof OPTIONAL)[]} */ (["equation", "energy", "ratio"]).filter((m) => (m === "ratio" ? panels.includes("transmissibility") || panels.includes("phase") : panels.includes(m)));
 /** Loads the modules `panels` needs; resolves when every one is there. @param {string[]} panels */
 function loadOptional(panels) {
-  return Promise.all(optionalFor(panels).map((m) => (optionalLoads[m] ??= OPTIONAL[m]().then((mod) => (optional[m] = /** @type {any} */ (mod))))));
+  return Promise.all(
+    optionalFor(panels).map(
+      (m) =>
+        (optionalLoads[m] ??= OPTIONAL[m]().then(
+          (mod) => (optional[m] = /** @type {any} */ (mod)),
+          (err) => {
+            delete optionalLoads[m]; // asked for again the next time a figure shows it
+            throw err;
+          },
+        )),
+    ),
+  );
 }
 
 /** @type {Record<string, number> | null} */
@@ -214,7 +225,9 @@ export class WashingMachineSim extends HTMLElement {
     watchPrint(this);
     // A widget moved in the page keeps its simulation; only a new one starts,
     // once the wasm and the optional panels it shows are there (loaded side by side).
-    Promise.all([loadWasm(), loadOptional(this.panelList())]).then(
+    // A panel that cannot be loaded is left out (said in the console); the widget runs without it.
+    const panels = loadOptional(this.panelList()).catch((err) => console.warn("washing-machine-sim: a panel could not be loaded:", err));
+    Promise.all([loadWasm(), panels]).then(
       () => {
         if (!this.isConnected) return;
         if (!this.sim) return this.start();
@@ -614,7 +627,14 @@ export class WashingMachineSim extends HTMLElement {
       if (panels.includes(p) && !obj) box.setAttribute("aria-busy", "true");
       else box.removeAttribute("aria-busy");
     }
-    if (missing.length) loadOptional(panels).then(() => this.isConnected && this.sim && this.guard(() => (this.usePanels(this.panelList()), this.draw())), (err) => console.warn("washing-machine-sim: a panel could not be loaded:", err));
+    if (missing.length)
+      loadOptional(panels).then(
+        () => this.isConnected && this.sim && this.guard(() => (this.usePanels(this.panelList()), this.draw())),
+        (err) => {
+          console.warn("washing-machine-sim: a panel could not be loaded:", err);
+          for (const b of this.root.querySelectorAll('.panel[aria-busy="true"]')) b.removeAttribute("aria-busy");
+        },
+      );
   }
 
   showPanels(panels) {

@@ -95,3 +95,22 @@ test("a widget taken out of the page while a panel's module loads makes the pane
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelectorAll('[aria-busy="true"]').length)).toBe(0);
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").halted)).toBe("");
 });
+
+test("a panel module that cannot be loaded leaves the widget running without it, and says so in the console only", async ({ page }) => {
+  const warnings = [];
+  const errors = [];
+  page.on("console", (m) => m.type() === "warning" && warnings.push(m.text()));
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.route("**/src/*.js", (route) => route.abort());
+  await page.goto("/embed.html?preset=resonance&panels=scene+chart+energy");
+  await ready(page);
+  // The panel stops saying it is loading once the load has failed.
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").shadowRoot.querySelectorAll('[aria-busy="true"]').length === 0);
+  const r = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return { halted: el.halted, energy: el.energy, failed: !!el.shadowRoot.querySelector(".failed") };
+  });
+  expect(r).toEqual({ halted: "", energy: null, failed: false });
+  expect(warnings.some((w) => w.includes("a panel could not be loaded"))).toBe(true);
+  expect(errors).toEqual([]);
+});
