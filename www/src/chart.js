@@ -294,12 +294,11 @@ export class StripChart {
     const m = s.ctx;
     // A new axis (a jump, new scales or size, a step back) repaints the panes whole; else only the columns that came in.
     const full = plotKey !== this.plotKey || this.painted < 0 || last < this.painted || from !== this.shownFrom || last - this.painted > W;
-    // Columns whose look depends on the last one painted, which may have gained samples.
-    const dirty = full ? from : Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale));
     this.plotKey = plotKey;
     m.setTransform(1, 0, 0, 1, 0, 0);
     const whole = staticChanged || full || this.mode !== (ghost ? "layered" : "direct");
-    const a = whole ? from : dirty;
+    // Else from the columns whose look depends on the last one painted, which may have gained samples.
+    const a = whole ? from : Math.max(from, this.painted - 2 - Math.ceil(0.9 * s.scale));
     if (!ghost) {
       // Straight onto the canvas: the columns painted again over the static
       // layer's copy of them (everything static inside a pane is the same in
