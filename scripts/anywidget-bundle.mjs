@@ -1,5 +1,5 @@
 // The anywidget front-end module
-// (www/src/anywidget.js → dist/anywidget.mjs; esbuild options in bundle-inline.mjs), used by
+// (www/src/platform/anywidget.js → dist/anywidget.mjs; esbuild options in bundle-inline.mjs), used by
 // scripts/build-anywidget.sh and the stand-in host test
 // (tests/e2e/anywidget.spec.mjs), which bundles it in memory.
 //   node scripts/anywidget-bundle.mjs <out.mjs>
@@ -8,7 +8,7 @@ import { bundleInline } from "./bundle-inline.mjs";
 
 /** The module's text: one minified ES module with the wasm inline. */
 export async function anywidgetBundle() {
-  return bundleInline("www/src/anywidget.js");
+  return bundleInline("www/src/platform/anywidget.js");
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {

@@ -9,7 +9,7 @@ import { initSync, Simulation } from "../www/pkg/washing_machine_sim.js";
 import { PRESETS, DEFAULT_PRESET } from "../www/src/presets.js";
 import { NUMERIC_PARAM_KEYS, PARAM_LABELS, ALL_PANELS, FLOOR_CONTACTS } from "../www/src/attributes.js";
 import { FIELDS } from "../www/src/fields.js";
-import { THEMES } from "../www/src/theme.js";
+import { THEMES } from "../www/src/platform/theme.js";
 
 initSync({ module: readFileSync(new URL("../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
 

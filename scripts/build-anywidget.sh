@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# dist/anywidget.mjs, the anywidget front-end module (www/src/anywidget.js,
+# dist/anywidget.mjs, the anywidget front-end module (www/src/platform/anywidget.js,
 # the element and the wasm in one ES module, the wasm inline so that it loads
 # from a blob: URL or under any file name), and the Python package's copy of
 # it with the model description it validates against. Run after

@@ -340,8 +340,8 @@ function spanScript(calls) {
   wrap(el, "advance", "step");
   wrap(el, "readouts", "readouts");
   wrap(el, "draw", "draw");
-  const panels = { chart: el.chart, response: el.response, transmissibility: el.trPlot, phase: el.phasePlot, energy: el.energy };
-  const shown = Object.keys(panels).filter((k) => el.shown?.[k]);
+  const panels = { chart: el.panels.chart.plot, response: el.panels.response.plot, transmissibility: el.panels.transmissibility?.plot, phase: el.panels.phase?.plot, energy: el.panels.energy?.plot };
+  const shown = Object.keys(panels).filter((k) => el.shown.includes(k));
   for (const k of shown) wrap(panels[k], "draw", k);
   const frame = el.frame;
   el.frame = function (dt) {

@@ -1,4 +1,4 @@
-// Issue 8: the anywidget front-end module (www/src/anywidget.js) in a
+// Issue 8: the anywidget front-end module (www/src/platform/anywidget.js) in a
 // stand-in host that implements the anywidget front-end contract
 // (model.get/set/on/off/save_changes/send, el, render's cleanup) with
 // nothing else, and imports the module from a blob: URL, as JupyterLab

@@ -95,11 +95,11 @@ test.describe("HiDPI", () => {
 
 test("labels: a drawn dot over θ, lowered subscripts, at least 12 px", async ({ page }) => {
   // The label module itself, from the sources (dist/ has it only bundled).
-  await page.route("**/src/label.js", (route) => route.fulfill({ path: "www/src/label.js", contentType: "text/javascript" }));
+  await page.route("**/src/draw/label.js", (route) => route.fulfill({ path: "www/src/draw/label.js", contentType: "text/javascript" }));
   await page.goto("/index.html");
   await ready(page);
   const r = await page.evaluate(async () => {
-    const { drawLabel, plainText } = await import("/src/label.js");
+    const { drawLabel, plainText } = await import("/src/draw/label.js");
     /** Rows (top, bottom) holding ink in a rendering of `text`, baseline at y = 40. */
     const ink = (text) => {
       const c = document.createElement("canvas");
@@ -124,7 +124,7 @@ test("labels: a drawn dot over θ, lowered subscripts, at least 12 px", async ({
   // Every label on every panel: drawn at 12 CSS px or more (box height is 1.2 × size), no literal underscore shown.
   const boxes = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
-    return [...el.chart.boxes, ...el.chart.frameBoxes, ...el.response.boxes, ...el.sceneBoxes].filter((b) => !b.text.startsWith("swatch:"));
+    return [...el.panels.chart.plot.boxes, ...el.panels.chart.plot.frameBoxes, ...el.panels.response.plot.boxes, ...el.sceneBoxes].filter((b) => !b.text.startsWith("swatch:"));
   });
   expect(boxes.length).toBeGreaterThan(20);
   // (A rotated title's box is taller than wide: its width is then the text's height.)
@@ -142,9 +142,9 @@ for (const width of [1280, 390, 320]) {
       const el = document.querySelector("washing-machine-sim");
       const size = (s) => ({ w: s.width, h: s.height });
       return {
-        chart: { ...size(el.chartSurface), boxes: [...el.chart.boxes, ...el.chart.frameBoxes] },
-        response: { ...size(el.responseSurface), boxes: el.response.boxes },
-        scene: { ...size(el.sceneSurface), boxes: el.sceneBoxes },
+        chart: { ...size(el.panels.chart.surface), boxes: [...el.panels.chart.plot.boxes, ...el.panels.chart.plot.frameBoxes] },
+        response: { ...size(el.panels.response.surface), boxes: el.panels.response.plot.boxes },
+        scene: { ...size(el.panels.scene.surface), boxes: el.sceneBoxes },
       };
     });
     for (const [name, p] of Object.entries(g)) {
@@ -176,8 +176,8 @@ test("the legend names what is drawn, and the response's markers are not clipped
   await still(page, 6.5); // just past resonance: the ring near the top of the scale
   const r = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
-    const { p, Y, yMax } = el.response.geometry;
-    return { texts: el.response.boxes.map((b) => b.text), top: p.y, ringTop: Y(Math.min(el.measured(), yMax * 1.02)) - 8 };
+    const { p, Y, yMax } = el.panels.response.plot.geometry;
+    return { texts: el.panels.response.plot.boxes.map((b) => b.text), top: p.y, ringTop: Y(Math.min(el.measured(), yMax * 1.02)) - 8 };
   });
   for (const t of ["theory X(r)", "now, theory", "measured (trace and now)", "target speed", "X → m_c e / m_T as r → ∞"]) expect(r.texts).toContain(t);
   expect(r.ringTop).toBeGreaterThanOrEqual(0);
@@ -191,12 +191,12 @@ test("the strip chart scrolled by copying, and the response plot painted where i
     await still(page, 7);
     const r = await page.evaluate(() => {
       const el = document.querySelector("washing-machine-sim");
-      const c = el.chartSurface.canvas;
+      const c = el.panels.chart.surface.canvas;
       const grab = () => c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-      const stats = { ...el.chart.stats };
+      const stats = { ...el.panels.chart.plot.stats };
       const scrolled = grab();
-      el.chart.plotKey = "";
-      el.chart.frameKey = "";
+      el.panels.chart.plot.plotKey = "";
+      el.panels.chart.plot.frameKey = "";
       el.draw();
       const repainted = grab();
       let differ = 0;
@@ -210,15 +210,15 @@ test("the strip chart scrolled by copying, and the response plot painted where i
         }
       }
       const worstColumn = Math.max(0, ...perColumn.values());
-      const skippedBefore = el.chart.stats.skipped;
+      const skippedBefore = el.panels.chart.plot.stats.skipped;
       el.draw();
-      const skipped = el.chart.stats.skipped - skippedBefore;
+      const skipped = el.panels.chart.plot.stats.skipped - skippedBefore;
       // The response plot, painted where its markers and trail moved, against all of it painted.
-      const rc = el.responseSurface.canvas;
+      const rc = el.panels.response.surface.canvas;
       const rgrab = () => rc.getContext("2d").getImageData(0, 0, rc.width, rc.height).data;
       const partial = rgrab();
-      el.response.drawn = null;
-      el.response.lastFrame = "";
+      el.panels.response.plot.drawn = null;
+      el.panels.response.plot.lastFrame = "";
       el.draw();
       const whole = rgrab();
       let rdiffer = 0;
@@ -251,7 +251,7 @@ test("the scene and the transmissibility and phase plots, repainted only where t
         for (let i = 0; i < a.length; i += 4) if (Math.max(...[0, 1, 2, 3].map((k) => Math.abs(a[i + k] - b[i + k]))) > 128) n++;
         return n;
       };
-      const canvases = [el.sceneSurface.canvas, el.trSurface.canvas, el.phaseSurface.canvas];
+      const canvases = [el.panels.scene.surface.canvas, el.panels.transmissibility.surface.canvas, el.panels.phase.surface.canvas];
       // A few more frames of the spin-up, each painted where it changed.
       for (let f = 0; f < 20; f++) {
         el.advance(1 / 60);
@@ -264,7 +264,7 @@ test("the scene and the transmissibility and phase plots, repainted only where t
       el.magnification = m * 1.5;
       el.draw();
       el.magnification = m;
-      el.setCurve(el.response, el.current, el.derived);
+      el.setCurves();
       el.draw();
       const whole = canvases.map(grab);
       return partial.map((p, i) => ({ differ: differ(p, whole[i]), pixels: p.length / 4 }));
@@ -282,8 +282,8 @@ test("steep traces keep their width", async ({ page }) => {
   // Along the Δy pane's middle row the trace crosses zero at its steepest: each crossing is a run of trace-coloured pixels.
   const runs = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
-    const c = el.chartSurface.canvas;
-    const { dev1 } = el.chart.geom;
+    const c = el.panels.chart.surface.canvas;
+    const { dev1 } = el.panels.chart.plot.geom;
     const y = Math.round(dev1.y + dev1.h * 0.5) + 3;
     const row = c.getContext("2d").getImageData(dev1.x, y, dev1.w, 1).data;
     const accent = el.colors.accent;
@@ -313,7 +313,7 @@ test("y-range, force-range and r-range fix the axes; bad values are reported in 
     e.setAttribute("r-range", "0 2");
   });
   await still(page, 3);
-  const r = await el.evaluate((e) => ({ dy: e.chart.fixed.dy, force: e.chart.fixed.force, rMax: e.response.rMax, texts: e.chart.boxes.map((b) => b.text) }));
+  const r = await el.evaluate((e) => ({ dy: e.panels.chart.plot.fixed.dy, force: e.panels.chart.plot.fixed.force, rMax: e.panels.response.plot.rMax, texts: e.panels.chart.plot.boxes.map((b) => b.text) }));
   expect(r.dy).toEqual([-2, 2]);
   expect(r.force).toEqual([-3000, 3000]);
   expect(r.rMax).toBe(2);
@@ -321,8 +321,8 @@ test("y-range, force-range and r-range fix the axes; bad values are reported in 
   expect(r.texts).toContain("▮ off scale");
   // The data (some 20 mm) exceed ±2 mm: marks along the pane's top edge, in the warning colour.
   const marks = await el.evaluate((e) => {
-    const c = e.chartSurface.canvas;
-    const { in1 } = e.chart.geom;
+    const c = e.panels.chart.surface.canvas;
+    const { in1 } = e.panels.chart.plot.geom;
     const row = c.getContext("2d").getImageData(in1.x, in1.y, in1.w, 1).data;
     const warn = [1, 3, 5].map((i) => parseInt(e.colors.warn.slice(i, i + 2), 16));
     let n = 0;
@@ -338,7 +338,7 @@ test("y-range, force-range and r-range fix the axes; bad values are reported in 
   const problems = el.locator("[data-problems]");
   await expect(problems).toContainText('y-range="lots"');
   await expect(problems).toContainText('r-range="3 1"');
-  expect(await el.evaluate((e) => e.chart.fixed.dy)).toBeNull();
+  expect(await el.evaluate((e) => e.panels.chart.plot.fixed.dy)).toBeNull();
   await el.evaluate((e) => e.removeAttribute("y-range"));
   await expect(problems).not.toContainText("y-range");
 });
@@ -356,17 +356,17 @@ test("ghost: after a change mid-run the previous run stays, faint, in the chart 
       e.draw();
     }
   });
-  const on = await el.evaluate((e) => ({ chart: !!e.chart.ghost, response: !!e.response.ghost, texts: [...e.chart.boxes, ...e.response.boxes].map((b) => b.text) }));
+  const on = await el.evaluate((e) => ({ chart: !!e.panels.chart.plot.ghost, response: !!e.panels.response.plot.ghost, texts: [...e.panels.chart.plot.boxes, ...e.panels.response.plot.boxes].map((b) => b.text) }));
   expect(on.chart && on.response).toBe(true);
   expect(on.texts.filter((t) => t === "previous run").length).toBe(2);
   await el.screenshot({ path: `${SHOTS}/ghost.png` });
   await el.evaluate((e) => e.reset());
-  expect(await el.evaluate((e) => [e.chart.ghost, e.response.ghost])).toEqual([null, null]);
+  expect(await el.evaluate((e) => [e.panels.chart.plot.ghost, e.panels.response.plot.ghost])).toEqual([null, null]);
   // Without the attribute, a change keeps nothing.
   await el.evaluate((e) => e.removeAttribute("ghost"));
   await still(page, 0.15);
   await el.evaluate((e) => e.setParams({ damping: 500 }));
-  expect(await el.evaluate((e) => e.chart.ghost)).toBeNull();
+  expect(await el.evaluate((e) => e.panels.chart.plot.ghost)).toBeNull();
 });
 
 test("the scene shows the static sag m_T g / k and y_eq, the free length drawn above the equilibrium line", async ({ page }) => {
@@ -402,16 +402,16 @@ test("the energy panel: bars every frame, numbers at most four times a second wh
     const t0 = performance.now();
     while (performance.now() - t0 < 1500) {
       await new Promise(requestAnimationFrame);
-      texts.add(el.energy.texts[0]?.text);
-      bars.add(el.energy.rects.map((b) => b.w.toFixed(2)).join());
+      texts.add(el.panels.energy?.plot.texts[0]?.text);
+      bars.add(el.panels.energy?.plot.rects.map((b) => b.w.toFixed(2)).join());
     }
     const seconds = (performance.now() - t0) / 1000;
     el.pause();
     el.draw();
-    const c = el.energySurface.canvas;
+    const c = el.panels.energy.surface.canvas;
     const grab = () => c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
     const partial = grab();
-    el.energy.layer.key = ""; // a new layer: everything painted again
+    el.panels.energy.plot.layer.key = ""; // a new layer: everything painted again
     el.draw();
     const whole = grab();
     let differ = 0;

@@ -58,11 +58,11 @@ test("compare-damping: the second machine's trace is an independent run with c =
       n++;
     }
     const wn = el.derived.naturalFrequency;
-    const c = el.response.compare;
+    const c = el.panels.response.plot.compare;
     let curve = 0;
     for (let j = 1; j < c.r.length; j += 37) curve = Math.max(curve, Math.abs(c.x[j] - ref.steadyAmplitudeAt(c.r[j] * wn)) / ref.steadyAmplitudeAt(c.r[j] * wn));
     ref.free();
-    return { worst, biggest, n, samples: s.length, curve, label: el.compareLabel, legend: el.chart.compareShown, mainDamping: el.params().damping };
+    return { worst, biggest, n, samples: s.length, curve, label: el.compareLabel, legend: el.panels.chart.plot.compareShown, mainDamping: el.params().damping };
   });
   expect(out.n).toBeGreaterThan(50);
   expect(out.n).toBe(out.samples);
@@ -138,7 +138,7 @@ test("Pin this run: the pinned copy starts in the run's state, keeps its design 
   expect([reset.t0, reset.y0]).toEqual([0, 0]); // the chart starts again at t = 0, the pinned machine with it
   await pin.click();
   await expect(pin).toHaveText("Pin this run");
-  const gone = await w.evaluate((el) => ({ sim: el.comparison.sim, curve: el.response.compare, caption: el.shadowRoot.querySelector('[data-out="compare"]').hidden }));
+  const gone = await w.evaluate((el) => ({ sim: el.comparison.sim, curve: el.panels.response.plot.compare, caption: el.shadowRoot.querySelector('[data-out="compare"]').hidden }));
   expect(gone).toEqual({ sim: null, curve: null, caption: true });
   await page.waitForTimeout(1200); // a window's worth of new samples without it
   expect(await comparePixels(page)).toBe(0);
@@ -253,12 +253,12 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
       for (let j = 0; j < plot.r.length; j += 13) e = Math.max(e, Math.abs(c.v[j] - at(plot.r[j] * wn)) / (relative ? Math.abs(at(plot.r[j] * wn)) : 1));
       return e;
     };
-    const tr = worst(el.trPlot, (x) => ref.transmissibilityAt(x), true);
-    const phase = worst(el.phasePlot, (x) => (ref.phaseAt(x) * 180) / Math.PI, false);
+    const tr = worst(el.panels.transmissibility?.plot, (x) => ref.transmissibilityAt(x), true);
+    const phase = worst(el.panels.phase?.plot, (x) => (ref.phaseAt(x) * 180) / Math.PI, false);
     // At r = 3 of the soft machine the stiff one runs below its resonance: it passes on more than the unbalance force.
     const at3 = ref.transmissibilityAt(3 * wn);
     ref.free();
-    return { tr, phase, at3, stiffness: el.params().stiffness, label: el.compareLabel, legend: el.trPlot.legendRows(14, 600).flat().map((e) => e[0]) };
+    return { tr, phase, at3, stiffness: el.params().stiffness, label: el.compareLabel, legend: el.panels.transmissibility?.plot.legendRows(14, 600).flat().map((e) => e[0]) };
   });
   expect(out.tr).toBeLessThan(1e-12);
   expect(out.phase).toBeLessThan(1e-10); // degrees
@@ -278,7 +278,7 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   // The TR axis's top decade covers every curve shown, and only those.
   const topOf = (withCompare) =>
     w.evaluate((el, withCompare) => {
-      const q = el.trPlot;
+      const q = el.panels.transmissibility?.plot;
       let peak = 1;
       for (let i = 0; i < q.r.length; i++) for (const v of [q.a[i], q.b[i], withCompare ? q.compare.v[i] : NaN]) if (Number.isFinite(v)) peak = Math.max(peak, v);
       return [q.top, 10 ** Math.ceil(Math.log10(Math.min(peak * 1.5, 1e4)))];
@@ -286,7 +286,7 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   const [topWith, wantWith] = await topOf(true);
   expect(topWith).toBe(wantWith);
   await w.evaluate((el) => el.removeAttribute("compare-stiffness"));
-  expect(await w.evaluate((el) => [el.trPlot.compare, el.phasePlot.compare])).toEqual([null, null]);
+  expect(await w.evaluate((el) => [el.panels.transmissibility?.plot.compare, el.panels.phase?.plot.compare])).toEqual([null, null]);
   const [topWithout, wantWithout] = await topOf(false);
   expect(topWithout).toBe(wantWithout);
   expect(topWithout).toBeLessThan(topWith); // the stiff feet's peak had raised it

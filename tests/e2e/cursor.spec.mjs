@@ -1,4 +1,4 @@
-// Issue 11, item 6: the read-off cursor on the plots (www/src/cursor.js).
+// Issue 11, item 6: the read-off cursor on the plots (www/src/tools/cursor.js).
 // Where the pointer is, in r or t, is found from the tick labels the plots
 // drew (their boxes), and every value is checked against the simulation's
 // own numbers (steadyAmplitudeAt, phaseAt, transmissibilityAt, the recorded
@@ -79,7 +79,7 @@ function axisFrom(boxes) {
 /** The r-axis tick labels of the response plot (the lowest row of numeric labels). */
 const responseTicks = (page) =>
   widget(page).evaluate((el) => {
-    const nums = el.response.boxes.filter((b) => /^-?\d+(\.\d+)?$/.test(b.text));
+    const nums = el.panels.response.plot.boxes.filter((b) => /^-?\d+(\.\d+)?$/.test(b.text));
     const bottom = Math.max(...nums.map((b) => Math.round(b.y)));
     return nums.filter((b) => Math.round(b.y) === bottom);
   });
@@ -118,7 +118,7 @@ test.describe("the read-off cursor", () => {
   test("hover on the response plot: r from the pointer, X and φ from the simulation at r ω_n, the dot on the curve", async ({ page }) => {
     const errors = watchErrors(page);
     const axis = axisFrom(await responseTicks(page));
-    const geo = await widget(page).evaluate((el) => el.response.cursorMap().p);
+    const geo = await widget(page).evaluate((el) => el.panels.response.plot.cursorMap().p);
     for (const f of [0.2, 0.48, 0.8]) {
       const x = geo.x + f * geo.w;
       const p = await at(page, "response", x, geo.y + geo.h / 2);
@@ -155,8 +155,8 @@ test.describe("the read-off cursor", () => {
     for (const [panel, key] of [["transmissibility", "TR"], ["phase", "φ"]]) {
       await widget(page).locator(`.${panel}`).scrollIntoViewIfNeeded();
       const s = await widget(page).evaluate((el, panel) => {
-        const q = panel === "phase" ? el.phasePlot : el.trPlot;
-        return { p: q.cursorMap(panel === "phase" ? el.phaseSurface : el.trSurface).p, lo: q.rMin, hi: q.rMax };
+        const q = panel === "phase" ? el.panels.phase?.plot : el.panels.transmissibility?.plot;
+        return { p: q.cursorMap(panel === "phase" ? el.panels.phase.surface : el.panels.transmissibility.surface).p, lo: q.rMin, hi: q.rMax };
       }, panel);
       const x = s.p.x + 0.63 * s.p.w;
       const p = await at(page, panel, x, s.p.y + s.p.h / 2);
@@ -183,9 +183,9 @@ test.describe("the read-off cursor", () => {
   test("hover on the chart reads the recorded sample under the pointer, in the row under it", async ({ page }) => {
     const errors = watchErrors(page);
     await run(page, 1200);
-    const boxes = await widget(page).evaluate((el) => el.chart.frameBoxes);
+    const boxes = await widget(page).evaluate((el) => el.panels.chart.plot.frameBoxes);
     const time = axisFrom(boxes);
-    const panes = await widget(page).evaluate((el) => ({ a: el.chart.geom.pane1, b: el.chart.geom.pane2, newest: el.samples.data.t[el.samples.at(el.samples.length - 1)] }));
+    const panes = await widget(page).evaluate((el) => ({ a: el.panels.chart.plot.geom.pane1, b: el.panels.chart.plot.geom.pane2, newest: el.samples.data.t[el.samples.at(el.samples.length - 1)] }));
     // A place with samples: halfway to the newest one.
     const x = time.xOf(panes.newest / 2);
     for (const [row, y, term, channel] of [
@@ -226,7 +226,7 @@ test.describe("the read-off cursor", () => {
     const panel = widget(page).locator(".response");
     await page.mouse.move(1, 1);
     const before = await panel.screenshot();
-    const geo = await widget(page).evaluate((el) => el.response.cursorMap().p);
+    const geo = await widget(page).evaluate((el) => el.panels.response.plot.cursorMap().p);
     const p = await at(page, "response", geo.x + geo.w * 0.7, geo.y + geo.h * 0.5);
     await page.mouse.move(p.x, p.y);
     const on = await panel.screenshot();
@@ -252,7 +252,7 @@ test.describe("the read-off cursor", () => {
     expect(num(ch.text, "r")).toBe(Number(r0.toFixed(3)));
     await expect(live).toContainText(`r = ${r0.toFixed(3)}`);
     // Then each arrow moves it by a round step of r (1/100 of the axis, rounded), Shift ten times as far.
-    const { lo, hi } = await w.evaluate((el) => ({ lo: el.response.rMin, hi: el.response.rMax }));
+    const { lo, hi } = await w.evaluate((el) => ({ lo: el.panels.response.plot.rMin, hi: el.panels.response.plot.rMax }));
     await page.keyboard.press("ArrowRight");
     const r1 = num((await crosshair(page, "response")).text, "r");
     expect(r1).toBeGreaterThan(r0);
@@ -306,7 +306,7 @@ test.describe("the read-off cursor", () => {
     const errors = watchErrors(page);
     const w = widget(page);
     const axis = axisFrom(await responseTicks(page));
-    const geo = await w.evaluate((el) => el.response.cursorMap().p);
+    const geo = await w.evaluate((el) => el.panels.response.plot.cursorMap().p);
     await w.evaluate((el) => {
       el.changes = [];
       el.addEventListener("wms-change", (e) => el.changes.push(e.detail));
@@ -342,7 +342,7 @@ test.describe("the read-off cursor", () => {
     // After a change of k (a new ω_n and curve) End and Enter set r_max ω_n for the new ω_n.
     await w.evaluate((el) => el.setParams({ stiffness: 4e5 }));
     await page.keyboard.press("End");
-    const hi = await w.evaluate((el) => el.response.rMax); // (the axis then grows past the speed set)
+    const hi = await w.evaluate((el) => el.panels.response.plot.rMax); // (the axis then grows past the speed set)
     await page.keyboard.press("Enter");
     expect(await w.evaluate((el) => el.params().drumSpeed / el.derived.naturalFrequency)).toBeCloseTo(hi, 9);
     expect(errors).toEqual([]);
@@ -357,7 +357,7 @@ test.describe("the read-off cursor", () => {
       while (el.sim.time < until) el.advance(el.sampling.window / 50);
       el.draw();
     });
-    const panes = await w.evaluate((el) => el.chart.geom.pane1);
+    const panes = await w.evaluate((el) => el.panels.chart.plot.geom.pane1);
     const x = panes.x + panes.w * 0.3;
     const p = await at(page, "chart", x, panes.y + panes.h / 2);
     await page.mouse.move(p.x, p.y);
@@ -415,7 +415,7 @@ test("touch: a tap shows the values; a second tap on the cursor sets the drum sp
   await ready(page);
   const w = widget(page);
   await w.locator(".response").scrollIntoViewIfNeeded();
-  const geo = await w.evaluate((el) => el.response.cursorMap().p);
+  const geo = await w.evaluate((el) => el.panels.response.plot.cursorMap().p);
   const before = await w.evaluate((el) => el.params().drumSpeed);
   const p = await at(page, "response", geo.x + geo.w * 0.3, geo.y + geo.h * 0.5);
   await page.touchscreen.tap(p.x, p.y);
@@ -433,7 +433,7 @@ test("touch: a tap shows the values; a second tap on the cursor sets the drum sp
   await page.waitForTimeout(800);
   await w.evaluate((el) => el.pause());
   await w.locator(".chart").scrollIntoViewIfNeeded();
-  const pane = await w.evaluate((el) => el.chart.geom.pane1);
+  const pane = await w.evaluate((el) => el.panels.chart.plot.geom.pane1);
   const q = await at(page, "chart", pane.x + pane.w * 0.05, pane.y + pane.h / 2);
   await page.touchscreen.tap(q.x, q.y);
   const cc = await crosshair(page, "chart");

@@ -53,12 +53,12 @@ test("spin-up: the measured trace follows the envelope of the motion, and the ri
     while (sim.drumSpeedNow / wn < rEnd) {
       el.frame(1 / 60);
       frames++;
-      const t = el.response.trail;
+      const t = el.panels.response.plot.trail;
       if (t.n === 0) continue;
       const rNow = sim.drumSpeedNow / wn;
       ringOff = Math.max(ringOff, Math.abs(t.x[t.n - 1] - el.measured()) / el.measured(), Math.abs(t.r[t.n - 1] - rNow));
     }
-    const trail = el.response.trail;
+    const trail = el.panels.response.plot.trail;
     const tr = Array.from(trail.r.subarray(0, trail.n));
     const tx = Array.from(trail.x.subarray(0, trail.n));
     const envelopeAt = (t) => {
@@ -121,8 +121,8 @@ test("undamped resonance: X reads as growth ∝ t at F0/(2 m_T ω_n), no envelop
       summary: $('[data-out="summary"]'),
       rate: (p.clothesMass * p.eccentricity * d.naturalFrequency ** 2) / (2 * d.totalMass * d.naturalFrequency),
       envelope: el.overlays.envelope,
-      envelopeShown: el.chart.envelopeShown,
-      dyScale: el.chart.dyScale.value,
+      envelopeShown: el.panels.chart.plot.envelopeShown,
+      dyScale: el.panels.chart.plot.dyScale.value,
       motion: Math.max(hi, -lo),
       t: t1,
     };

@@ -397,7 +397,7 @@ test.describe("6. print", () => {
         t: el.sim.time,
         bg: el.colors.bg,
         scene: el.shadowRoot.querySelector(".scene canvas").toDataURL(),
-        trail: el.response.trail.n,
+        trail: el.panels.response.plot.trail.n,
       }));
     const screen = await state();
     expect(screen.t).toBe(0);

@@ -316,7 +316,7 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   expect(text).not.toMatch(/NaN|Infinity|undefined/);
   const x = await w.locator('[data-out="x"]').textContent();
   expect(/^unbounded: grows ∝ t, [\d.]+ mm\/s$/.test(x) || /×\s10/.test(x) || / m$/.test(x), `X reads ${x}`).toBe(true);
-  const scales = await w.evaluate((el) => [el.chart.dyScale.value, el.chart.forceScale.value, el.response.geometry.yMax]);
+  const scales = await w.evaluate((el) => [el.panels.chart.plot.dyScale.value, el.panels.chart.plot.forceScale.value, el.panels.response.plot.geometry.yMax]);
   for (const s of scales) expect(Number.isFinite(s)).toBe(true);
   await allAdvance(page);
   clean(seen);

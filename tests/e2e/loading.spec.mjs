@@ -1,5 +1,5 @@
 // Issue 18, panels loaded on demand: the optional panels' modules
-// (dist/src/equation.js, energy-panel.js, ratio-plot.js) are fetched only by
+// (dist/src/panels/: equation.js, energy.js, transmissibility.js and phase.js, the last two sharing ratio-plot.js) are fetched only by
 // a page whose figures show them, once per page however many do, and a
 // panel added at run time arrives and draws.
 import { test, expect } from "@playwright/test";
@@ -13,7 +13,7 @@ const ready = (page) =>
 function modules(page) {
   const seen = /** @type {string[]} */ ([]);
   page.on("request", (r) => {
-    const m = new URL(r.url()).pathname.match(/\/src\/([\w-]+\.js)$/);
+    const m = new URL(r.url()).pathname.match(/\/src\/panels\/([\w-]+\.js)$/);
     if (m) seen.push(m[1]);
   });
   return seen;
@@ -30,12 +30,12 @@ test("the textbook page's figures fetch each optional module once, and every opt
   const seen = modules(page);
   await page.goto("/textbook.html");
   await ready(page);
-  expect(seen.sort()).toEqual(["energy-panel.js", "equation.js", "ratio-plot.js"]);
+  expect(seen.sort()).toEqual(["energy.js", "equation.js", "phase.js", "ratio-plot.js", "transmissibility.js"]);
   const missing = await page.evaluate(() =>
     [...document.querySelectorAll("washing-machine-sim")].flatMap((el, i) =>
       ["equation", "energy", "transmissibility", "phase"]
         .filter((p) => (el.getAttribute("panels") ?? "").split(/[\s,]+/).includes(p))
-        .filter((p) => !(p === "equation" ? el.equation : p === "energy" ? el.energy : p === "transmissibility" ? el.trPlot : el.phasePlot))
+        .filter((p) => !(p === "equation" ? el.panels.equation?.plot : p === "energy" ? el.panels.energy?.plot : p === "transmissibility" ? el.panels.transmissibility?.plot : el.panels.phase?.plot))
         .map((p) => `figure ${i}: ${p}`),
     ),
   );
@@ -47,30 +47,30 @@ test("a panel added at run time is loaded, given the present curve and drawn", a
   await page.goto("/embed.html?preset=resonance");
   await ready(page);
   await page.evaluate(() => document.querySelector("washing-machine-sim").setAttribute("panels", "scene chart transmissibility"));
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").trPlot !== null);
+  await page.waitForFunction(() => !!document.querySelector("washing-machine-sim").panels.transmissibility);
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   const r = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
-    const c = el.trSurface.canvas;
+    const c = el.panels.transmissibility.surface.canvas;
     const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
     let ink = 0;
     for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ink++;
-    return { ink: ink / (c.width * c.height), curve: el.trPlot.rMax > 0, halted: el.halted };
+    return { ink: ink / (c.width * c.height), curve: el.panels.transmissibility?.plot.rMax > 0, halted: el.halted };
   });
-  expect(seen).toEqual(["ratio-plot.js"]);
+  expect(seen.sort()).toEqual(["ratio-plot.js", "transmissibility.js"]);
   expect(r.halted).toBe("");
   expect(r.curve).toBe(true);
   expect(r.ink).toBeGreaterThan(0.05);
 });
 
 test("a widget taken out of the page while a panel's module loads makes the panel when it is put back", async ({ page }) => {
-  await page.route("**/src/*.js", async (route) => {
+  await page.route("**/src/panels/*.js", async (route) => {
     await new Promise((ok) => setTimeout(ok, 800)); // a slow network: the module arrives while the widget is out
     await route.continue();
   });
   await page.goto("/embed.html?preset=resonance");
   await ready(page);
-  const arrived = Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => page.waitForResponse(`**/src/${n}.js`)));
+  const arrived = Promise.all(["transmissibility", "ratio-plot", "energy", "equation"].map((n) => page.waitForResponse(`**/src/panels/${n}.js`)));
   const busy = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     const parent = el.parentElement;
@@ -84,12 +84,12 @@ test("a widget taken out of the page while a panel's module loads makes the pane
   expect(busy).toEqual(["energy", "equation", "transmissibility"]);
   await arrived;
   // The modules evaluated while the widget is out (the same module instances the element imports).
-  await page.evaluate(() => Promise.all(["ratio-plot", "energy-panel", "equation"].map((n) => import(`/src/${n}.js`))));
+  await page.evaluate(() => Promise.all(["transmissibility", "ratio-plot", "energy", "equation"].map((n) => import(`/src/panels/${n}.js`))));
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim") === null)).toBe(true);
   await page.evaluate(() => window.__put());
   await page.waitForFunction(() => {
     const el = document.querySelector("washing-machine-sim");
-    return el.trPlot && el.energy && el.equation;
+    return el.panels.transmissibility?.plot && el.panels.energy?.plot && el.panels.equation?.plot;
   });
   // None says it is loading any more.
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelectorAll('[aria-busy="true"]').length)).toBe(0);
@@ -101,14 +101,14 @@ test("a panel module that cannot be loaded leaves the widget running without it,
   const errors = [];
   page.on("console", (m) => m.type() === "warning" && warnings.push(m.text()));
   page.on("pageerror", (e) => errors.push(e.message));
-  await page.route("**/src/*.js", (route) => route.abort());
+  await page.route("**/src/panels/*.js", (route) => route.abort());
   await page.goto("/embed.html?preset=resonance&panels=scene+chart+energy");
   await ready(page);
   // The panel stops saying it is loading once the load has failed.
   await page.waitForFunction(() => document.querySelector("washing-machine-sim").shadowRoot.querySelectorAll('[aria-busy="true"]').length === 0);
   const r = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
-    return { halted: el.halted, energy: el.energy, failed: !!el.shadowRoot.querySelector(".failed") };
+    return { halted: el.halted, energy: el.panels.energy ?? null, failed: !!el.shadowRoot.querySelector(".failed") };
   });
   expect(r).toEqual({ halted: "", energy: null, failed: false });
   expect(warnings.some((w) => w.includes("a panel could not be loaded"))).toBe(true);

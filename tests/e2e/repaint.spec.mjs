@@ -20,7 +20,7 @@ for (const dpr of [1, 2]) {
         await page.goto(`/embed.html?theme=${theme}&panels=${encodeURIComponent(PANELS)}`);
         await page.waitForFunction(() => {
           const el = /** @type {any} */ (document.querySelector("washing-machine-sim"));
-          return el?.sim && Number.isFinite(el.firstFrameAt) && el.trPlot && el.energy && el.equation;
+          return el?.sim && Number.isFinite(el.firstFrameAt) && el.panels.transmissibility?.plot && el.panels.energy?.plot && el.panels.equation?.plot;
         });
         const rows = await page.evaluate(async () => {
           const el = /** @type {any} */ (document.querySelector("washing-machine-sim"));

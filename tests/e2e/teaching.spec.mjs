@@ -200,7 +200,7 @@ test("hop: the feet leave the floor, the floor force is never negative, and the 
       }
     }
     return {
-      airborne, least, highest, glued, gluedSamples, samples: s.length, gluedShown: el.chart.gluedShown,
+      airborne, least, highest, glued, gluedSamples, samples: s.length, gluedShown: el.panels.chart.plot.gluedShown,
       hops: el.sim.hopCount, contact: el.sim.params().floorContact, box: el.root.querySelector('[data-act="contact"]').checked,
     };
   });
@@ -235,7 +235,7 @@ test("hop: the feet are seen to leave the floor in the scene's pixels", async ({
   await ready(page);
   /** Ink (pixels unlike the background) in the gap between the floor and the feet's lowest point, per foot. */
   const inkInGap = (el) => {
-    const s = el.sceneSurface;
+    const s = el.panels.scene.surface;
     const { floorY, footY, xs, half } = s.feet;
     const ctx = s.canvas.getContext("2d");
     const k = s.scale;
@@ -279,7 +279,7 @@ test("hop: the feet are seen to leave the floor in the scene's pixels", async ({
     el.sim.setParams({ floorContact: "fixed" });
     el.paramsChanged();
     el.draw();
-    return { feet: el.sceneSurface.feet, gaps: f(el) };
+    return { feet: el.panels.scene.surface.feet, gaps: f(el) };
   }, inkInGap.toString());
   expect(held.feet.footY).toBe(held.feet.floorY);
 });
@@ -350,7 +350,7 @@ test("energy panel: the motor's work, the dashpot's loss and the stored energy b
   await page.goto("/index.html?preset=below&panels=scene%20energy%20controls");
   await ready(page);
   const before = await widget(page).evaluate((el) => {
-    const c = el.energySurface.canvas;
+    const c = el.panels.energy.surface.canvas;
     return c.toDataURL();
   });
   const out = await widget(page).evaluate((el) => {
@@ -365,7 +365,7 @@ test("energy panel: the motor's work, the dashpot's loss and the stored energy b
     const p = el.sim.params();
     const w = el.sim.drumSpeedNow;
     const x = el.sim.steadyAmplitudeAt(w);
-    return { last: el.energy.last, theory: 0.5 * p.damping * w * w * x * x, words: el.shadowRoot.querySelector('[data-describe="energy"]').textContent };
+    return { last: el.panels.energy?.plot.last, theory: 0.5 * p.damping * w * w * x * x, words: el.shadowRoot.querySelector('[data-describe="energy"]').textContent };
   });
   expect(Math.abs(out.last.residual)).toBeLessThan(1e-9 * Math.max(out.last.W, out.last.D));
   expect(out.last.W).toBeGreaterThan(0);
@@ -374,7 +374,7 @@ test("energy panel: the motor's work, the dashpot's loss and the stored energy b
   expect(Math.abs(out.last.pIn / out.theory - 1)).toBeLessThan(1e-4);
   expect(Math.abs(out.last.pOut / out.theory - 1)).toBeLessThan(1e-4);
   expect(out.words).toContain("the dashpot dissipated");
-  const after = await widget(page).evaluate((el) => el.energySurface.canvas.toDataURL());
+  const after = await widget(page).evaluate((el) => el.panels.energy.surface.canvas.toDataURL());
   expect(after).not.toBe(before);
   await widget(page).locator(".energy").screenshot({ path: "test-results/energy-panel.png" });
 });
@@ -388,8 +388,8 @@ test("transmissibility and phase panels: theory at known points, measured from t
     el.pause();
     for (let i = 0; i < 30; i++) el.advance(1 / 60);
     el.draw();
-    const tr = el.trPlot;
-    const ph = el.phasePlot;
+    const tr = el.panels.transmissibility?.plot;
+    const ph = el.panels.phase?.plot;
     // The curves: every ζ passes TR = 1 at r = √2; φ = 90° at r = 1.
     const near = (plot, r) => {
       let best = 0;
@@ -403,7 +403,7 @@ test("transmissibility and phase panels: theory at known points, measured from t
       phNow: ph.now,
       atRoot2: near(tr, Math.SQRT2),
       atOne: near(ph, 1),
-      drawn: [el.trSurface, el.phaseSurface].every((surf) => {
+      drawn: [el.panels.transmissibility.surface, el.panels.phase.surface].every((surf) => {
         const d = surf.canvas.getContext("2d").getImageData(0, 0, surf.canvas.width, surf.canvas.height).data;
         let ink = 0;
         for (let i = 3; i < d.length; i += 4) if (d[i] > 0) ink++;
@@ -433,7 +433,7 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   await page.waitForTimeout(1200);
   const narrow = await widget(page).evaluate((el) => {
     el.pause();
-    return { lines: el.energy.lines.map((l) => l[0]), words: el.energy.describe() };
+    return { lines: el.panels.energy?.plot.lines.map((l) => l[0]), words: el.panels.energy?.plot.describe() };
   });
   // Cut in two where they did not fit: the balance and T, U each take two lines here.
   expect(narrow.lines.length).toBeGreaterThan(4);
@@ -444,7 +444,7 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   await page.waitForTimeout(400);
   const wide = await widget(page).evaluate((el) => {
     el.singleStep();
-    return el.energy.lines.map((l) => l[0]);
+    return el.panels.energy?.plot.lines.map((l) => l[0]);
   });
   expect(wide.length).toBe(3); // balance, the drum at rest, T and U: one line each
 });

@@ -72,7 +72,7 @@ test("compare-damping: the comparison is an independent machine with c = 1600 in
     const px = cv.getContext("2d").getImageData(0, 0, cv.width, cv.height).data;
     let colored = 0;
     for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - r0) + Math.abs(px[i + 1] - g0) + Math.abs(px[i + 2] - b0) < 40) colored++;
-    return { worst, n, colored, label: el.compareLabel, curve: !!el.response.compare };
+    return { worst, n, colored, label: el.compareLabel, curve: !!el.panels.response.plot.compare };
   });
   assert.ok(out.n > 30, `${out.n} samples`);
   assert.ok(out.worst < 1e-12, `comparison Δy off by ${out.worst} m`);

@@ -1,10 +1,10 @@
-// The CSV downloads (www/src/csv.js): the run record's limit, restarts and
+// The CSV downloads (www/src/tools/csv.js): the run record's limit, restarts and
 // parameter log, and the frequency-response table against closed forms.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { initSync, Simulation } from "../../www/pkg/washing_machine_sim.js";
-import { RunRecord, MAX_ROWS, UNITS, responseCsv } from "../../www/src/csv.js";
+import { RunRecord, MAX_ROWS, UNITS, responseCsv } from "../../www/src/tools/csv.js";
 
 initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
 

@@ -1,10 +1,10 @@
-// The canvas labels' notation (www/src/label.js) and its HTML twin
+// The canvas labels' notation (www/src/draw/label.js) and its HTML twin
 // (www/src/dom.js `plain`): "_x" lowers a run of letters and decimal digits,
 // "_{…}" anything, and a superscript after a subscript stays on the symbol,
 // as in "ω_n²" (ω with n below and ² above, not "n²" below).
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { parse } from "../../www/src/label.js";
+import { parse } from "../../www/src/draw/label.js";
 import { plain } from "../../www/src/dom.js";
 
 const runs = (text) => parse(text).map((r) => (r.sub ? `_${r.text}` : r.text));

@@ -50,16 +50,15 @@ export function readAxisRange(name, raw) {
 /**
  * Applies one of the axis attributes to a widget's charts (the element calls
  * this from axesAttribute). Returns the problem, if any, for the element's note.
- * @param {{chart: import("./chart.js").StripChart, response: import("./response.js").ResponsePlot, ghost: boolean,
- *   current: Record<string, number> | null, derived: Record<string, number> | null}} el
+ * @param {any} el the element (its chart and response panels, its ghost flag)
  * @param {string} name @param {string | null} raw
  */
 export function applyAxis(el, name, raw) {
   if (name === "ghost") {
     el.ghost = raw !== null && raw !== "false";
     if (!el.ghost) {
-      el.chart.keepGhost(false);
-      el.response.keepGhost(false);
+      el.panels.chart.plot.keepGhost(false);
+      el.panels.response.plot.keepGhost(false);
     }
     return raw !== null && !["", "ghost", "true", "false"].includes(raw.trim().toLowerCase())
       ? `ghost=${quote(raw)} is a boolean attribute: write ghost (or remove it)`
@@ -67,13 +66,13 @@ export function applyAxis(el, name, raw) {
   }
   const r = raw === null ? { value: null } : readAxisRange(/** @type {"y-range" | "force-range" | "r-range"} */ (name), raw);
   const v = r.value ?? null;
-  if (name === "y-range") el.chart.fixed.dy = v ? [v.lo, v.hi] : null;
+  if (name === "y-range") el.panels.chart.plot.fixed.dy = v ? [v.lo, v.hi] : null;
   else if (name === "force-range") {
     // One number: ± about the weight, which the chart adds when it draws.
-    el.chart.fixed.force = v ? [v.lo, v.hi] : null;
-    el.chart.fixedAboutWeight = !!v?.one;
-  } else if (name === "r-range") el.response.rRange = v ? [v.lo, v.hi] : null;
-  el.chart.frameKey = "";
+    el.panels.chart.plot.fixed.force = v ? [v.lo, v.hi] : null;
+    el.panels.chart.plot.fixedAboutWeight = !!v?.one;
+  } else if (name === "r-range") el.panels.response.plot.rRange = v ? [v.lo, v.hi] : null;
+  el.panels.chart.plot.frameKey = "";
   return r.problem;
 }
 
@@ -85,21 +84,20 @@ const lastGhost = new WeakMap();
  * way, the chart's last window and the response curve become the ghost. A
  * burst of changes (a slider being dragged) keeps the run from before the
  * burst. A reset (t = 0) drops the ghost.
- * @param {{chart: import("./chart.js").StripChart, response: import("./response.js").ResponsePlot, ghost: boolean,
- *   sim: {time: number} | null, samples: import("./chart.js").SampleBuffer, sampling: {window: number}}} el
+ * @param {any} el the element (its chart and response panels, run, samples and window)
  */
 export function keepGhost(el) {
   const now = performance.now();
   const running = !!el.ghost && !!el.sim && el.sim.time > 0 && el.samples.length > 1;
   if (!running) {
-    el.chart.keepGhost(false);
-    el.response.keepGhost(false);
+    el.panels.chart.plot.keepGhost(false);
+    el.panels.response.plot.keepGhost(false);
     lastGhost.delete(el);
     return;
   }
   const last = lastGhost.get(el);
   lastGhost.set(el, now);
   if (last !== undefined && now - last < 1000) return; // the same change, still being made
-  el.chart.keepGhost(true, el.samples, el.sim.time, el.sampling.window);
-  el.response.keepGhost(true);
+  el.panels.chart.plot.keepGhost(true, el.samples, el.sim.time, el.sampling.window);
+  el.panels.response.plot.keepGhost(true);
 }

@@ -77,3 +77,14 @@ export function setText(el, text) {
     if (/** @type {Text} */ (node).data !== text) /** @type {Text} */ (node).data = text;
   } else el.textContent = text;
 }
+
+/**
+ * A panel's canvas: an image with a name, described by the paragraph after
+ * it (its words, which the panel keeps current on the words clock).
+ * @param {string} id the widget's prefix @param {string} panel @param {string} label
+ * @returns {[HTMLCanvasElement, HTMLElement]}
+ */
+export function canvasDom(id, panel, label) {
+  const canvas = /** @type {HTMLCanvasElement} */ (h("canvas", { role: "img", "aria-label": label, "aria-describedby": `${id}-${panel}-d` }));
+  return [canvas, h("p", { class: "sr", id: `${id}-${panel}-d`, "data-describe": panel })];
+}

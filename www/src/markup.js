@@ -39,49 +39,24 @@ export const READOUTS = [
 
 /** The whole widget, built as DOM. @param {string} id a prefix unique to this widget */
 export function widgetDom(id) {
-  const canvas = (panel, label) =>
-    [h("canvas", { role: "img", "aria-label": label, "aria-describedby": `${id}-${panel}-d` }), h("p", { class: "sr", id: `${id}-${panel}-d`, "data-describe": panel })];
   const button = (act, text, extra = {}) => h("button", { type: "button", "data-act": act, ...extra }, text);
   // A toggle: its name stays "Play"; aria-pressed (and the icon drawn by CSS) says whether it is playing.
   const play = () => button("play", "Play", { class: "primary", "aria-pressed": "false" });
   const readout = ([key, term]) => h("div", { "data-readout": key }, h("dt", {}, rich(term)), h("dd", { "data-out": key }));
   const check = (act, text) => h("label", { "data-needs": "chart" }, h("input", { type: "checkbox", "data-act": act }), ` ${text}`);
   const heading = (text) => h("h3", { class: "heading" }, rich(text));
+  const box = (panel, title, kind = "") => h("div", { class: `panel ${kind}${panel}`, "data-panel": panel }, heading(title));
   return h(
     "div",
     { class: "wms", part: "widget" },
     h("div", { class: "error", "data-problems": true, hidden: true }),
-    h(
-      "div",
-      { class: "figs" },
-      h("div", { class: "panel scene", "data-panel": "scene" }, canvas("scene", "Animated washing machine on its feet")),
-      h(
-        "div",
-        { class: "panel chart", "data-panel": "chart" },
-        heading("Displacement Δy(t) and floor force"),
-        canvas("chart", "Strip chart of displacement and floor force against time"),
-        h("div", { class: "sr", "data-table": "samples" }),
-      ),
-    ),
-    h(
-      "div",
-      { class: "panel response", "data-panel": "response" },
-      heading("Frequency response"),
-      canvas("response", "Steady amplitude against frequency ratio"),
-      h(
-        "p",
-        { class: "caption" },
-        rich(
-          "Green line: theory X(r), the steady amplitude at each speed; green dot: theory at the speed now. Blue: the amplitude measured from the motion, traced while the speed changes, with a ring at the speed now. Small grey ring: the target speed. Dashed: X = m_c e / m_T, the amplitude approached far above resonance (1 on the right-hand scale, X m_T / (m_c e)).",
-        ),
-        h("span", { "data-out": "compare", hidden: true }),
-      ),
-      h("div", { class: "sr", "data-table": "response" }),
-    ),
-    h("div", { class: "panel equation", "data-panel": "equation" }, heading("The equation of motion"), h("div", { "data-equation": true })),
-    h("div", { class: "panel ratio transmissibility", "data-panel": "transmissibility" }, heading("Transmissibility: the force on the floor"), canvas("transmissibility", "Transmissibility and transmitted force against frequency ratio")),
-    h("div", { class: "panel ratio phase", "data-panel": "phase" }, heading("Phase lag"), canvas("phase", "Phase lag of the motion behind the forcing against frequency ratio")),
-    h("div", { class: "panel energy", "data-panel": "energy" }, heading("Where the energy goes"), canvas("energy", "Energy of the vertical motion: motor work, dashpot loss and the energy stored")),
+    // Each panel's box and heading; its module (src/panels/) builds the rest inside.
+    h("div", { class: "figs" }, h("div", { class: "panel scene", "data-panel": "scene" }), box("chart", "Displacement Δy(t) and floor force")),
+    box("response", "Frequency response"),
+    box("equation", "The equation of motion"),
+    box("transmissibility", "Transmissibility: the force on the floor", "ratio "),
+    box("phase", "Phase lag", "ratio "),
+    box("energy", "Where the energy goes"),
     h(
       "div",
       { class: "panel mini bar", "data-panel": "mini" },

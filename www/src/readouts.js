@@ -40,7 +40,7 @@ export class HopFlag {
   }
 }
 
-/** The least floor force in the buffer over the last `span` s of simulated time. @param {import("./chart.js").SampleBuffer} buf */
+/** The least floor force in the buffer over the last `span` s of simulated time. @param {import("./panels/chart.js").SampleBuffer} buf */
 export function minFloorOver(buf, span) {
   if (!buf.length) return Infinity;
   const last = buf.data.t[buf.at(buf.length - 1)];

@@ -25,9 +25,10 @@
 // before), put each point too far left while the amplitude grew, above the
 // theory curve before resonance.
 
-import { SampleBuffer } from "./chart.js";
-import { RunRecord } from "./csv.js";
+import { SampleBuffer } from "./panels/chart.js";
+import { RunRecord } from "./tools/csv.js";
 import { PeakTracker, phaseLag } from "./measure.js";
+import { NUMERIC_PARAM_KEYS } from "./attributes.js";
 
 const RECORD = 6; // t, Δy, F_floor, forcing, θ̇, X(θ̇): see Simulation.advanceSampled
 const CHART_WALL_SECONDS = 5; // the chart shows about this much wall-clock history
@@ -320,5 +321,44 @@ export class Shadow {
   drop() {
     this.sim?.free();
     this.sim = null;
+  }
+}
+
+/**
+ * With feet that may leave the floor, the same run with them glued down,
+ * from t = 0 (the chart's dashed comparison); none otherwise.
+ * @param {Sampling} sampling @param {any} sim @param {{from: number} | null} runDown
+ * @param {new (p: Record<string, any>) => any} Simulation the wasm's class
+ */
+export function startGlued(sampling, sim, runDown, Simulation) {
+  const glued = sampling.glued;
+  glued.drop();
+  const p = sim.params();
+  if (p.floorContact !== "unilateral") return;
+  const g = new Simulation({ ...p, floorContact: "fixed", ...(runDown ? { drumSpeed: runDown.from } : {}) });
+  if (runDown) g.stopDrum();
+  glued.sim = g;
+}
+
+/**
+ * Keeps the glued-down copy's parameters those of the run `p` (it is dropped
+ * when the feet are held down again, or if it refuses them).
+ * @param {Sampling} sampling @param {Record<string, any>} p
+ */
+export function syncGlued(sampling, p) {
+  const g = sampling.glued.sim;
+  if (!g) return;
+  if (p.floorContact !== "unilateral") {
+    sampling.glued.drop();
+    return;
+  }
+  const q = g.params();
+  /** @type {Record<string, number>} */
+  const changes = {};
+  for (const k of NUMERIC_PARAM_KEYS) if (!Object.is(q[k], p[k])) changes[k] = p[k];
+  try {
+    if (Object.keys(changes).length) g.setParams(changes);
+  } catch {
+    sampling.glued.drop();
   }
 }

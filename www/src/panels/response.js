@@ -4,8 +4,11 @@
 // from the simulation (steadyAmplitudeAt), the live point and the trace of the
 // measured amplitude from the motion.
 
-import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "./canvas.js";
-import { textSize, drawLabel, labelWidth } from "./label.js";
+import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "../draw/canvas.js";
+import { textSize, drawLabel, labelWidth } from "../draw/label.js";
+import { canvasDom, h, rich, setText } from "../dom.js";
+import { fmt, mm, whole } from "../numbers.js";
+import { table, fill, mmNumber, machineOf } from "../describe.js";
 
 export class ResponsePlot {
   constructor() {
@@ -91,7 +94,7 @@ export class ResponsePlot {
   }
 
   /**
-   * @param {import("./canvas.js").Surface} s
+   * @param {import("../draw/canvas.js").Surface} s
    * @param {Record<string, string>} c
    * @param {{rNow: number, xNow: number, rTarget: number, measured: number}} o
    */
@@ -408,4 +411,112 @@ function hline(ctx, p, y) {
   ctx.moveTo(p.x, y);
   ctx.lineTo(p.x + p.w, y);
   ctx.stroke();
+}
+
+const CURVE_POINTS = 20;
+
+/** The response plot's last r for parameters whose target ratio is `r`: at least 3, past the target by 15 %, in halves. */
+export const responseRMax = (r) => Math.max(3, Math.ceil(r * 1.15 * 2) / 2);
+
+/**
+ * The response panel (src/panels/index.js has the interface): X(r) in
+ * theory, the amplitude measured while the speed changes, the comparison's
+ * curve; its curve as a hidden table; the response CSV.
+ * @param {any} host the element @param {HTMLElement} box @param {string} id
+ */
+export function make(host, box, id) {
+  const [canvas, words] = canvasDom(id, "response", "Steady amplitude against frequency ratio");
+  const curve = table("Frequency response: steady amplitude and phase lag against the frequency ratio", ["r = θ̇/ωn", "X (mm)", "φ (°)"], CURVE_POINTS + 1);
+  const compareCaption = h("span", { "data-out": "compare", hidden: true });
+  box.append(
+    canvas,
+    words,
+    h(
+      "p",
+      { class: "caption" },
+      rich(
+        "Green line: theory X(r), the steady amplitude at each speed; green dot: theory at the speed now. Blue: the amplitude measured from the motion, traced while the speed changes, with a ring at the speed now. Small grey ring: the target speed. Dashed: X = m_c e / m_T, the amplitude approached far above resonance (1 on the right-hand scale, X m_T / (m_c e)).",
+      ),
+      compareCaption,
+    ),
+    h("div", { class: "sr", "data-table": "response" }, curve),
+  );
+  const surface = host.surfaceFor(canvas);
+  let plot = new ResponsePlot();
+  // The words' view of the curve: its last r and its peak.
+  const said = { rMax: 3, peak: 0, peakR: 0 };
+  const o = { rNow: 0, xNow: 0, rTarget: 0, measured: NaN };
+  const panel = {
+    name: "response",
+    surface,
+    get plot() {
+      return plot;
+    },
+    set plot(q) {
+      plot = q; // the print still draws a plot of its own (platform/print.js)
+    },
+    /** @param {import("./index.js").Frame} f */
+    draw(f) {
+      o.rNow = f.rNow;
+      o.xNow = f.xNow;
+      o.rTarget = f.d.frequencyRatio;
+      o.measured = f.measured;
+      plot.draw(surface, f.colors, o);
+    },
+    /** The theory's curve for the present parameters, over the axis they need (or the fixed r-range). */
+    setCurve(host) {
+      const { sim, current: p, derived: d } = host;
+      const rMax = responseRMax(d.frequencyRatio);
+      plot.setCurve((w) => sim.steadyAmplitudeAt(w), d.naturalFrequency, rMax, (p.clothesMass * p.eccentricity) / d.totalMass);
+      said.rMax = rMax;
+      const rows = [];
+      for (let i = 0; i <= CURVE_POINTS; i++) {
+        const r = (rMax * i) / CURVE_POINTS;
+        const w = r * d.naturalFrequency;
+        rows.push([fmt(r), mmNumber(sim.steadyAmplitudeAt(w)), whole((sim.phaseAt(w) * 180) / Math.PI)]);
+      }
+      fill(curve, rows);
+      // The peak, for the words: the largest of the table's points and of X at
+      // r = 1/√(1 − 2ζ²), where a rotating unbalance's X peaks (ζ < 1/√2).
+      said.peak = 0;
+      said.peakR = 0;
+      const zeta = d.dampingRatio;
+      const candidates = rows.map((_, i) => (rMax * i) / CURVE_POINTS);
+      if (zeta < Math.SQRT1_2) candidates.push(1 / Math.sqrt(1 - 2 * zeta * zeta));
+      for (const r of candidates) {
+        const v = r <= rMax ? sim.steadyAmplitudeAt(r * d.naturalFrequency) : 0;
+        if (v > said.peak) [said.peak, said.peakR] = [v, r];
+      }
+    },
+    /** The comparison's curve over this r axis (after setCurve: the same points), and its caption. */
+    setCompare(host) {
+      const g = host.comparison?.sim;
+      const label = host.compareLabel;
+      if (host.derived) plot.setCompare(g ? (w) => g.steadyAmplitudeAt(w) : null, host.derived.naturalFrequency, label);
+      compareCaption.hidden = !label;
+      if (label) {
+        const [lead, how] = label.split(": ");
+        setText(compareCaption, ` Violet, thinner: the ${lead === "pinned" ? "pinned run" : "comparison"} (${how}), its steady amplitude at each drum speed of this axis; in the chart, its Δy and floor force.`);
+      }
+    },
+    trail: (r, x, replace) => plot.addTrail(r, x, replace),
+    reset: () => plot.clearTrail(),
+    /** @param {import("./index.js").Words} s */
+    describe(s) {
+      const speed = s.sim.drumSpeedNow;
+      const x = s.sim.steadyAmplitudeAt(speed);
+      const { measured, compare } = s;
+      setText(
+        words,
+        `Steady amplitude X against the frequency ratio r from 0 to ${fmt(said.rMax)}: largest ${mm(said.peak)} at r = ${fmt(said.peakR)}. Now r = ${fmt(speed / s.wn)}, where X is ${mm(x)}${Number.isFinite(measured) ? ` and the measured amplitude ${mm(measured)}` : ""}` +
+          (compare ? `; the ${machineOf(compare)}'s X there is ${mm(compare.sim.steadyAmplitudeAt(speed))}.` : "."),
+      );
+    },
+    csv: {
+      act: "csv-response",
+      file: "washing-machine-response.csv",
+      text: async () => (await import("../tools/csv.js")).responseCsv(host.sim, host.sim.params(), host.derived, plot.rMax ?? 3),
+    },
+  };
+  return panel;
 }

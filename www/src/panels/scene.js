@@ -13,9 +13,10 @@
 // (feet, housing, drum, Δy arrow, changing text) are drawn over it. A frame
 // whose picture would not change (paused, nothing new) draws nothing.
 
-import { Layer, deviceRect } from "./canvas.js";
-import { textSize, stampLabel, labelWidth, TextSlot } from "./label.js";
-import { fmt } from "./numbers.js";
+import { Layer, deviceRect } from "../draw/canvas.js";
+import { textSize, stampLabel, labelWidth, TextSlot } from "../draw/label.js";
+import { fmt, mm, whole } from "../numbers.js";
+import { canvasDom, setText } from "../dom.js";
 
 const MACHINE_HEIGHT = 0.85; // m, housing of a domestic front-loader
 const DRUM_VIEW_RADIUS = 0.3; // m, the drawn drum's radius in model units
@@ -28,7 +29,7 @@ const housings = new WeakMap(); // surface → where its housing was last drawn
  * Where drawScene last drew the housing on surface `s`, CSS px, with what
  * maps it to metres (for dragging it, drag.js): Δy = (eqY − bottom) /
  * (pxPerM × magnification) while |eqY − bottom| ≤ limit (beyond, it is drawn clipped).
- * @param {import("./canvas.js").Surface} s
+ * @param {import("../draw/canvas.js").Surface} s
  * @returns {{left: number, top: number, width: number, height: number, eqY: number, pxPerM: number, magnification: number, limit: number} | null}
  */
 export function housingOf(s) {
@@ -36,7 +37,7 @@ export function housingOf(s) {
 }
 
 /**
- * @param {import("./canvas.js").Surface} s
+ * @param {import("../draw/canvas.js").Surface} s
  * @param {Record<string, string>} c colours
  * @param {{dy: number, magnification: number, theta: number, dTheta: number, eccentricity: number,
  *   floorForce: number, time: number, timeScale: number, sag: number, equilibrium: number,
@@ -353,4 +354,48 @@ function dashpot(ctx, x, y0, y1, half, rest) {
   ctx.moveTo(x - half + 3, piston);
   ctx.lineTo(x + half - 3, piston);
   ctx.stroke();
+}
+
+/**
+ * The scene panel (src/panels/index.js has the interface): the machine,
+ * drawn each frame from the state; the housing can be dragged (tools/drag.js).
+ * @param {any} host the element @param {HTMLElement} box @param {string} id
+ */
+export function make(host, box, id) {
+  const [canvas, words] = canvasDom(id, "scene", "Animated washing machine on its feet");
+  box.append(canvas, words);
+  const surface = host.surfaceFor(canvas);
+  // One record of what is drawn, filled each frame (nothing allocated per frame).
+  const st = { dy: 0, magnification: 1, theta: 0, dTheta: 0, eccentricity: 0, floorForce: 0, time: 0, timeScale: 1, sag: 0, equilibrium: 0, mayFly: false, clearance: 0, newText: true };
+  return {
+    name: "scene",
+    surface,
+    plot: null,
+    /** @param {import("./index.js").Frame} f */
+    draw(f) {
+      const { sim, p, d } = f;
+      st.dy = host.drag?.held ?? sim.displacement;
+      st.magnification = host.magnification;
+      st.theta = sim.drumAngle;
+      st.dTheta = host.dTheta;
+      st.eccentricity = p.eccentricity;
+      st.floorForce = sim.floorForce;
+      st.time = sim.time;
+      st.timeScale = host.timeScale;
+      st.sag = (d.totalMass * p.gravity) / p.stiffness;
+      st.equilibrium = d.equilibrium;
+      st.mayFly = p.floorContact === "unilateral";
+      st.clearance = sim.clearance;
+      st.newText = f.tick.readouts;
+      host.sceneBoxes = drawScene(surface, f.colors, st);
+    },
+    /** @param {import("./index.js").Words} s */
+    describe(s) {
+      const moving = Number.isFinite(s.measured) ? s.measured : s.amplitude;
+      setText(
+        words,
+        `The housing moves up and down about ±${mm(moving)} (drawn ×${fmt(s.magnification)}); the drum turns at ${fmt(s.sim.drumSpeedNow)} rad/s; the floor force is ${whole(s.sim.floorForce)} N now${s.hop ? ", and the machine would hop" : ""}.`,
+      );
+    },
+  };
 }

@@ -26,9 +26,10 @@
 // and each costs a text rendering (about 0.15 ms a string in Firefox and
 // WebKit): with every panel shown they were most of the widget's frame.
 
-import { stampLabel, textSize, labelWidth, TextSlot } from "./label.js";
-import { Layer, restoreRect } from "./canvas.js";
-import { fmt } from "./numbers.js";
+import { stampLabel, textSize, labelWidth, TextSlot } from "../draw/label.js";
+import { Layer, restoreRect } from "../draw/canvas.js";
+import { fmt } from "../numbers.js";
+import { canvasDom, setText } from "../dom.js";
 
 const FIELDS = 9; // [T, U, E_v, W, D, parameterWork, P_motor, P_damping, rotor]
 const HISTORY = 512; // frame ends kept for the mean powers (8.5 s at 60 frames/s)
@@ -70,7 +71,7 @@ export class EnergyPanel {
 
   /**
    * Books the record at time `t` (every frame) and draws the panel.
-   * @param {import("./canvas.js").Surface} s @param {Record<string, string>} c colours
+   * @param {import("../draw/canvas.js").Surface} s @param {Record<string, string>} c colours
    * @param {Float64Array} r the energy record @param {{t: number, speed: number, theory: number, newText: boolean}} o the drum speed now, rad/s; theory: ½ c ω² X², W;
    *   newText: a readout tick (numbers may change while time runs on)
    */
@@ -252,4 +253,33 @@ export class EnergyPanel {
     if (!(L.span > 0)) return books;
     return `${books} Over the last ${fmt(L.span, 3)} s of whole drum periods the motor put in ${j(L.pIn, "W")} on average and the dashpot took out ${j(L.pOut, "W")}.`;
   }
+}
+
+/**
+ * The energy panel (src/panels/index.js has the interface). Loaded on demand.
+ * @param {any} host the element @param {HTMLElement} box @param {string} id
+ */
+export function make(host, box, id) {
+  const [canvas, words] = canvasDom(id, "energy", "Energy of the vertical motion: motor work, dashpot loss and the energy stored");
+  box.append(canvas, words);
+  const surface = host.surfaceFor(canvas);
+  const plot = new EnergyPanel();
+  const o = { t: 0, speed: 0, theory: 0, newText: true };
+  return {
+    name: "energy",
+    surface,
+    plot,
+    /** @param {import("./index.js").Frame} f */
+    draw(f) {
+      const { sim, p, speed } = f;
+      const x = f.xNow;
+      o.t = sim.time;
+      o.speed = speed;
+      o.theory = 0.5 * p.damping * speed * speed * x * x; // the mean power at steady state, ½ c ω² X²
+      o.newText = f.tick.readouts;
+      plot.draw(surface, f.colors, plot.read(host.memory, sim), o);
+    },
+    reset: () => plot.reset(),
+    describe: () => setText(words, plot.describe()),
+  };
 }

@@ -27,8 +27,8 @@
 // cursor keeps its place in the window (the same pixel, as the pointer
 // does) while the run plays, so the values are those scrolling under it.
 
-import { h, rich } from "./dom.js";
-import { fmt } from "./numbers.js";
+import { h, rich } from "../dom.js";
+import { fmt } from "../numbers.js";
 
 const DEG = 180 / Math.PI;
 const NAV = /^(Arrow(Left|Right|Up|Down)|Home|End|Page(Up|Down))$/;
@@ -60,11 +60,11 @@ class ChartReader {
     this.hint = "Up and Down switch between the displacement and the floor-force row.";
   }
   surface() {
-    return this.el.chartSurface;
+    return this.el.panels.chart.surface;
   }
   map() {
     const { el } = this;
-    return el.chart.cursorMap(el.chartSurface, el.sampling.window, el.derived.totalMass * el.current.gravity);
+    return el.panels.chart.plot.cursorMap(el.panels.chart.surface, el.sampling.window, el.derived.totalMass * el.current.gravity);
   }
   /** Anywhere above or below the panes counts (a finger need not hit them); beside them does not. */
   fromPointer(m, x, y) {
@@ -146,15 +146,13 @@ class RatioReader {
     this.hint = kind === "response" ? "Enter, or a click, sets the drum speed at the cursor's r." : "";
   }
   plot() {
-    const el = this.el;
-    return this.kind === "response" ? el.response : this.kind === "transmissibility" ? el.trPlot : el.phasePlot;
+    return this.el.panels[this.kind]?.plot;
   }
   surface() {
-    const el = this.el;
-    return this.kind === "response" ? el.responseSurface : this.kind === "transmissibility" ? el.trSurface : el.phaseSurface;
+    return this.el.panels[this.kind]?.surface;
   }
   map() {
-    return this.kind === "response" ? this.el.response.cursorMap() : this.plot().cursorMap(this.surface());
+    return this.kind === "response" ? this.plot().cursorMap() : this.plot().cursorMap(this.surface());
   }
   range() {
     const q = this.plot();
@@ -460,7 +458,7 @@ class PlotCursor {
    */
   update() {
     const el = this.el;
-    const m = el.shown[this.reader.panel] && this.pos ? this.reader.map() : null;
+    const m = el.shown.includes(this.reader.panel) && this.pos ? this.reader.map() : null;
     if (!m) {
       this.overlay.hide();
       this.last = null;
@@ -476,12 +474,21 @@ class PlotCursor {
   }
 }
 
-/** The cursors of the chart, response, transmissibility and phase plots of element `el`. */
+/** The cursors of the chart, response, transmissibility and phase plots of element `el`, each made when its panel is. */
 export class Cursors {
   constructor(el) {
-    this.list = [new ChartReader(el), new RatioReader(el, "response"), new RatioReader(el, "transmissibility"), new RatioReader(el, "phase")].map((r) => new PlotCursor(el, r));
-    /** By panel name, for tests and the page. */
-    this.byPanel = Object.fromEntries(this.list.map((c) => [c.reader.panel, c]));
+    this.el = el;
+    /** @type {PlotCursor[]} */
+    this.list = [];
+    /** By panel name, for tests and the page. @type {Record<string, PlotCursor>} */
+    this.byPanel = {};
+  }
+  /** A cursor for panel `name` (one of the plots), once its panel is made. @param {string} name */
+  attach(name) {
+    if (this.byPanel[name] || !["chart", "response", "transmissibility", "phase"].includes(name)) return;
+    const c = new PlotCursor(this.el, name === "chart" ? new ChartReader(this.el) : new RatioReader(this.el, /** @type {any} */ (name)));
+    this.list.push(c);
+    this.byPanel[name] = c;
   }
   /** Hides every cursor (before printing: a still has no pointer over it). */
   hide() {

@@ -18,10 +18,10 @@
 // starts as a copy of the student's machine at that instant with its
 // overrides applied, so the two traces part where the designs part.
 
-import { Simulation } from "../pkg/washing_machine_sim.js";
-import { PARAM_LABELS, PARAM_KEYS, ATTR_TO_KEY, readParam, refusal } from "./attributes.js";
-import { FIELDS } from "./fields.js";
-import { fmt } from "./numbers.js";
+import { PARAM_LABELS, PARAM_KEYS, ATTR_TO_KEY, COMPARE_ATTRIBUTES, readParam, refusal } from "../attributes.js";
+import { setText } from "../dom.js";
+import { FIELDS } from "../fields.js";
+import { fmt } from "../numbers.js";
 
 /** Parameters that belong to the spin cycle, not the machine: a pin leaves them following the student's. */
 export const OPERATING_KEYS = ["drumSpeed", "spinUpTime", "runDownTime", "initialDisplacement", "initialVelocity"];
@@ -38,9 +38,13 @@ function term(key, value) {
 }
 
 export class Comparison {
-  /** @param {import("./sampling.js").Shadow} shadow where its machine is stepped (the sampling's `compare`) */
-  constructor(shadow) {
+  /**
+   * @param {import("../sampling.js").Shadow} shadow where its machine is stepped (the sampling's `compare`)
+   * @param {new (p: Record<string, any>) => any} Simulation the wasm's class (given, so this module needs no wasm glue of its own)
+   */
+  constructor(shadow, Simulation) {
     this.shadow = shadow;
+    this.Simulation = Simulation;
     /** What it keeps fixed; null: no comparison. @type {Record<string, number | string> | null} */
     this.overrides = null;
     /** "attributes" or "pin": where the overrides came from. */
@@ -97,7 +101,7 @@ export class Comparison {
    * problem (the simulation's refusal, naming the parameter) or "".
    * @param {Record<string, number | string> | null} overrides
    * @param {string} source
-   * @param {Simulation} main
+   * @param {any} main the student's simulation
    * @param {{from: number} | null} runDown a run-down being replayed from `from` (rad/s)
    * @param {number} index the run's next sample index (the comparison's samples line up with it)
    */
@@ -115,7 +119,7 @@ export class Comparison {
     if (!this.overrides) return "";
     const p = { ...main.params(), ...(runDown ? { drumSpeed: runDown.from } : {}), ...this.overrides };
     try {
-      this.sim = new Simulation(p);
+      this.sim = new this.Simulation(p);
       if (runDown && !Object.hasOwn(this.overrides, "drumSpeed")) this.sim.stopDrum();
     } catch (err) {
       this.drop();
@@ -199,4 +203,62 @@ export class Comparison {
     const diff = PARAM_KEYS.filter((k) => !Object.is(q[k], p[k])).map((k) => term(k, q[k]));
     return diff.length ? `${lead}: ${diff.join(", ")}` : `${lead}: the same design`;
   }
+}
+
+// ---- the element's comparison: what its attributes, the pin and the panels see ----
+
+/** The compare attributes (none: no comparison unless one is pinned). @param {any} el the element */
+export function readCompare(el) {
+  const cmp = el.comparison;
+  for (const a of COMPARE_ATTRIBUTES) el.problems.delete(a);
+  const { overrides, problems, names } = Comparison.fromAttributes(el, el.sim.params());
+  for (const [a, m] of problems) el.note(a, m);
+  if (overrides || cmp.source !== "pin") {
+    cmp.names = names;
+    el.note("compare", cmp.set(overrides, "attributes", el.sim, el.runDown, el.sampling.index));
+    // At t = 0 the first sample was taken without it: take it again.
+    if (cmp.sim && el.sim.time === 0) el.setTimeScale(el.timeScale, false);
+  }
+  if (!cmp.sim) forgetCompare(el);
+  showCompare(el);
+  el.draw();
+}
+
+/** No comparison (removed, or refused): none of its trace stays on the chart. @param {any} el */
+function forgetCompare(el) {
+  el.sampling.forgetCompare();
+  el.panels.chart.reset();
+}
+
+/** "Pin this run": keep this design to compare against, or (pressed again) drop the comparison. @param {any} el */
+export function togglePin(el) {
+  const cmp = el.comparison;
+  el.problems.delete("compare");
+  if (cmp.sim) {
+    cmp.clear();
+    forgetCompare(el);
+    el.changed("The comparison is gone.");
+  } else {
+    const p = el.sim.params();
+    /** @type {Record<string, number | string>} */
+    const design = {};
+    for (const k of DESIGN_KEYS) design[k] = p[k];
+    cmp.names = new Map();
+    el.note("compare", cmp.set(design, "pin", el.sim, el.runDown, el.sampling.index));
+    el.changed("This run's design is pinned: change a parameter and both machines run on, the pinned one drawn thinner in violet.");
+  }
+  showCompare(el);
+  el.showProblems();
+  el.draw();
+}
+
+/** The comparison's curves on the panels against r, its name, and the pin button's words. @param {any} el */
+export function showCompare(el) {
+  const cmp = el.comparison;
+  const g = cmp.sim;
+  el.compareLabel = g && el.current ? cmp.label(el.current) : "";
+  for (const name in el.panels) el.panels[name].setCompare?.(el);
+  for (const b of el.root.querySelectorAll('[data-act="pin"]')) setText(b, g ? "Remove the comparison" : "Pin this run");
+  // The run's CSV names the comparison its columns came from, even after it is gone.
+  if (g) el.sampling.record.compare = { label: el.compareLabel, params: g.params() };
 }

@@ -18,8 +18,9 @@
 // comparison (compare.js) its TR or φ is drawn too, thinner, in its colour,
 // over the same r axis (the student's ω_n).
 
-import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "./canvas.js";
-import { textSize, drawLabel, labelWidth } from "./label.js";
+import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "../draw/canvas.js";
+import { textSize, drawLabel, labelWidth } from "../draw/label.js";
+import { canvasDom } from "../dom.js";
 
 const LO = 1e-2; // TR axis, log scale
 
@@ -136,7 +137,7 @@ export class RatioPlot {
   }
 
   /**
-   * @param {import("./canvas.js").Surface} s @param {Record<string, string>} c
+   * @param {import("../draw/canvas.js").Surface} s @param {Record<string, string>} c
    * @param {{rNow: number, theory: number, measured: number}} o the value now from theory and measured from the motion (NaN if none)
    */
   draw(s, c, o) {
@@ -354,7 +355,7 @@ export class RatioPlot {
    * For the read-off cursor (cursor.js): the plot area and maps draw() uses
    * on surface `s` (the same layout, from the same size and legend rows),
    * CSS px, or null while the surface has no size.
-   * @param {import("./canvas.js").Surface} s
+   * @param {import("../draw/canvas.js").Surface} s
    */
   cursorMap(s) {
     const { width: w, height: h } = s;
@@ -372,4 +373,43 @@ export class RatioPlot {
         : (v) => p.y + p.h * (1 - v / 180);
     return { p, X: (r) => p.x + ((r - this.rMin) / span) * p.w, Y, rAt: (x) => this.rMin + ((x - p.x) / p.w) * span };
   }
+}
+
+/**
+ * A panel of one of the views against r (src/panels/index.js has the
+ * interface), on the response plot's r axis; transmissibility.js and
+ * phase.js are the two.
+ * @param {"transmissibility" | "phase"} kind @param {string} label the canvas's name
+ * @param {{theory: (f: import("./index.js").Frame) => number, measured: (f: import("./index.js").Frame) => number, trail: (r: number, x: number, host: any) => number}} read
+ *   the value now in theory and measured, and a trail point's value from a measured amplitude x (m) at r
+ * @param {any} host the element @param {HTMLElement} box @param {string} id
+ */
+export function makeRatio(kind, label, read, host, box, id) {
+  const [canvas, words] = canvasDom(id, kind, label);
+  box.append(canvas, words);
+  const surface = host.surfaceFor(canvas);
+  const plot = new RatioPlot(kind);
+  const o = { rNow: 0, theory: NaN, measured: NaN };
+  return {
+    name: kind,
+    surface,
+    plot,
+    /** @param {import("./index.js").Frame} f */
+    draw(f) {
+      o.rNow = f.rNow;
+      o.theory = read.theory(f);
+      o.measured = read.measured(f);
+      plot.draw(surface, f.colors, o);
+    },
+    setCurve(host) {
+      const r = host.panels.response.plot;
+      plot.setCurve(host.sim, host.derived.naturalFrequency, r.rMin, r.rMax);
+    },
+    setCompare(host) {
+      const cmp = host.comparison;
+      if (host.derived) plot.setCompare(cmp?.sim ? () => cmp.sim : null, host.derived.naturalFrequency, host.compareLabel);
+    },
+    trail: (r, x, replace, host) => plot.addTrail(r, read.trail(r, x, host), replace),
+    reset: () => plot.clearTrail(),
+  };
 }

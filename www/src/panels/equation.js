@@ -11,8 +11,8 @@
 // units, and change only when a parameter does: nothing here runs per frame.
 // Built with createElementNS, never from markup strings (see dom.js).
 
-import { h } from "./dom.js";
-import { fmt } from "./numbers.js";
+import { h } from "../dom.js";
+import { fmt } from "../numbers.js";
 
 const NS = "http://www.w3.org/1998/Math/MathML";
 
@@ -141,4 +141,21 @@ export class EquationPanel {
       ...(n ? [h("p", { class: "eq-units" }, "SI units: kg, N·s/m, N/m, kg·m, m, m/s², rad/s.")] : []),
     );
   }
+}
+
+/**
+ * The equation panel (src/panels/index.js has the interface): MathML,
+ * typeset again on every parameter change, nothing per frame. Loaded on demand.
+ * @param {any} host the element @param {HTMLElement} box @param {string} _id
+ */
+export function make(host, box, _id) {
+  const plot = new EquationPanel();
+  box.append(plot.el);
+  return {
+    name: "equation",
+    surface: null,
+    plot,
+    draw() {},
+    setCurve: (host) => plot.update(host.current, host.derived),
+  };
 }

@@ -26,8 +26,11 @@
 // (joined to its neighbours), widened by the line's half width across the
 // slope, so steep stretches keep their thickness instead of thinning.
 
-import { ticks, tickLabel, Layer } from "./canvas.js";
-import { textSize, drawLabel, stampLabel, labelWidth } from "./label.js";
+import { ticks, tickLabel, Layer } from "../draw/canvas.js";
+import { textSize, drawLabel, stampLabel, labelWidth } from "../draw/label.js";
+import { canvasDom, h, setText } from "../dom.js";
+import { fmt, mm, whole } from "../numbers.js";
+import { table, fill, mmNumber, machineOf } from "../describe.js";
 
 /** The share of the pane by which the time axis jumps on when the trace reaches its right edge. */
 export const JUMP = 0.25;
@@ -172,7 +175,7 @@ export class StripChart {
   }
 
   /**
-   * @param {import("./canvas.js").Surface} s
+   * @param {import("../draw/canvas.js").Surface} s
    * @param {Record<string, string>} c
    * @param {SampleBuffer} buf
    * @param {{now: number, window: number, weight: number, forcing: boolean, envelope: boolean, unbalance: number, stiffness: number, compare?: string}} o
@@ -653,7 +656,7 @@ export class StripChart {
    * or null before one. The columns (one per device pixel, numbered from
    * t = 0, the first shown being `shownFrom`) and the value ranges (the auto
    * scales' present values, or the fixed axes) are those draw() used.
-   * @param {import("./canvas.js").Surface} s @param {number} window s @param {number} weight m_T g, N
+   * @param {import("../draw/canvas.js").Surface} s @param {number} window s @param {number} weight m_T g, N
    */
   cursorMap(s, window, weight) {
     const L = this.geom;
@@ -776,4 +779,62 @@ function band(ctx, buf, t, k0, k1, colDt, from, p, a, b, yOf, width, on) {
   }
   ctx.fill();
   return over;
+}
+
+const SAMPLE_ROWS = 10;
+
+/**
+ * The chart panel (src/panels/index.js has the interface): Δy(t) and the
+ * floor force over the last window, its latest samples as a hidden table,
+ * and the run's CSV.
+ * @param {any} host the element @param {HTMLElement} box @param {string} id
+ */
+export function make(host, box, id) {
+  const [canvas, words] = canvasDom(id, "chart", "Strip chart of displacement and floor force against time");
+  const recent = table("Latest samples of the strip chart", ["t (s)", "Δy (mm)", "F floor (N)", "θ̇ (rad/s)"], SAMPLE_ROWS);
+  box.append(canvas, words, h("div", { class: "sr", "data-table": "samples" }, recent));
+  const surface = host.surfaceFor(canvas);
+  const plot = new StripChart();
+  const o = { now: 0, window: 1, weight: 0, forcing: true, envelope: true, compare: "", unbalance: 0, stiffness: 1 };
+  return {
+    name: "chart",
+    surface,
+    plot,
+    /** @param {import("./index.js").Frame} f */
+    draw(f) {
+      const { p, d } = f;
+      o.now = f.sim.time;
+      o.window = host.sampling.window;
+      o.weight = d.totalMass * p.gravity;
+      o.forcing = host.overlays.forcing;
+      o.envelope = host.overlays.envelope;
+      o.compare = host.compareLabel;
+      o.unbalance = p.clothesMass * p.eccentricity;
+      o.stiffness = p.stiffness;
+      plot.draw(surface, f.colors, host.samples, o);
+    },
+    reset: () => plot.reset(),
+    /** @param {import("./index.js").Words} s */
+    describe(s) {
+      const { samples, window, compare } = s;
+      const speed = s.sim.drumSpeedNow;
+      const rows = [];
+      const n = samples.length - s.first;
+      const data = samples.data;
+      for (let j = 0; j < SAMPLE_ROWS && j < n; j++) {
+        const i = samples.at(s.first + Math.round(((n - 1) * j) / Math.max(1, SAMPLE_ROWS - 1)));
+        rows.push([fmt(data.t[i], 4), mmNumber(data.dy[i]), whole(data.floor[i]), fmt(data.speed[i])]);
+      }
+      fill(recent, rows);
+      const phase = whole((s.sim.phaseAt(speed) * 180) / Math.PI);
+      setText(
+        words,
+        (speed > 0
+          ? `Δy oscillates ±${mm(s.amplitude)} at ${fmt(speed)} rad/s, lagging the forcing by ${phase}°; over the last ${fmt(window)} s the floor force ranges from ${whole(s.fMin)} to ${whole(s.fMax)} N.`
+          : `The drum is at rest; Δy stays within ±${mm(s.amplitude)} over the last ${fmt(window)} s.`) +
+          (compare ? ` The ${machineOf(compare)} moves ±${mm(s.cmpAmplitude)}, drawn thinner in violet.` : ""),
+      );
+    },
+    csv: { act: "csv", file: "washing-machine-run.csv", text: () => host.sampling.record.csv() },
+  };
 }

@@ -23,11 +23,11 @@
 //   samples, see samplesBytes).
 // Custom messages {cmd: "play" | "pause" | "reset"} drive the run.
 
-import wasm from "../pkg/washing_machine_sim_bg.wasm";
-import { Simulation } from "../pkg/washing_machine_sim.js";
-import { useWasmBytes } from "../washing-machine-sim.js";
-import { PARAM_KEYS } from "./attributes.js";
-import { PRESETS, DEFAULT_PRESET, presetNamed } from "./presets.js";
+import wasm from "../../pkg/washing_machine_sim_bg.wasm";
+import { Simulation } from "../../pkg/washing_machine_sim.js";
+import { useWasmBytes } from "../../washing-machine-sim.js";
+import { PARAM_KEYS } from "../attributes.js";
+import { PRESETS, DEFAULT_PRESET, presetNamed } from "../presets.js";
 
 // esbuild's binary loader makes the .wasm import a Uint8Array.
 useWasmBytes(/** @type {Uint8Array} */ (/** @type {unknown} */ (wasm)));

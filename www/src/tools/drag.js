@@ -27,10 +27,10 @@
 // in Chromium: the page scrolled and the drag was cancelled). While held the
 // canvas still has touch-action: none, so a second finger does not zoom.
 
-import { housingOf } from "./scene.js";
-import { mm } from "./numbers.js";
-import { h, setText } from "./dom.js";
-import { rangeWords } from "./attributes.js";
+import { housingOf } from "../panels/scene.js";
+import { mm } from "../numbers.js";
+import { h, setText } from "../dom.js";
+import { rangeWords } from "../attributes.js";
 
 /** CSS px a press must move before it is a drag rather than a click. */
 const SLOP = { mouse: 3, touch: 6 };
@@ -60,8 +60,8 @@ export function acceptedRange(sim, key) {
 
 export class HousingDrag {
   /**
-   * @param {import("../washing-machine-sim.js").WashingMachineSim} el the widget
-   * @param {import("./canvas.js").Surface} surface the scene's
+   * @param {import("../../washing-machine-sim.js").WashingMachineSim} el the widget
+   * @param {import("../draw/canvas.js").Surface} surface the scene's
    * @param {HTMLElement} panel the scene's panel, which gets the hint and the label
    * @param {string} id the widget's id prefix
    */
@@ -103,7 +103,7 @@ export class HousingDrag {
   /** Whether a drag may start now: a running widget showing its scene, not stopped or printing. */
   usable() {
     const el = this.el;
-    return !!el.sim && el.shown.scene && !el.halted && !el.live;
+    return !!el.sim && el.shown.includes("scene") && !el.halted && !el.live;
   }
 
   /** The pointer's height in the scene, CSS px from its top. @param {PointerEvent} e */
