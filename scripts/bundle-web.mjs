@@ -1,7 +1,8 @@
 // The multi-file build of the element (run by scripts/build.sh): the
 // element's bundle, dist/washing-machine-sim.js, and each module it loads on
 // demand as a file of its own under dist/src/ (the panels of
-// www/src/panels/index.js's LAZY list, and what they share), kept where the
+// www/src/panels/index.js's LAZY list and what they share, and the tools of
+// www/src/tools/index.js), kept where the
 // element's import() finds it. An import of an on-demand module stays an
 // import (external, its path made relative to the importing file's place in
 // dist/); everything else is bundled in. No code splitting: esbuild's would
@@ -13,7 +14,17 @@ import { fileURLToPath } from "node:url";
 const root = fileURLToPath(new URL("..", import.meta.url));
 const www = path.join(root, "www");
 /** The modules fetched on demand, relative to www/ (and so to dist/). */
-export const ON_DEMAND = ["src/panels/equation.js", "src/panels/energy.js", "src/panels/transmissibility.js", "src/panels/phase.js", "src/panels/ratio-plot.js"];
+export const ON_DEMAND = [
+  "src/panels/equation.js",
+  "src/panels/energy.js",
+  "src/panels/transmissibility.js",
+  "src/panels/phase.js",
+  "src/panels/ratio-plot.js",
+  "src/tools/cursor.js",
+  "src/tools/drag.js",
+  "src/tools/compare.js",
+  "src/tools/csv.js",
+];
 
 /** Bundles `entry` (relative to www/) into dist/ at the same place. */
 async function bundle(entry) {

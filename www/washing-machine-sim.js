@@ -52,10 +52,7 @@ import { fmt, whole } from "./src/numbers.js";
 import { run, pace, EVERY } from "./src/loop.js";
 import { resolveTheme, watchTheme, unwatchTheme } from "./src/platform/theme.js";
 import { watchPrint, unwatchPrint, printStill, liveAgain } from "./src/platform/print.js";
-import { download } from "./src/tools/csv.js";
-import { Comparison, readCompare, togglePin, showCompare } from "./src/tools/compare.js";
-import { HousingDrag } from "./src/tools/drag.js";
-import { Cursors } from "./src/tools/cursor.js";
+import { tool, loadTool, onFirstUse, cursorReady, dragReady } from "./src/tools/index.js";
 
 /** For the pages: which query keys may set which attributes, and how to say which it ignored. */
 export const { attributesFromQuery, ignoredKeysMessage, applyQuery, queryAfterChange } = attrs;
@@ -94,8 +91,11 @@ export class WashingMachineSim extends HTMLElement {
     this.overlays = { forcing: true, envelope: true };
     this.sampling = new Sampling();
     this.samples = this.sampling.samples;
-    /** A second design run alongside, drawn in the same axes (see src/tools/compare.js). */
-    this.comparison = new Comparison(this.sampling.compare, Simulation);
+    /** A second design run alongside, drawn in the same axes (src/tools/compare.js, loaded when one is asked for). */
+    this.comparison = null;
+    /** The plots' read-off cursors and the housing's drag, each made on its first use (src/tools/index.js). */
+    this.cursors = null;
+    this.drag = null;
     this.compareLabel = "";
     this.ghost = false; // the ghost attribute: keep the previous run faintly after a change
     /** The panels made so far, by name (src/panels/index.js), and the ones shown. @type {Record<string, import("./src/panels/index.js").Panel>} */
@@ -152,7 +152,9 @@ export class WashingMachineSim extends HTMLElement {
     // once the wasm and the optional panels it shows are there (loaded side by side).
     // A panel that cannot be loaded is left out (said in the console); the widget runs without it.
     const panels = loadPanels(this.panelList()).catch(warnPanel);
-    Promise.all([loadWasm(wasmUrl), panels]).then(
+    // A comparison the attributes ask for starts with the run too.
+    const compare = attrs.COMPARE_ATTRIBUTES.some((a) => this.hasAttribute(a)) ? loadTool("compare").catch(() => {}) : null;
+    Promise.all([loadWasm(wasmUrl), panels, compare]).then(
       () => {
         if (!this.isConnected) return;
         if (!this.sim) return this.start();
@@ -244,11 +246,14 @@ export class WashingMachineSim extends HTMLElement {
     this.colors = null; // read by themeChanged once the sheets are adopted
     this.announcer = new Announcer($("[data-live]"));
     this.problemText = "";
-    this.cursors = new Cursors(this);
     controls.wire(this);
     // The panels in the element's bundle are made at once (drawn only when shown).
     for (const name of ["scene", "chart", "response"]) this.makePanel(name);
-    this.drag = new HousingDrag(this, this.panels.scene.surface, $(".panel.scene"), this.id_);
+    // The housing can be dragged: drag.js comes with the scene's first pointer.
+    const scene = this.panels.scene.surface.canvas;
+    dragReady(scene, $(".panel.scene"), this.id_, () => this.panels.scene.housing(), () => !!this.drag);
+    const pointer = ["pointerdown", "pointermove", "pointerup", "pointercancel", "pointerleave"];
+    onFirstUse(scene, ["pointerover", "pointerdown"], pointer, "drag", (mod) => (this.drag = new mod.HousingDrag(this, this.panels.scene.surface, $(".panel.scene"), (key) => attrs.acceptedRange(this.sim, key))), (d, e) => d.handle(e));
   }
 
   /** A Surface for a panel's canvas, redrawn whole when resized or restored. @param {HTMLCanvasElement} canvas */
@@ -266,7 +271,13 @@ export class WashingMachineSim extends HTMLElement {
     if (!mod) return false;
     const panel = mod.make(this, this.$(`[data-panel="${name}"]`), this.id_);
     this.panels[name] = panel;
-    this.cursors.attach(name);
+    // A plot's read-off cursor: cursor.js comes with the plot's first pointer or focus.
+    if (panel.surface && name !== "scene" && name !== "energy") {
+      const canvas = panel.surface.canvas;
+      cursorReady(canvas, name);
+      const kept = ["pointermove", "pointerdown", "pointerleave", "click", "keydown", "blur"];
+      onFirstUse(canvas, ["pointerover", "pointerdown", "focus"], kept, "cursor", (c) => (this.cursors ??= new c.Cursors(this)).attach(name), (c, e) => c.handle(e));
+    }
     if (this.derived) {
       panel.setCurve?.(this);
       panel.setCompare?.(this);
@@ -453,7 +464,7 @@ export class WashingMachineSim extends HTMLElement {
     const p = (this.current = this.sim.params());
     this.sampling.record.noteParams(this.sim.time, p); // the CSV's header lists each change
     syncGlued(this.sampling, p);
-    const lost = this.comparison.sync(p);
+    const lost = this.comparison?.sync(p);
     if (lost) this.note("compare", lost);
     // What the measured-amplitude trace needs while the speed changes; the
     // panels against r trace the transmitted force and the phase from the same state.
@@ -474,7 +485,7 @@ export class WashingMachineSim extends HTMLElement {
   /** Every panel's static inputs anew (the response first: the others share its r axis). */
   setCurves() {
     for (const name in this.panels) this.panels[name].setCurve?.(this);
-    showCompare(this);
+    if (this.comparison) tool("compare").showCompare(this);
   }
 
   restart() {
@@ -485,7 +496,7 @@ export class WashingMachineSim extends HTMLElement {
       this.sim.stopDrum();
     } else this.sim.reset();
     startGlued(this.sampling, this.sim, this.runDown, Simulation);
-    this.note("compare", this.comparison.start(this.sim, this.runDown));
+    this.note("compare", this.comparison?.start(this.sim, this.runDown));
     for (const name in this.panels) this.panels[name].reset?.();
     this.sampling.clearTrail();
     this.dTheta = 0;
@@ -546,7 +557,7 @@ export class WashingMachineSim extends HTMLElement {
   stopDrum() {
     this.sim.stopDrum();
     this.sampling.glued.sim?.stopDrum();
-    this.comparison.stopDrum();
+    this.comparison?.stopDrum();
     this.paramsChanged();
     this.markModified();
     this.setPlaying(true);
@@ -556,12 +567,31 @@ export class WashingMachineSim extends HTMLElement {
 
   /** "Pin this run", or (pressed again) no comparison: src/tools/compare.js. */
   togglePin() {
-    togglePin(this);
+    this.withCompare(true, (mod) => mod.togglePin(this));
   }
 
-  /** The compare attributes changed (src/configure.js). */
+  /** The compare attributes, read at start and when one changes (src/configure.js). */
   readCompare() {
-    readCompare(this);
+    this.withCompare(attrs.COMPARE_ATTRIBUTES.some((a) => this.hasAttribute(a)), (mod) => mod.readCompare(this));
+  }
+
+  /**
+   * Runs `fn` with the comparison's module, at once if it is here, else once
+   * it has loaded (if `wanted`; without it there is nothing to compare).
+   * @param {boolean} wanted @param {(mod: any) => void} fn
+   */
+  withCompare(wanted, fn) {
+    const use = (mod) => {
+      this.comparison ??= new mod.Comparison(this.sampling.compare, Simulation);
+      fn(mod);
+    };
+    const mod = tool("compare");
+    if (mod) return use(mod);
+    if (!wanted) return;
+    loadTool("compare").then(
+      (m) => this.isConnected && this.sim && this.guard(() => (use(m), this.showProblems())),
+      (err) => console.warn("washing-machine-sim: the comparison could not be loaded:", err),
+    );
   }
 
   singleStep() {
@@ -686,7 +716,7 @@ export class WashingMachineSim extends HTMLElement {
     if (!this.sim || !this.derived) return;
     const f = this.frameState.begin(tick);
     for (const name of this.shown) this.panels[name]?.draw(f);
-    this.cursors.draw();
+    this.cursors?.draw();
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       if (this.starting) this.readyPending = true;
@@ -715,7 +745,7 @@ export class WashingMachineSim extends HTMLElement {
     writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), this.playing);
     if (said.length) this.announce(said.join(" "));
     if (!words) return;
-    const compare = this.comparison.sim ? { sim: this.comparison.sim, label: this.compareLabel } : null;
+    const compare = this.comparison?.sim ? { sim: this.comparison.sim, label: this.compareLabel } : null;
     const window = this.sampling.window;
     const s = { sim, samples: this.samples, window, wn: d.naturalFrequency, measured, magnification: this.magnification, hop, compare, ...windowStats(this.samples, window) };
     for (const name of this.shown) this.panels[name]?.describe?.(s);
@@ -750,10 +780,12 @@ export class WashingMachineSim extends HTMLElement {
     return { frames: this.frameCount, median: n ? v[n >> 1] : NaN, p95: n ? v[Math.floor(n * 0.95)] : NaN };
   }
 
-  /** The CSV behind button `act`: the run (the chart's) or the response curve (src/tools/csv.js). @param {string} act */
+  /** The CSV behind button `act`: the run (the chart's) or the response curve (src/tools/csv.js, loaded for it). @param {string} act */
   async downloadCsv(act = "csv") {
     const panel = Object.values(this.panels).find((q) => q.csv?.act === act);
-    if (panel) download(await panel.csv.text(this), panel.csv.file);
+    if (!panel) return;
+    const csv = await loadTool("csv");
+    csv.download(panel.csv.text(this, csv), panel.csv.file);
   }
 
   /**

@@ -4,6 +4,7 @@
 // and the response plot its X(r) in the same axes, in the comparison colour.
 // Every expected value is computed here from an independent Simulation.
 import { test, expect } from "@playwright/test";
+import { wakeTools } from "./tools.mjs";
 
 async function host(page, attrs) {
   const html = `<!doctype html><html lang="en"><meta charset="utf-8"><title>compare</title><main><washing-machine-sim autoplay ${attrs}></washing-machine-sim></main><script type="module" src="/washing-machine-sim.js"></script>`;
@@ -13,6 +14,7 @@ async function host(page, attrs) {
     const el = document.querySelector("washing-machine-sim");
     return el?.sim && Number.isFinite(el.firstFrameAt);
   });
+  await wakeTools(page);
 }
 const widget = (page) => page.locator("washing-machine-sim");
 
@@ -82,6 +84,8 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
   expect(await comparePixels(page)).toBe(0);
   const w = widget(page);
   await w.evaluate((el) => el.setAttribute("compare-damping", "-5"));
+  // The comparison's module comes with the first compare attribute: its verdict once it is here.
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison, null, { timeout: 10_000 });
   const problem = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim }));
   expect(problem.on).toBe(false);
   expect(problem.text).toContain("compare-damping");
@@ -110,12 +114,15 @@ test("Pin this run: the pinned copy starts in the run's state, keeps its design 
   const w = widget(page);
   const pin = w.locator('[data-act="pin"]');
   await expect(pin).toHaveText("Pin this run");
+  await w.evaluate((el) => el.pause()); // the pinned copy's start compared with the run, both standing still
   await pin.click();
+  // Pinned once the comparison's module is here (it comes with the first pin).
+  await expect(pin).toHaveText("Remove the comparison");
   const at = await w.evaluate((el) => ({ t: el.sim.time, tc: el.comparison.sim.time, y: el.sim.displacement, yc: el.comparison.sim.displacement, label: el.compareLabel }));
   expect(at.tc).toBe(at.t);
   expect(at.yc).toBe(at.y);
   expect(at.label).toBe("pinned: the same design");
-  await expect(pin).toHaveText("Remove the comparison");
+  await w.evaluate((el) => el.play());
   // The student's change: damping 800 → 3000 through the number box.
   const box = w.locator('.field[data-key="damping"] .num input');
   await box.fill("3000");

@@ -5,6 +5,7 @@
 // samples), never against the cursor's own mapping; the crosshair's dot must
 // sit on the curve's or the trace's drawn pixels.
 import { test, expect } from "@playwright/test";
+import { wakeTools } from "./tools.mjs";
 
 const URL = "/index.html?preset=resonance&panels=scene+chart+response+transmissibility+phase+controls";
 
@@ -13,6 +14,7 @@ async function ready(page) {
     const el = document.querySelector("washing-machine-sim");
     return el?.sim && Number.isFinite(el.firstFrameAt);
   });
+  await wakeTools(page);
 }
 
 /** Console errors and page errors, checked at the end of each test. */
@@ -40,6 +42,8 @@ function crosshair(page, panel) {
   return widget(page).evaluate((el, panel) => {
     const canvas = el.shadowRoot.querySelector(`.${panel} canvas`);
     const box = el.shadowRoot.querySelector(`.${panel} .cursor-wrap > div[aria-hidden]`);
+    // No overlay yet: the cursor's module comes on the plot's first use (tools/index.js).
+    if (!box) return { shown: false, x: NaN, dot: null, lines: [], text: "" };
     const c = canvas.getBoundingClientRect();
     const [v, , dot, label] = box.children;
     // The label's words as seen (the spoken-only "θ dot" of θ̇ left out).
@@ -442,4 +446,41 @@ test("touch: a tap shows the values; a second tap on the cursor sets the drum sp
   expect(cc.text).toMatch(/Δy = -?[\d.]+ mm/);
   expect(errors).toEqual([]);
   await context.close();
+});
+
+test("the first hover and the first keys, before the cursor's module is here, are kept and handed over; the page does not scroll meanwhile", async ({ page }) => {
+  const errors = watchErrors(page);
+  // A slow network: cursor.js arrives well after the pointer and the keys.
+  await page.route("**/src/tools/cursor.js", async (route) => {
+    await new Promise((ok) => setTimeout(ok, 600));
+    await route.continue();
+  });
+  await page.goto(URL);
+  await page.waitForFunction(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return el?.sim && Number.isFinite(el.firstFrameAt);
+  });
+  await widget(page).evaluate((el) => el.pause());
+  expect(await widget(page).evaluate((el) => el.cursors)).toBeNull();
+  // Before the module: the plot is focusable and says its keys.
+  const response = widget(page).locator(".response canvas");
+  await expect(response).toHaveAttribute("tabindex", "0");
+  await expect(response).toHaveAccessibleDescription(/Arrow keys move a read-off cursor/);
+  // A hover: shown once the module has come, where the pointer is.
+  const b = await response.boundingBox();
+  await response.scrollIntoViewIfNeeded();
+  const box = await response.boundingBox();
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+  await expect.poll(async () => (await crosshair(page, "response")).shown, { timeout: 10_000 }).toBe(true);
+  expect(b.width).toBeGreaterThan(0);
+  // Keys on a plot whose cursor has not come yet: the chart's, focused, End then Left.
+  const chart = widget(page).locator(".chart canvas");
+  await page.unroute("**/src/tools/cursor.js");
+  const y0 = await page.evaluate(() => scrollY);
+  await chart.focus();
+  await page.keyboard.press("End");
+  await page.keyboard.press("ArrowLeft");
+  await expect.poll(async () => (await crosshair(page, "chart")).shown, { timeout: 10_000 }).toBe(true);
+  expect(await page.evaluate(() => scrollY)).toBe(y0);
+  expect(errors).toEqual([]);
 });

@@ -1,15 +1,26 @@
 // Issue 11, item 7: dragging the housing in the scene, with a mouse or a
 // finger, sets the initial displacement Δy(0) and starts the run from there.
 // The expected Δy is computed from what the page reports: where the scene
-// drew the housing (el.drag.box: its bottom, the equilibrium line, pixels per
+// drew the housing (el.panels.scene.housing(): its bottom, the equilibrium line, pixels per
 // metre, the magnification) and how far the pointer moved, never a constant.
 import { test, expect } from "@playwright/test";
 
 async function ready(page) {
   await page.waitForFunction(() => {
     const el = document.querySelector("washing-machine-sim");
-    return el?.sim && Number.isFinite(el.firstFrameAt) && el.drag?.box;
+    return el?.sim && Number.isFinite(el.firstFrameAt) && el.panels.scene.housing();
   });
+  await wake(page);
+}
+
+/**
+ * The drag's module comes with the scene's first pointer (tools/index.js): a
+ * pointer comes over the scene, as a hand does before it presses, and the
+ * tool is there. (The first press without it is its own test, below.)
+ */
+async function wake(page) {
+  await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelector(".scene canvas").dispatchEvent(new PointerEvent("pointerover", { bubbles: true })));
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").drag, null, { timeout: 10_000 });
 }
 const frames = (page, n = 3) => page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
@@ -30,7 +41,7 @@ const housing = (page) =>
   page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     const r = el.shadowRoot.querySelector(".scene canvas").getBoundingClientRect();
-    const g = el.drag.box;
+    const g = el.panels.scene.housing();
     const perM = g.pxPerM * g.magnification;
     return {
       x: r.left + g.left + g.width / 2,
@@ -93,7 +104,7 @@ const state = (page) =>
     return {
       params: el.sim.params(),
       playing: el.playing,
-      held: el.drag.held,
+      held: el.drag?.held ?? null,
       label: el.shadowRoot.querySelector("[data-drag]").hidden ? null : el.shadowRoot.querySelector("[data-drag]").textContent,
       touchAction: getComputedStyle(canvas).touchAction,
       cursor: getComputedStyle(canvas).cursor,
@@ -168,7 +179,7 @@ for (const c of CASES) {
       await frames(page, 3);
       const held = await page.evaluate(() => {
         const el = document.querySelector("washing-machine-sim");
-        return { held: el.drag.held, top: el.drag.box.top, time: el.sim.time, playing: el.playing, label: el.shadowRoot.querySelector("[data-drag]").textContent, labelShown: el.shadowRoot.querySelector("[data-drag]").checkVisibility() };
+        return { held: el.drag.held, top: el.panels.scene.housing().top, time: el.sim.time, playing: el.playing, label: el.shadowRoot.querySelector("[data-drag]").textContent, labelShown: el.shadowRoot.querySelector("[data-drag]").checkVisibility() };
       });
       // Held: paused, the housing drawn where the pointer took it, the value shown.
       expect(held.playing).toBe(false);
@@ -361,4 +372,34 @@ test.describe("touch", () => {
     expect(Math.sign(s.lo)).not.toBe(Math.sign(s.hi));
     expect(errors).toEqual([]);
   });
+});
+
+test("the first press, before the drag's module is here, still grabs the housing: its events are kept and handed over", async ({ page }) => {
+  const errors = watchErrors(page);
+  // A slow network: drag.js arrives well after the press, the moves and the release.
+  await page.route("**/src/tools/drag.js", async (route) => {
+    await new Promise((ok) => setTimeout(ok, 600));
+    await route.continue();
+  });
+  await page.goto("/index.html?preset=free");
+  await page.waitForFunction(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return el?.sim && Number.isFinite(el.firstFrameAt) && el.panels.scene.housing();
+  });
+  await page.evaluate(() => document.querySelector("washing-machine-sim").pause());
+  await recordChanges(page);
+  const h = await housing(page);
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").drag)).toBeNull();
+  await page.mouse.move(h.x, h.y);
+  await page.mouse.down();
+  await page.mouse.move(h.x, h.y - 20, { steps: 4 });
+  await page.mouse.up();
+  // Handed over when the module came: the release set Δy(0) where the pointer let go, and the run plays from there.
+  await page.waitForFunction(() => window.__changes.length > 0, null, { timeout: 10_000 });
+  const [change] = await changes(page);
+  // 20 px up from where it was drawn, kept to 4 significant digits on release.
+  const want = h.shown + 20 * h.perPx;
+  expect(Math.abs(change.params.initialDisplacement - want)).toBeLessThanOrEqual(Math.abs(want) * 5e-4);
+  expect(change.playing).toBe(true);
+  expect(errors).toEqual([]);
 });

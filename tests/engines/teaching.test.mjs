@@ -93,7 +93,7 @@ test("compare-damping: the comparison is an independent machine with c = 1600 in
 test("dragging the housing with the mouse sets Δy(0) by the pointer's travel and starts the run from there", async (page) => {
   await page.goto("/index.html?preset=free&timeScale=1");
   await page.ready();
-  await page.until(() => document.querySelector("washing-machine-sim").drag?.box, { what: "the housing drawn" });
+  await page.until(() => document.querySelector("washing-machine-sim").panels.scene.housing(), { what: "the housing drawn" });
   const canvas = await page.part(".scene canvas");
   await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", canvas);
   await sleep(300);
@@ -101,7 +101,7 @@ test("dragging the housing with the mouse sets Δy(0) by the pointer's travel an
     el.pause(); // the housing stays where it is read
     el.draw();
     const r = el.shadowRoot.querySelector(".scene canvas").getBoundingClientRect();
-    const b = el.drag.box;
+    const b = el.panels.scene.housing();
     return { cx: r.width / 2, cy: r.height / 2, x: b.left + b.width / 2, y: b.top + b.height * 0.35, perPx: 1 / (b.pxPerM * b.magnification), limit: b.limit / (b.pxPerM * b.magnification), shown: (b.eqY - (b.top + b.height)) / (b.pxPerM * b.magnification) };
   });
   const lift = 20; // CSS px up
@@ -137,7 +137,7 @@ test("the read-off cursor: hover, arrow keys and Enter on the response plot, aga
   // Hover at 40 % of the canvas's width from its left edge (WebDriver's origin is the element's centre).
   const { width } = await canvas.getRect();
   await page.actions().move({ origin: canvas, x: Math.round(-0.1 * width), y: 0 }).perform();
-  await page.until(() => !document.querySelector("washing-machine-sim").shadowRoot.querySelector(".response .cursor-wrap > div[aria-hidden]").hidden, { what: "the crosshair on hover" });
+  await page.until(() => document.querySelector("washing-machine-sim").shadowRoot.querySelector(".response .cursor-wrap > div[aria-hidden]")?.hidden === false, { what: "the crosshair on hover (its module comes with the first pointer)" });
   /** r, X (mm) and φ (°) read from the label; the simulation's X and φ at r ω_n. */
   const check = async () => {
     const { lines } = await crosshair(page);

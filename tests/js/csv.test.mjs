@@ -1,10 +1,11 @@
-// The CSV downloads (www/src/tools/csv.js): the run record's limit, restarts and
+// The CSV downloads (www/src/tools/csv.js, the run's record www/src/record.js): the run record's limit, restarts and
 // parameter log, and the frequency-response table against closed forms.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { initSync, Simulation } from "../../www/pkg/washing_machine_sim.js";
-import { RunRecord, MAX_ROWS, UNITS, responseCsv } from "../../www/src/tools/csv.js";
+import { RunRecord, MAX_ROWS } from "../../www/src/record.js";
+import { UNITS, responseCsv, runCsv } from "../../www/src/tools/csv.js";
 
 initSync({ module: readFileSync(new URL("../../www/pkg/washing_machine_sim_bg.wasm", import.meta.url)) });
 
@@ -34,7 +35,7 @@ test("the run record keeps every sample up to its limit, then the latest, and sa
   r.noteParams(0, { damping: 800, stiffness: 1e5 });
   const n = MAX_ROWS + 5000;
   for (let i = 0; i < n; i++) r.push(i / 240, Math.sin(i), 1, 2, 3, 4);
-  const text = r.csv();
+  const text = runCsv(r);
   const { header, data } = rows(text);
   assert.equal(header, "t_s,dy_m,floor_force_N,forcing_N,drum_speed_rad_s,steady_amplitude_m");
   assert.ok(MAX_ROWS / 240 >= 600, "at least 10 minutes at 240 samples/s");
@@ -59,18 +60,18 @@ test("a repeated instant is one row; an earlier time is a new run; mid-run chang
   r.push(0.5, 2, 0, 0, 0, 0);
   r.noteParams(0.5, { damping: 200 });
   r.push(1, 3, 0, 0, 0, 0);
-  let text = r.csv();
+  let text = runCsv(r);
   assert.deepEqual(rows(text).data.map((x) => x[0]), [0, 0.5, 1]);
   assert.match(text, /# changed at t = 0.5 s:\n# damping,200,N·s\/m/);
   r.restart();
   r.noteParams(0, { damping: 200 });
   r.push(0, 9, 0, 0, 0, 0);
-  text = r.csv();
+  text = runCsv(r);
   assert.deepEqual(rows(text).data, [[0, 9, 0, 0, 0, 0]]);
   assert.doesNotMatch(text, /changed at/);
   assert.match(text, /^# damping,200,/m);
   r.push(-1, 0, 0, 0, 0, 0); // back in time without a reset: a new run too
-  assert.equal(rows(r.csv()).data.length, 1);
+  assert.equal(rows(runCsv(r)).data.length, 1);
 });
 
 test("the response table matches the closed forms for X, φ and transmissibility", () => {

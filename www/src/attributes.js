@@ -219,3 +219,22 @@ export function refusal(key, raw, err, label = PARAM_LABELS.get(key) ?? key) {
   if (m && m[1] === key) return `${label}: ${quote(raw)} ${m[2]}`;
   return `${label}: ${quote(raw)} was refused: ${msg}`;
 }
+
+/** @type {Map<string, {min: number, max: number} | null>} */
+const ranges = new Map();
+
+/**
+ * The range the simulation accepts for `key`, as numbers, from the words it
+ * refuses a non-number with ("it must be ≥ -1e3 and ≤ 1e3 m": rangeWords).
+ * Null if they do not say.
+ * @param {{ setParams(v: Record<string, number>): void }} sim @param {string} key
+ */
+export function acceptedRange(sim, key) {
+  if (!ranges.has(key)) {
+    const m = /≥ (\S+) and ≤ (\S+)/.exec(rangeWords(sim, key));
+    const min = Number(m?.[1]);
+    const max = Number(m?.[2]);
+    ranges.set(key, min < max ? { min, max } : null);
+  }
+  return ranges.get(key) ?? null;
+}

@@ -26,7 +26,7 @@
 // theory curve before resonance.
 
 import { SampleBuffer } from "./panels/chart.js";
-import { RunRecord } from "./tools/csv.js";
+import { RunRecord } from "./record.js";
 import { PeakTracker, phaseLag } from "./measure.js";
 import { NUMERIC_PARAM_KEYS } from "./attributes.js";
 

@@ -835,6 +835,6 @@ export function make(host, box, id) {
           (compare ? ` The ${machineOf(compare)} moves ±${mm(s.cmpAmplitude)}, drawn thinner in violet.` : ""),
       );
     },
-    csv: { act: "csv", file: "washing-machine-run.csv", text: () => host.sampling.record.csv() },
+    csv: { act: "csv", file: "washing-machine-run.csv", text: (_host, csv) => csv.runCsv(host.sampling.record) },
   };
 }

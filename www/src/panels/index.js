@@ -19,7 +19,9 @@
 //               the drum speed changes (the response, transmissibility, phase)
 //   describe(s) optional: its words for screen readers (and its hidden
 //               table), on the words clock of src/loop.js, never per frame
-//   csv         optional: { act, file, text(h) }: the CSV its button downloads
+//   housing()   the scene's only: where it last drew the housing (the drag's)
+//   csv         optional: { act, file, text(h, csv) }: the CSV its button
+//               downloads (csv: the tools/csv.js module, loaded for it)
 //
 // The scene, the chart and the response are in the element's bundle; the
 // others are loaded by `import()` the first time a figure on the page shows
@@ -45,7 +47,8 @@ import * as response from "./response.js";
  * @property {() => void} [reset]
  * @property {(r: number, x: number, replace: boolean, host: any) => void} [trail]
  * @property {(s: Words) => void} [describe]
- * @property {{act: string, file: string, text: (host: any) => string | Promise<string>}} [csv]
+ * @property {{act: string, file: string, text: (host: any, csv: typeof import("../tools/csv.js")) => string}} [csv]
+ * @property {() => {left: number, top: number, width: number, height: number, eqY: number, pxPerM: number, magnification: number, limit: number} | null} [housing] the scene's only: where its housing was last drawn
  */
 /**
  * What the words are made from (src/describe.js): the simulation, the

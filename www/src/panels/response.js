@@ -515,7 +515,7 @@ export function make(host, box, id) {
     csv: {
       act: "csv-response",
       file: "washing-machine-response.csv",
-      text: async () => (await import("../tools/csv.js")).responseCsv(host.sim, host.sim.params(), host.derived, plot.rMax ?? 3),
+      text: (_host, csv) => csv.responseCsv(host.sim, host.sim.params(), host.derived, plot.rMax ?? 3),
     },
   };
   return panel;

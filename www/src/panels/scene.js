@@ -371,6 +371,8 @@ export function make(host, box, id) {
     name: "scene",
     surface,
     plot: null,
+    /** Where the housing was last drawn, with its scale (for dragging it, tools/drag.js). */
+    housing: () => housingOf(surface),
     /** @param {import("./index.js").Frame} f */
     draw(f) {
       const { sim, p, d } = f;

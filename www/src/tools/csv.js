@@ -1,18 +1,14 @@
-// The two CSV downloads: the whole run, and the frequency-response curve.
-//
-// The chart keeps only its window; the run record keeps every chart sample
-// since the last reset, up to MAX_ROWS rows: 153 600, which is 10 min 40 s of
-// simulated time at the densest chart sampling (1200 samples per 5 s window,
-// at time scale 1) and longer in slow motion. Past the limit the oldest block
-// of CHUNK rows is dropped (its storage reused, so a long run allocates
-// nothing more) and the header says where the rows start. Rows are stored as
-// the simulation recorded them, f64, and written in the shortest form that
-// reads back to the same number.
+// The two CSV downloads: the whole run (its record is src/record.js), and
+// the frequency-response curve. Loaded when a download is asked for
+// (tools/index.js). Numbers are written in the shortest form that reads back
+// to the same number.
 //
 // Each file starts with `#` comment lines (pandas: `read_csv(f, comment="#")`;
 // numpy's loadtxt skips them by default): what the columns are, every
 // parameter with its value and unit, and each parameter change made mid-run
 // with the time it was made at.
+
+import { MAX_ROWS, WIDTH, CHUNK } from "../record.js";
 
 /** Units of the simulation's parameters (API names), as its range messages state them. */
 export const UNITS = new Map([
@@ -35,9 +31,6 @@ export const UNITS = new Map([
 const COLUMNS = ["t_s", "dy_m", "floor_force_N", "forcing_N", "drum_speed_rad_s", "steady_amplitude_m"];
 /** Written only for a run that had a comparison (see compare.js) beside it. */
 const COMPARE_COLUMNS = ["compare_dy_m", "compare_floor_force_N"];
-const WIDTH = COLUMNS.length + COMPARE_COLUMNS.length;
-const CHUNK = 3072;
-export const MAX_ROWS = 50 * CHUNK;
 
 /** A number as CSV reads it back: shortest round trip; infinities as `inf`, which pandas and numpy read. */
 const num = (v) => (typeof v !== "number" || Number.isFinite(v) ? String(v) : Number.isNaN(v) ? "nan" : v > 0 ? "inf" : "-inf");
@@ -47,148 +40,42 @@ function paramLines(params, prefix = "# ") {
   return Object.keys(params).map((k) => `${prefix}${k},${num(params[k])},${UNITS.get(k) ?? ""}`);
 }
 
-export class RunRecord {
-  constructor() {
-    /** @type {Float64Array[]} */ this.chunks = [];
-    this.rows = 0; // rows held
-    this.dropped = 0; // rows dropped from the start
-    this.lastT = -Infinity;
-    /** Parameters at the start of the run, then each mid-run change: [t, changed keys → values]. */
-    this.initial = /** @type {Record<string, number> | null} */ (null);
-    /** @type {[number, Record<string, number>][]} */ this.changes = [];
-    this.latest = /** @type {Record<string, number> | null} */ (null);
-    this.compared = false; // some row has the comparison's values
-    /** The comparison those values came from, as last shown (kept when it goes). @type {{label: string, params: Record<string, number>} | null} */
-    this.compare = null;
+/**
+ * Run record `rec` (src/record.js) as CSV text, with its commented header;
+ * for a run that had a comparison, `compare` names it (how it differs, and
+ * its parameters, as last shown).
+ * @param {import("../record.js").RunRecord} rec
+ */
+export function runCsv(rec, compare = rec.compare) {
+  const first = rec.rows ? rec.value(0, 0) : NaN;
+  const last = rec.rows ? rec.value(rec.rows - 1, 0) : NaN;
+  const lines = [
+    "# washing-machine-sim: the run since its last reset, one row per chart sample, SI units",
+    "# columns: time t (s), displacement from static equilibrium Δy (m), floor force F_floor (N),",
+    "#   unbalance forcing m_c e (θ̇² sin θ − θ̈ cos θ) (N), drum speed θ̇ (rad/s), steady amplitude X at θ̇ (m)",
+    rec.rows
+      ? `# ${rec.rows} rows, t = ${num(first)} to ${num(last)} s` +
+        (rec.dropped ? ` (the first ${rec.dropped} rows were dropped: the record keeps the latest ${MAX_ROWS})` : "")
+      : "# no samples yet",
+    "# parameters at the start of the run (name,value,unit):",
+    ...paramLines(rec.initial ?? {}),
+  ];
+  for (const [t, diff] of rec.changes) lines.push(`# changed at t = ${num(t)} s:`, ...paramLines(diff));
+  const both = rec.compared;
+  if (both) {
+    lines.push(
+      `# compare_dy_m, compare_floor_force_N: the machine compared against, on the same samples (nan where it was not running)${compare ? `; ${compare.label}` : ""}`,
+    );
+    if (compare) lines.push("# its parameters, as last shown (name,value,unit):", ...paramLines(compare.params));
   }
-
-  clear() {
-    this.compared = false;
-    this.rows = 0;
-    this.dropped = 0;
-    this.lastT = -Infinity;
-    this.initial = null;
-    this.changes.length = 0;
-    this.latest = null;
+  lines.push((both ? [...COLUMNS, ...COMPARE_COLUMNS] : COLUMNS).join(","));
+  for (let k = 0; k < rec.rows; k++) {
+    const c = rec.chunks[Math.floor(k / CHUNK)];
+    const o = (k % CHUNK) * WIDTH;
+    const row = `${num(c[o])},${num(c[o + 1])},${num(c[o + 2])},${num(c[o + 3])},${num(c[o + 4])},${num(c[o + 5])}`;
+    lines.push(both ? `${row},${num(c[o + 6])},${num(c[o + 7])}` : row);
   }
-
-  /**
-   * One sample. The same time again (a new sampling grid that also has the
-   * present instant) is the same row, kept once; an earlier time is a new
-   * run, which starts a new record.
-   */
-  push(t, dy, floor, forcing, speed, theory, cmpDy = NaN, cmpFloor = NaN) {
-    if (t === this.lastT) {
-      // Taken again (a comparison that started at this instant may come with it).
-      if (cmpDy === cmpDy && this.rows) {
-        const k = this.rows - 1;
-        const c = this.chunks[Math.floor(k / CHUNK)];
-        c[(k % CHUNK) * WIDTH + 6] = cmpDy;
-        c[(k % CHUNK) * WIDTH + 7] = cmpFloor;
-        this.compared = true;
-      }
-      return;
-    }
-    if (!(t > this.lastT)) this.restart();
-    this.lastT = t;
-    const k = this.rows % CHUNK;
-    if (k === 0) this.grow();
-    const c = this.chunks[Math.floor(this.rows / CHUNK)];
-    const o = k * WIDTH;
-    c[o] = t;
-    c[o + 1] = dy;
-    c[o + 2] = floor;
-    c[o + 3] = forcing;
-    c[o + 4] = speed;
-    c[o + 5] = theory;
-    c[o + 6] = cmpDy;
-    c[o + 7] = cmpFloor;
-    this.compared ||= cmpDy === cmpDy; // not NaN
-    this.rows++;
-  }
-
-  /** A reset: the rows go, and the parameters now are the new run's start. */
-  restart() {
-    const p = this.latest;
-    this.clear();
-    this.initial = p;
-    this.latest = p;
-  }
-
-  /** Room for CHUNK more rows: a new chunk, or past the limit the oldest one, reused. */
-  grow() {
-    const full = Math.floor(this.rows / CHUNK);
-    if (this.rows >= MAX_ROWS) {
-      const oldest = /** @type {Float64Array} */ (this.chunks.shift());
-      this.chunks.push(oldest);
-      this.rows -= CHUNK;
-      this.dropped += CHUNK;
-    } else if (this.chunks.length <= full) {
-      this.chunks.push(new Float64Array(CHUNK * WIDTH));
-    }
-  }
-
-  /**
-   * The parameters now (a copy is kept). Called on every change: the first
-   * call of a run gives its starting values, later ones are listed as
-   * changes at time `t`, by the keys whose values differ.
-   * @param {number} t @param {Record<string, number>} params
-   */
-  noteParams(t, params) {
-    const prev = this.latest;
-    this.latest = { ...params };
-    if (!this.initial || this.rows === 0) {
-      this.initial = this.latest;
-      this.changes.length = 0;
-      return;
-    }
-    /** @type {Record<string, number>} */
-    const diff = {};
-    for (const k of Object.keys(params)) if (!prev || !Object.is(prev[k], params[k])) diff[k] = params[k];
-    if (Object.keys(diff).length) this.changes.push([t, diff]);
-  }
-
-  /** The k-th held row's column `c`. */
-  value(k, c) {
-    return this.chunks[Math.floor(k / CHUNK)][(k % CHUNK) * WIDTH + c];
-  }
-
-  /**
-   * The whole record as CSV text, with its commented header; for a run that
-   * had a comparison, `compare` names it (how it differs, and its
-   * parameters, as last shown).
-   */
-  csv(compare = this.compare) {
-    const first = this.rows ? this.value(0, 0) : NaN;
-    const last = this.rows ? this.value(this.rows - 1, 0) : NaN;
-    const lines = [
-      "# washing-machine-sim: the run since its last reset, one row per chart sample, SI units",
-      "# columns: time t (s), displacement from static equilibrium Δy (m), floor force F_floor (N),",
-      "#   unbalance forcing m_c e (θ̇² sin θ − θ̈ cos θ) (N), drum speed θ̇ (rad/s), steady amplitude X at θ̇ (m)",
-      this.rows
-        ? `# ${this.rows} rows, t = ${num(first)} to ${num(last)} s` +
-          (this.dropped ? ` (the first ${this.dropped} rows were dropped: the record keeps the latest ${MAX_ROWS})` : "")
-        : "# no samples yet",
-      "# parameters at the start of the run (name,value,unit):",
-      ...paramLines(this.initial ?? {}),
-    ];
-    for (const [t, diff] of this.changes) lines.push(`# changed at t = ${num(t)} s:`, ...paramLines(diff));
-    const both = this.compared;
-    if (both) {
-      lines.push(
-        `# compare_dy_m, compare_floor_force_N: the machine compared against, on the same samples (nan where it was not running)${compare ? `; ${compare.label}` : ""}`,
-      );
-      if (compare) lines.push("# its parameters, as last shown (name,value,unit):", ...paramLines(compare.params));
-    }
-    lines.push((both ? [...COLUMNS, ...COMPARE_COLUMNS] : COLUMNS).join(","));
-    for (let k = 0; k < this.rows; k++) {
-      const c = this.chunks[Math.floor(k / CHUNK)];
-      const o = (k % CHUNK) * WIDTH;
-      const row = `${num(c[o])},${num(c[o + 1])},${num(c[o + 2])},${num(c[o + 3])},${num(c[o + 4])},${num(c[o + 5])}`;
-      lines.push(both ? `${row},${num(c[o + 6])},${num(c[o + 7])}` : row);
-    }
-    return lines.join("\n") + "\n";
-  }
+  return lines.join("\n") + "\n";
 }
 
 /**

@@ -57,7 +57,6 @@ class ChartReader {
   constructor(el) {
     this.el = el;
     this.panel = "chart";
-    this.hint = "Up and Down switch between the displacement and the floor-force row.";
   }
   surface() {
     return this.el.panels.chart.surface;
@@ -143,7 +142,6 @@ class RatioReader {
     this.el = el;
     this.kind = kind;
     this.panel = kind;
-    this.hint = kind === "response" ? "Enter, or a click, sets the drum speed at the cursor's r." : "";
   }
   plot() {
     return this.el.panels[this.kind]?.plot;
@@ -236,14 +234,10 @@ class RatioReader {
   }
 }
 
-/** The crosshair's boxes over one canvas (wrapped in a positioned box of its own). */
+/** The crosshair's boxes over one canvas, in the positioned box it sits in (tools/index.js cursorReady). */
 class Overlay {
-  /** @param {HTMLCanvasElement} canvas */
-  constructor(canvas) {
-    const wrap = h("div", { class: "cursor-wrap" });
-    wrap.style.position = "relative";
-    canvas.replaceWith(wrap);
-    wrap.append(canvas);
+  /** @param {HTMLElement} wrap */
+  constructor(wrap) {
     this.wrap = wrap;
     const box = (extra) => {
       const el = h("div");
@@ -355,7 +349,7 @@ class PlotCursor {
     this.reader = reader;
     const canvas = reader.surface().canvas;
     this.canvas = canvas;
-    this.overlay = new Overlay(canvas);
+    this.overlay = new Overlay(/** @type {HTMLElement} */ (canvas.parentElement));
     /** How it was shown: "" (hidden), "pointer" (mouse or pen), "touch" or "key". */
     this.source = "";
     this.pos = null;
@@ -365,34 +359,34 @@ class PlotCursor {
     this.pressed = null;
     /** The last reading and what it depended on. @type {{key: string, colors: any, g: Reading} | null} */
     this.last = null;
-    canvas.tabIndex = 0;
-    canvas.setAttribute("role", "application");
-    canvas.style.touchAction = "pan-y pinch-zoom";
-    const described = canvas.getAttribute("aria-describedby");
-    const hintId = `${described}-keys`;
-    const hint = h("p", { class: "sr", id: hintId }, `Arrow keys move a read-off cursor and say the values under it; Shift for larger steps, Home and End for the ends, Escape hides it. ${reader.hint}`.trim());
-    this.overlay.wrap.append(hint);
-    canvas.setAttribute("aria-describedby", `${described} ${hintId}`);
-    // Nothing to read before the plot's module has loaded (the element's usePanels).
-    const loaded = () => !("plot" in reader) || !!reader.plot();
-    const on = (type, fn) => canvas.addEventListener(type, (e) => el.sim && el.derived && loaded() && el.guard(() => fn(e)));
-    on("pointermove", (e) => this.pointer(e));
-    on("pointerdown", (e) => {
-      this.touch = e.pointerType === "touch";
-      const x = this.css(e).x;
-      this.armed = this.touch && this.source === "touch" && Math.abs(x - this.lastX) < 16;
-      this.pointer(e);
-      this.pressed = this.source ? this.pos : null;
+    // Its listeners; the events of its first use, kept while this module
+    // loaded, come through handle() too (tools/index.js onFirstUse).
+    for (const type of ["pointermove", "pointerdown", "pointerleave", "click", "keydown", "blur"]) canvas.addEventListener(type, (e) => this.handle(e));
+  }
+
+  /** One event on the plot (nothing to read before the plot's module has loaded, or the run started). @param {Event} e */
+  handle(e) {
+    const el = this.el;
+    if (!el.sim || !el.derived || ("plot" in this.reader && !this.reader.plot())) return;
+    el.guard(() => {
+      const p = /** @type {PointerEvent} */ (e);
+      if (e.type === "pointermove") this.pointer(p);
+      else if (e.type === "pointerdown") {
+        this.touch = p.pointerType === "touch";
+        const x = this.css(p).x;
+        this.armed = this.touch && this.source === "touch" && Math.abs(x - this.lastX) < 16;
+        this.pointer(p);
+        this.pressed = this.source ? this.pos : null;
+      } else if (e.type === "pointerleave") {
+        if (this.source === "pointer") this.hide();
+      } else if (e.type === "click") {
+        // What is set is what the crosshair showed when pressed (a click's own
+        // coordinates are whole pixels, the pointer's are not).
+        if (this.pressed && !(this.touch && !this.armed)) this.reader.activate(this.pressed);
+        this.pressed = null;
+      } else if (e.type === "keydown") this.key(/** @type {KeyboardEvent} */ (e));
+      else if (e.type === "blur" && (this.source === "key" || this.source === "touch")) this.hide();
     });
-    on("pointerleave", () => this.source === "pointer" && this.hide());
-    // What is set is what the crosshair showed when pressed (a click's own
-    // coordinates are whole pixels, the pointer's are not).
-    on("click", () => {
-      if (this.pressed && !(this.touch && !this.armed)) this.reader.activate(this.pressed);
-      this.pressed = null;
-    });
-    on("keydown", (e) => this.key(e));
-    on("blur", () => (this.source === "key" || this.source === "touch") && this.hide());
   }
 
   /** A pointer event's place on the canvas, CSS px. */
@@ -474,7 +468,7 @@ class PlotCursor {
   }
 }
 
-/** The cursors of the chart, response, transmissibility and phase plots of element `el`, each made when its panel is. */
+/** The cursors of the chart, response, transmissibility and phase plots of element `el`, each made on its plot's first use (tools/index.js). */
 export class Cursors {
   constructor(el) {
     this.el = el;
@@ -485,10 +479,11 @@ export class Cursors {
   }
   /** A cursor for panel `name` (one of the plots), once its panel is made. @param {string} name */
   attach(name) {
-    if (this.byPanel[name] || !["chart", "response", "transmissibility", "phase"].includes(name)) return;
+    if (this.byPanel[name]) return this.byPanel[name];
     const c = new PlotCursor(this.el, name === "chart" ? new ChartReader(this.el) : new RatioReader(this.el, /** @type {any} */ (name)));
     this.list.push(c);
     this.byPanel[name] = c;
+    return c;
   }
   /** Hides every cursor (before printing: a still has no pointer over it). */
   hide() {

@@ -27,46 +27,23 @@
 // in Chromium: the page scrolled and the drag was cancelled). While held the
 // canvas still has touch-action: none, so a second finger does not zoom.
 
-import { housingOf } from "../panels/scene.js";
 import { mm } from "../numbers.js";
 import { h, setText } from "../dom.js";
-import { rangeWords } from "../attributes.js";
 
 /** CSS px a press must move before it is a drag rather than a click. */
 const SLOP = { mouse: 3, touch: 6 };
 /** CSS px around the housing that still grab it with a finger or pen. */
 const TOUCH_MARGIN = 8;
-/** The scene's description says the housing can be dragged (the Δy(0) slider is the keyboard's way). */
-const HINT = "The housing can be dragged up or down with a mouse, pen or finger; letting go starts the run again from there, at rest. From the keyboard, the initial displacement Δy(0) slider does the same.";
-
-/** @type {Map<string, {min: number, max: number} | null>} */
-const ranges = new Map();
-
-/**
- * The range the simulation accepts for `key`, as numbers, from the words it
- * refuses a non-number with ("it must be ≥ -1e3 and ≤ 1e3 m": attributes.js
- * rangeWords). Null if they do not say.
- * @param {{ setParams(v: Record<string, number>): void }} sim @param {string} key
- */
-export function acceptedRange(sim, key) {
-  if (!ranges.has(key)) {
-    const m = /≥ (\S+) and ≤ (\S+)/.exec(rangeWords(sim, key));
-    const min = Number(m?.[1]);
-    const max = Number(m?.[2]);
-    ranges.set(key, min < max ? { min, max } : null);
-  }
-  return ranges.get(key) ?? null;
-}
-
 export class HousingDrag {
   /**
-   * @param {import("../../washing-machine-sim.js").WashingMachineSim} el the widget
+   * @param {any} el the widget (the element)
    * @param {import("../draw/canvas.js").Surface} surface the scene's
-   * @param {HTMLElement} panel the scene's panel, which gets the hint and the label
-   * @param {string} id the widget's id prefix
+   * @param {HTMLElement} panel the scene's panel, which gets the label (its hint is in the element's bundle: tools/index.js dragReady)
+   * @param {(key: string) => {min: number, max: number} | null} accepted the range the simulation accepts for a parameter (attributes.js acceptedRange)
    */
-  constructor(el, surface, panel, id) {
+  constructor(el, surface, panel, accepted) {
     this.el = el;
+    this.accepted = accepted;
     this.surface = surface;
     this.canvas = surface.canvas;
     /** The Δy being set while the housing is held, m; null otherwise (draw() shows it). @type {number | null} */
@@ -74,30 +51,37 @@ export class HousingDrag {
     /** The press in progress: its pointer, where it grabbed, whether it moved, and how to undo the pause. */
     this.press = /** @type {{id: number, y0: number, grip: number, moved: boolean, slop: number, wasPlaying: boolean} | null} */ (null);
     this.panel = panel;
-    const hint = h("p", { class: "sr", id: `${id}-scene-drag` }, HINT);
     // The Δy being set, beside the held housing; a visual echo only (the release is announced).
     this.label = h("span", { class: "caption", "data-drag": true, "aria-hidden": "true", hidden: true });
     const st = this.label.style; // CSSOM, not a style attribute, so a strict style-src allows it
     Object.assign(st, { position: "absolute", margin: "0", padding: "1px 6px", whiteSpace: "nowrap", pointerEvents: "none", transform: "translateY(-50%)" });
     Object.assign(st, { color: "var(--wms-accent)", background: "var(--wms-bg)", border: "1px solid var(--wms-accent)", borderRadius: "4px", fontVariantNumeric: "tabular-nums" });
-    panel.append(hint, this.label);
-    // The scene's description names the drag too (read after what the scene shows).
-    this.canvas.setAttribute("aria-describedby", `${this.canvas.getAttribute("aria-describedby") ?? ""} ${hint.id}`.trim());
+    panel.append(this.label);
     this.onKey = this.onKey.bind(this);
-    const on = (type, fn, opts) => this.canvas.addEventListener(type, (e) => el.sim && el.guard(() => fn.call(this, e)), opts);
-    on("pointerdown", this.down);
-    on("pointermove", this.move);
-    on("pointerup", this.up);
-    on("pointercancel", this.cancel);
-    on("lostpointercapture", this.cancel);
-    on("pointerleave", () => this.press || (this.canvas.style.cursor = ""));
+    // Its listeners; the events of its first use, kept while this module
+    // loaded, come through handle() too (tools/index.js onFirstUse).
+    for (const type of ["pointerdown", "pointermove", "pointerup", "pointercancel", "lostpointercapture", "pointerleave"]) this.canvas.addEventListener(type, (e) => this.handle(e));
     // A touch that starts on the housing is the drag's, not the page's scroll.
     this.canvas.addEventListener("touchstart", (e) => this.press && e.cancelable && e.preventDefault(), { passive: false });
   }
 
-  /** Where the housing was last drawn, and its scale (scene.js housingOf), for tests and pages. */
+  /** One pointer event on the scene. @param {Event} e */
+  handle(e) {
+    const el = this.el;
+    if (!el.sim) return;
+    el.guard(() => {
+      const p = /** @type {PointerEvent} */ (e);
+      if (e.type === "pointerdown") this.down(p);
+      else if (e.type === "pointermove") this.move(p);
+      else if (e.type === "pointerup") this.up(p);
+      else if (e.type === "pointercancel" || e.type === "lostpointercapture") this.cancel();
+      else if (e.type === "pointerleave" && !this.press) this.canvas.style.cursor = "";
+    });
+  }
+
+  /** Where the housing was last drawn, and its scale (the scene panel's housing(), scene.js housingOf), for tests and pages. */
   get box() {
-    return housingOf(this.surface);
+    return this.el.panels.scene.housing();
   }
 
   /** Whether a drag may start now: a running widget showing its scene, not stopped or printing. */
@@ -114,7 +98,7 @@ export class HousingDrag {
 
   /** Whether `e` is over the housing as last drawn. @param {PointerEvent} e */
   over(e) {
-    const g = housingOf(this.surface);
+    const g = this.el.panels.scene.housing();
     if (!g || !this.usable()) return false;
     const r = this.canvas.getBoundingClientRect();
     const x = ((e.clientX - r.left) * this.surface.width) / (r.width || 1);
@@ -126,9 +110,14 @@ export class HousingDrag {
   /** @param {PointerEvent} e */
   down(e) {
     if (this.press || !e.isPrimary || (e.pointerType === "mouse" && e.button !== 0) || !this.over(e)) return;
-    const g = /** @type {NonNullable<ReturnType<typeof housingOf>>} */ (housingOf(this.surface));
+    const g = /** @type {NonNullable<ReturnType<typeof import("../panels/scene.js").housingOf>>} */ (this.el.panels.scene.housing());
     e.preventDefault(); // no text selection, no focus moved
-    this.canvas.setPointerCapture(e.pointerId);
+    // A press replayed after this module loaded may be over already: then there is nothing to capture.
+    try {
+      this.canvas.setPointerCapture(e.pointerId);
+    } catch {
+      return;
+    }
     this.canvas.style.touchAction = "none";
     this.canvas.style.cursor = "grabbing";
     const y = this.y(e);
@@ -156,11 +145,11 @@ export class HousingDrag {
 
   /** Holds the housing with its grip at pointer height `y` (CSS px), clamped; shows the Δy. @param {number} y */
   hold(y) {
-    const g = housingOf(this.surface);
+    const g = this.el.panels.scene.housing();
     const press = this.press;
     if (!g || !press) return;
     const perM = g.pxPerM * g.magnification;
-    const api = acceptedRange(this.el.sim, "initialDisplacement");
+    const api = this.accepted("initialDisplacement");
     const lo = Math.max(-g.limit / perM, api?.min ?? -Infinity);
     const hi = Math.min(g.limit / perM, api?.max ?? Infinity);
     const dy = (g.eqY - (y + press.grip)) / perM;
@@ -175,7 +164,7 @@ export class HousingDrag {
    * @param {string} text
    */
   showLabel(text) {
-    const g = housingOf(this.surface);
+    const g = this.el.panels.scene.housing();
     if (!g) return;
     setText(this.label, text);
     this.label.hidden = false;
