@@ -10,6 +10,7 @@
 import { build } from "esbuild";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { readFile } from "node:fs/promises";
 
 const root = fileURLToPath(new URL("..", import.meta.url));
 const www = path.join(root, "www");
@@ -56,3 +57,14 @@ async function bundle(entry) {
 }
 
 await Promise.all(["washing-machine-sim.js", ...ON_DEMAND].map(bundle));
+
+// The element's bundle asks for every on-demand module by import() and
+// imports none of them statically (a static import would fetch it at start;
+// a module left off the list would be bundled in without a word).
+const main = await readFile(path.join(root, "dist", "washing-machine-sim.js"), "utf8");
+for (const m of ON_DEMAND) {
+  if (!main.includes(`import("./${m}")`)) throw new Error(`dist/washing-machine-sim.js does not import("./${m}"): is it still loaded on demand?`);
+  if (new RegExp(`from\\s*"\\./${m.replace(/[.]/g, "\\.")}"`).test(main)) throw new Error(`dist/washing-machine-sim.js imports ./${m} statically`);
+}
+const lazy = [...main.matchAll(/import\("\.\/([^"]+)"\)/g)].map((x) => x[1]).filter((m) => !ON_DEMAND.includes(m));
+if (lazy.length) throw new Error(`dist/washing-machine-sim.js imports ${lazy.join(", ")} on demand, but scripts/bundle-web.mjs does not build them`);

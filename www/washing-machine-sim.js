@@ -122,8 +122,10 @@ export class WashingMachineSim extends HTMLElement {
     /** The theme attribute's value (auto, light, dark) and what it resolved to. */
     this.themeSetting = "auto";
     this.theme = "";
-    /** While printing: the live run, put aside for the still. */
+    /** While printing: the live run, put aside for the still, and what waits for it to come back. */
     this.live = null;
+    /** @type {(() => void)[]} */
+    this.afterPrinting = [];
   }
 
   /** The wasm's memory (typed-array views of the sample and energy records). */
@@ -158,8 +160,12 @@ export class WashingMachineSim extends HTMLElement {
       () => {
         if (!this.isConnected) return;
         if (!this.sim) return this.start();
-        // Back in the page: panels asked for while it was out (their modules may have come meanwhile).
-        this.guard(() => (this.usePanels(this.panelList()), this.draw()));
+        // Back in the page: panels and a comparison asked for while it was out (their modules may have come meanwhile).
+        this.guard(() => {
+          this.usePanels(this.panelList());
+          if (!this.comparison) this.readCompare();
+          this.draw();
+        });
         this.updateRunning();
       },
       (err) => this.fail(err),
@@ -309,7 +315,14 @@ export class WashingMachineSim extends HTMLElement {
     }
     if (missing)
       loadPanels(panels).then(
-        () => this.isConnected && this.sim && this.guard(() => (this.usePanels(this.panelList()), this.draw())),
+        () =>
+          this.isConnected &&
+          this.sim &&
+          this.guard(() => {
+            this.usePanels(this.panelList());
+            this.draw();
+            this.readouts(true); // the new panel says what it shows (a paused widget has no words tick to wait for)
+          }),
         (err) => {
           warnPanel(err);
           for (const b of this.root.querySelectorAll('.panel[aria-busy="true"]')) b.removeAttribute("aria-busy");
@@ -567,7 +580,9 @@ export class WashingMachineSim extends HTMLElement {
 
   /** "Pin this run", or (pressed again) no comparison: src/tools/compare.js. */
   togglePin() {
-    this.withCompare(true, (mod) => mod.togglePin(this));
+    // The design as it is when pressed, whatever changes before the module is here.
+    const at = this.sim.params();
+    this.withCompare(true, (mod) => mod.togglePin(this, at));
   }
 
   /** The compare attributes, read at start and when one changes (src/configure.js). */
@@ -581,16 +596,25 @@ export class WashingMachineSim extends HTMLElement {
    * @param {boolean} wanted @param {(mod: any) => void} fn
    */
   withCompare(wanted, fn) {
-    const use = (mod) => {
-      this.comparison ??= new mod.Comparison(this.sampling.compare, Simulation);
-      fn(mod);
-    };
+    // While printing the run is put aside for the still: the comparison waits for it to come back.
+    if (this.live) return void this.afterPrinting.push(() => this.withCompare(wanted, fn));
     const mod = tool("compare");
-    if (mod) return use(mod);
+    if (mod) {
+      this.comparison ??= new mod.Comparison(this.sampling.compare, Simulation);
+      return fn(mod);
+    }
     if (!wanted) return;
     loadTool("compare").then(
-      (m) => this.isConnected && this.sim && this.guard(() => (use(m), this.showProblems())),
-      (err) => console.warn("washing-machine-sim: the comparison could not be loaded:", err),
+      () => {
+        if (!this.isConnected || !this.sim) return;
+        this.problems.delete("compare"); // a load that failed before has come now
+        this.guard(() => (this.withCompare(wanted, fn), this.showProblems()));
+      },
+      (err) => {
+        console.warn("washing-machine-sim: the comparison could not be loaded:", err);
+        this.note("compare", `the comparison could not be loaded (${message(err)}); reload the page to try again`);
+        this.showProblems();
+      },
     );
   }
 
@@ -781,11 +805,14 @@ export class WashingMachineSim extends HTMLElement {
   }
 
   /** The CSV behind button `act`: the run (the chart's) or the response curve (src/tools/csv.js, loaded for it). @param {string} act */
-  async downloadCsv(act = "csv") {
+  downloadCsv(act = "csv") {
     const panel = Object.values(this.panels).find((q) => q.csv?.act === act);
-    if (!panel) return;
-    const csv = await loadTool("csv");
-    csv.download(panel.csv.text(this, csv), panel.csv.file);
+    if (!panel?.csv) return;
+    const { text, file } = panel.csv;
+    return loadTool("csv").then(
+      (csv) => this.sim && this.guard(() => csv.download(text(this, csv), file)),
+      (err) => this.announcer.say(`The CSV could not be prepared: its module did not load (${message(err)}).`, true),
+    );
   }
 
   /**

@@ -114,3 +114,90 @@ test("a panel module that cannot be loaded leaves the widget running without it,
   expect(warnings.some((w) => w.includes("a panel could not be loaded"))).toBe(true);
   expect(errors).toEqual([]);
 });
+
+/** Holds back the module at `glob` by `ms` (a slow network). */
+const slow = (page, glob, ms) =>
+  page.route(glob, async (route) => {
+    await new Promise((ok) => setTimeout(ok, ms));
+    await route.continue();
+  });
+
+test("Pin pins the design as it was when pressed, though the comparison's module comes later", async ({ page }) => {
+  await slow(page, "**/src/tools/compare.js", 800);
+  await page.goto("/embed.html?preset=resonance");
+  await ready(page);
+  const c0 = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    el.shadowRoot.querySelector('[data-act="pin"]').click();
+    const c = el.params().damping;
+    el.setParams({ damping: c * 2 }); // the student's next change, before the module is here
+    return c;
+  });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  const r = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return { pinned: el.comparison.sim.params().damping, run: el.params().damping, label: el.compareLabel };
+  });
+  expect(r.pinned).toBe(c0);
+  expect(r.run).toBe(2 * c0);
+  expect(r.label).toContain("pinned: c = ");
+});
+
+test("a widget taken out while its comparison's module loads has the comparison when it is put back", async ({ page }) => {
+  await slow(page, "**/src/tools/compare.js", 800);
+  await page.goto("/embed.html?preset=resonance");
+  await ready(page);
+  await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    const parent = el.parentElement;
+    el.setAttribute("compare-damping", "200");
+    el.remove();
+    window.__put = () => parent.append(el);
+  });
+  await page.waitForResponse("**/src/tools/compare.js");
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 100)));
+  await page.evaluate(() => window.__put());
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison.sim.params().damping)).toBe(200);
+});
+
+test("a comparison whose module comes while the page prints starts with the live run, after printing", async ({ page }) => {
+  await slow(page, "**/src/tools/compare.js", 1000);
+  await page.goto("/embed.html?preset=resonance&autoplay");
+  await ready(page);
+  await page.evaluate(() => document.querySelector("washing-machine-sim").setAttribute("compare-damping", "200"));
+  await page.emulateMedia({ media: "print" });
+  await page.waitForResponse("**/src/tools/compare.js");
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 300)));
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison)).toBeNull(); // it waits for the live run
+  await page.emulateMedia({ media: "screen" });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  // Stepped with the live run, from its state: both at the same simulated time, sample for sample.
+  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 500)));
+  const r = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    el.pause();
+    return { shared: el.comparison.shadow === el.sampling.compare, t: el.sim.time, tc: el.comparison.sim.time, compared: el.sampling.record.compared };
+  });
+  expect(r).toEqual({ shared: true, t: r.tc, tc: r.tc, compared: true });
+});
+
+test("a CSV whose module cannot be loaded is said in the widget; nothing escapes to the page", async ({ page }) => {
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.route("**/src/tools/csv.js", (route) => route.abort());
+  await page.goto("/index.html?preset=resonance");
+  await ready(page);
+  await page.locator("washing-machine-sim").locator('[data-act="csv"]').click();
+  await expect(page.locator("washing-machine-sim").locator("[data-live]")).toContainText("The CSV could not be prepared");
+  expect(errors).toEqual([]);
+});
+
+test("a comparison whose module cannot be loaded says so in the widget, and the run goes on", async ({ page }) => {
+  await page.route("**/src/tools/compare.js", (route) => route.abort());
+  await page.goto("/embed.html?preset=resonance&autoplay");
+  await ready(page);
+  await page.locator("washing-machine-sim").locator('[data-act="pin"]').first().click();
+  await expect(page.locator("washing-machine-sim").locator("[data-problems]")).toContainText("the comparison could not be loaded");
+  expect(await page.evaluate(() => document.querySelector("washing-machine-sim").halted)).toBe("");
+});

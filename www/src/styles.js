@@ -230,7 +230,7 @@ input[type="range"] { height: 24px; margin: 0; }
 `;
 
 /**
- * The dark palette (src/theme.js decides when it applies). Screen only: a
+ * The dark palette (src/platform/theme.js decides when it applies). Screen only: a
  * printed page always gets the light one.
  */
 export const DARK = `

@@ -65,8 +65,9 @@ const loaded = { scene, chart, response };
 const LAZY = {
   equation: () => import("./equation.js"),
   energy: () => import("./energy.js"),
-  transmissibility: () => import("./transmissibility.js"),
-  phase: () => import("./phase.js"),
+  // Both draw with ratio-plot.js: asked for beside them, so it costs no second round trip.
+  transmissibility: () => Promise.all([import("./transmissibility.js"), import("./ratio-plot.js")]).then(([m]) => m),
+  phase: () => Promise.all([import("./phase.js"), import("./ratio-plot.js")]).then(([m]) => m),
 };
 
 /** The panels whose module comes on demand. */

@@ -6,6 +6,7 @@
 // the sampling's phaseNow), while the amplitude can be measured.
 
 import { makeRatio } from "./ratio-plot.js";
+import { fmt, whole } from "../numbers.js";
 
 const DEG = 180 / Math.PI;
 
@@ -18,6 +19,13 @@ export const make = (host, box, id) =>
       theory: (f) => f.sim.phaseAt(f.speed) * DEG,
       measured: (f) => (Number.isFinite(f.measured) ? host.sampling.phaseNow() * DEG : NaN),
       trail: () => host.sampling.phaseNow() * DEG,
+      say: (plot) => {
+        const { r, theory, measured } = plot.now;
+        return (
+          `Phase lag φ of the motion behind the forcing against the frequency ratio r from ${fmt(plot.rMin)} to ${fmt(plot.rMax)}: 0° well below resonance, 90° at r = 1, towards 180° above. ` +
+          (Number.isFinite(r) ? `Now r = ${fmt(r)}, where φ is ${whole(theory)}°${Number.isFinite(measured) ? ` and ${whole(measured)}° measured from the motion` : ""}.` : "")
+        );
+      },
     },
     host,
     box,

@@ -20,7 +20,7 @@
 
 import { ticks, tickLabel, Layer, restoreTrail, trailBox } from "../draw/canvas.js";
 import { textSize, drawLabel, labelWidth } from "../draw/label.js";
-import { canvasDom } from "../dom.js";
+import { canvasDom, setText } from "../dom.js";
 
 const LO = 1e-2; // TR axis, log scale
 
@@ -143,7 +143,10 @@ export class RatioPlot {
   draw(s, c, o) {
     const { ctx, width: w, height: h } = s;
     if (!(w > 0 && h > 0)) return;
-    this.now = { r: o.rNow, theory: o.theory, measured: o.measured };
+    const now = this.now; // kept, not made anew: nothing allocated per frame
+    now.r = o.rNow;
+    now.theory = o.theory;
+    now.measured = o.measured;
     const size = textSize(w);
     const rows = this.legendRows(size, w);
     const pad = { l: size * 3.6, r: size * 0.8, t: size * (1.5 * rows.length + 1.8), b: size * 2.6 };
@@ -380,8 +383,8 @@ export class RatioPlot {
  * interface), on the response plot's r axis; transmissibility.js and
  * phase.js are the two.
  * @param {"transmissibility" | "phase"} kind @param {string} label the canvas's name
- * @param {{theory: (f: import("./index.js").Frame) => number, measured: (f: import("./index.js").Frame) => number, trail: (r: number, x: number, host: any) => number}} read
- *   the value now in theory and measured, and a trail point's value from a measured amplitude x (m) at r
+ * @param {{theory: (f: import("./index.js").Frame) => number, measured: (f: import("./index.js").Frame) => number, trail: (r: number, x: number, host: any) => number, say: (plot: RatioPlot) => string}} read
+ *   the value now in theory and measured, a trail point's value from a measured amplitude x (m) at r, and the plot in words
  * @param {any} host the element @param {HTMLElement} box @param {string} id
  */
 export function makeRatio(kind, label, read, host, box, id) {
@@ -411,5 +414,6 @@ export function makeRatio(kind, label, read, host, box, id) {
     },
     trail: (r, x, replace, host) => plot.addTrail(r, read.trail(r, x, host), replace),
     reset: () => plot.clearTrail(),
+    describe: () => setText(words, read.say(plot)),
   };
 }

@@ -5,6 +5,7 @@
 // Measured: the transmitted amplitude X_measured √(k² + (cθ̇)²) over m_c e θ̇².
 
 import { makeRatio, transmissibilityOf } from "./ratio-plot.js";
+import { fmt } from "../numbers.js";
 
 /** @param {any} host @param {HTMLElement} box @param {string} id */
 export const make = (host, box, id) =>
@@ -15,6 +16,13 @@ export const make = (host, box, id) =>
       theory: (f) => f.sim.transmissibilityAt(f.speed),
       measured: (f) => transmissibilityOf(f.p, f.measured, f.speed),
       trail: (r, x, host) => transmissibilityOf(host.current, x, r * host.derived.naturalFrequency),
+      say: (plot) => {
+        const { r, theory, measured } = plot.now;
+        return (
+          `Transmissibility TR, the floor-force amplitude over the unbalance force, against the frequency ratio r from ${fmt(plot.rMin)} to ${fmt(plot.rMax)}, on a log scale; below 1 beyond r = √2, where the feet isolate the floor. ` +
+          (Number.isFinite(r) ? `Now r = ${fmt(r)}, where TR is ${fmt(theory)}${Number.isFinite(measured) ? ` and ${fmt(measured)} measured from the motion` : ""}.` : "")
+        );
+      },
     },
     host,
     box,

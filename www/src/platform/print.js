@@ -99,4 +99,6 @@ export function liveAgain(el) {
     el.readouts(true);
   });
   el.updateRunning();
+  // What waited for the live run (a comparison whose module came while printing).
+  for (const fn of el.afterPrinting.splice(0)) fn();
 }

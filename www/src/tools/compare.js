@@ -230,8 +230,12 @@ function forgetCompare(el) {
   el.panels.chart.reset();
 }
 
-/** "Pin this run": keep this design to compare against, or (pressed again) drop the comparison. @param {any} el */
-export function togglePin(el) {
+/**
+ * "Pin this run": keep this design to compare against, or (pressed again)
+ * drop the comparison. `at` is the run's parameters when it was pressed.
+ * @param {any} el @param {Record<string, any>} [at]
+ */
+export function togglePin(el, at = el.sim.params()) {
   const cmp = el.comparison;
   el.problems.delete("compare");
   if (cmp.sim) {
@@ -239,10 +243,9 @@ export function togglePin(el) {
     forgetCompare(el);
     el.changed("The comparison is gone.");
   } else {
-    const p = el.sim.params();
     /** @type {Record<string, number | string>} */
     const design = {};
-    for (const k of DESIGN_KEYS) design[k] = p[k];
+    for (const k of DESIGN_KEYS) design[k] = at[k];
     cmp.names = new Map();
     el.note("compare", cmp.set(design, "pin", el.sim, el.runDown, el.sampling.index));
     el.changed("This run's design is pinned: change a parameter and both machines run on, the pinned one drawn thinner in violet.");

@@ -367,7 +367,8 @@ class PlotCursor {
   /** One event on the plot (nothing to read before the plot's module has loaded, or the run started). @param {Event} e */
   handle(e) {
     const el = this.el;
-    if (!el.sim || !el.derived || ("plot" in this.reader && !this.reader.plot())) return;
+    // Nothing to read before the plot's module has loaded or the run started, nor on a print still.
+    if (!el.sim || !el.derived || el.live || ("plot" in this.reader && !this.reader.plot())) return;
     el.guard(() => {
       const p = /** @type {PointerEvent} */ (e);
       if (e.type === "pointermove") this.pointer(p);

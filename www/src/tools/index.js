@@ -44,8 +44,8 @@ export function loadTool(name) {
   ));
 }
 
-/** Keys a focused plot answers (their default, scrolling the page, is kept off while the cursor loads). */
-const KEYS = /^(Arrow(Left|Right|Up|Down)|Home|End|Page(Up|Down)|Enter|Escape)$/;
+/** Keys a focused plot answers (their default, scrolling the page, is kept off while the cursor loads; Escape is left to the page). */
+const KEYS = /^(Arrow(Left|Right|Up|Down)|Home|End|Page(Up|Down)|Enter)$/;
 
 /**
  * Makes a tool on `target`'s first use: from the first event of `wake`,
@@ -60,8 +60,10 @@ export function onFirstUse(target, wake, kept, name, make, replay) {
   let queue = null;
   const types = [...new Set([...wake, ...kept])];
   const listen = (e) => {
-    if (e instanceof KeyboardEvent && KEYS.test(e.key)) e.preventDefault();
-    if (queue) return void (kept.includes(e.type) && queue.push(e));
+    if (queue) {
+      if (e instanceof KeyboardEvent && KEYS.test(e.key)) e.preventDefault();
+      return void (kept.includes(e.type) && queue.push(e));
+    }
     if (!wake.includes(e.type)) return;
     queue = kept.includes(e.type) ? [e] : [];
     loadTool(name).then(
