@@ -201,3 +201,18 @@ test("a comparison whose module cannot be loaded says so in the widget, and the 
   await expect(page.locator("washing-machine-sim").locator("[data-problems]")).toContainText("the comparison could not be loaded");
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").halted)).toBe("");
 });
+
+test("while the wasm is on its way a figure is laid out with its own panels, at about the height it will have", async ({ page }) => {
+  await slow(page, "**/pkg/washing_machine_sim_bg.wasm", 1200);
+  await page.goto("/embed.html?panels=scene+chart&preset=resonance");
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim")?.shadowRoot?.querySelector(".wms"));
+  const before = await page.evaluate(() => {
+    const el = document.querySelector("washing-machine-sim");
+    return { started: !!el.sim, height: el.getBoundingClientRect().height, shown: [...el.shadowRoot.querySelectorAll("[data-panel]")].filter((p) => !p.hidden).map((p) => p.getAttribute("data-panel")) };
+  });
+  await ready(page);
+  const after = await page.evaluate(() => document.querySelector("washing-machine-sim").getBoundingClientRect().height);
+  expect(before.started).toBe(false);
+  expect(before.shown.sort()).toEqual(["chart", "mini", "scene"]);
+  expect(Math.abs(before.height - after) / after).toBeLessThan(0.1);
+});

@@ -67,6 +67,12 @@ export function configure(el) {
   for (const name of attrs.VIEW_ATTRIBUTES) viewAttribute(el, name);
 }
 
+/** Before the run starts: the view attributes that need no simulation (which panels, sliders and parts of the controls; heading levels). @param {any} el */
+export function layout(el) {
+  for (const name of LAYOUT) viewAttribute(el, name);
+}
+export const LAYOUT = ["panels", "sliders", "controls", "heading-level"];
+
 /** One attribute changed after start. @param {any} el @param {string} name */
 export function attributeChanged(el, name) {
   if (name === "preset") configure(el);
