@@ -36,7 +36,7 @@ import { RPM } from "./fields.js";
 import { widgetDom, showProblems } from "./markup.js";
 import * as controls from "./controls.js";
 import { styleSheets } from "./styles.js";
-import { h, rich, setText } from "./dom.js";
+import { h, rich } from "./dom.js";
 import { fmt, whole } from "./numbers.js";
 import { run, pace, EVERY } from "./loop.js";
 import { resolveTheme, watchTheme, unwatchTheme } from "./platform/theme.js";

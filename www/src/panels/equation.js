@@ -146,9 +146,9 @@ export class EquationPanel {
 /**
  * The equation panel (src/panels/index.js has the interface): MathML,
  * typeset again on every parameter change, nothing per frame. Loaded on demand.
- * @param {any} host the element @param {HTMLElement} box @param {string} _id
+ * @param {any} _host the element (setCurve is handed it) @param {HTMLElement} box @param {string} _id
  */
-export function make(host, box, _id) {
+export function make(_host, box, _id) {
   const plot = new EquationPanel();
   box.append(plot.el);
   return {
