@@ -10,7 +10,7 @@ export default defineConfig({
   testDir: "tests/e2e",
   workers: 2,
   retries: 0,
-  reporter: [["list"]],
+  reporter: [["list"], ["./tests/timing-reporter.mjs"]],
   timeout: 30_000,
   use: { baseURL: `http://127.0.0.1:${PORT}`, launchOptions: launchOptions(), viewport: { width: 1280, height: 900 } },
   webServer: { command: `node scripts/serve.mjs ${DIST} ${PORT}`, url: `http://127.0.0.1:${PORT}/index.html`, reuseExistingServer: false },

@@ -5,6 +5,7 @@
 # Every step has a timeout; the server and its kernels are stopped on exit.
 #   bash scripts/test-jupyter.sh            everything
 #   bash scripts/test-jupyter.sh --pytest   the Python tests only
+#   bash scripts/test-jupyter.sh --lab      JupyterLab only
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 WMS_STEP=jupyter
@@ -15,11 +16,13 @@ VENV=${WMS_JUPYTER_VENV:-${XDG_CACHE_HOME:-$HOME/.cache}/washing-machine-sim/jup
 
 bash scripts/build-anywidget.sh
 say "installing ./python into $VENV (no index: nothing is downloaded)"
-timeout 120 "$VENV/bin/pip" install --quiet --no-deps --no-build-isolation --no-index --force-reinstall ./python
+timeout 300 "$VENV/bin/pip" install --quiet --no-deps --no-build-isolation --no-index --force-reinstall ./python
 rm -rf python/build
 
-say "pytest python/tests"
-timeout 300 "$VENV/bin/python" -m pytest -q -p no:cacheprovider python/tests
+if [ "${1:-}" != --lab ]; then
+  say "pytest python/tests"
+  timeout 600 "$VENV/bin/python" -m pytest -q -p no:cacheprovider python/tests
+fi
 [ "${1:-}" = --pytest ] && exit 0
 
 # -- headless JupyterLab ----------------------------------------------------------
@@ -51,10 +54,11 @@ JUPYTER_CONFIG_DIR=$work/config JUPYTER_DATA_DIR=$work/data JUPYTER_RUNTIME_DIR=
   --LabApp.user_settings_dir="$work/settings" --LabApp.workspaces_dir="$work/workspaces" \
   --LabApp.extension_manager=readonly $([ "$(id -u)" = 0 ] && echo --allow-root) >"$work/server.log" 2>&1 &
 server_pid=$!
-for i in $(seq 120); do
+# Up to 3 min: a loaded machine has taken over a minute to start it.
+for i in $(seq 360); do
   if curl -fsS "http://127.0.0.1:$port/api/status?token=$token" >/dev/null 2>&1; then break; fi
   kill -0 "$server_pid" 2>/dev/null || { cat "$work/server.log" >&2; die "JupyterLab exited before it answered (log above)."; }
-  [ "$i" = 120 ] && { cat "$work/server.log" >&2; die "JupyterLab did not answer within 60 s (log above)."; }
+  [ "$i" = 360 ] && { cat "$work/server.log" >&2; die "JupyterLab did not answer within 180 s (log above)."; }
   sleep 0.5
 done
 
@@ -62,7 +66,7 @@ say "Playwright: the widget in JupyterLab (tests/jupyter/)"
 mkdir -p test-results screenshots/jupyter
 status=0
 WMS_JUPYTER_URL="http://127.0.0.1:$port" WMS_JUPYTER_TOKEN=$token CHROME_PATH=$(find_chromium) \
-  timeout 300 node_modules/.bin/playwright test -c tests/jupyter/playwright.config.mjs || status=$?
+  timeout 600 node_modules/.bin/playwright test -c tests/jupyter/playwright.config.mjs || status=$?
 if [ "$status" != 0 ]; then
   say "JupyterLab server log:"
   tail -40 "$work/server.log" >&2

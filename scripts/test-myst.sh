@@ -20,7 +20,7 @@ say "myst build --site (the site content; the theme cannot be fetched here)"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 status=0
-(cd "$book" && timeout 120 "$MYST" build --site --ci) >"$log" 2>&1 || status=$?
+(cd "$book" && timeout 300 "$MYST" build --site --ci) >"$log" 2>&1 || status=$?
 if [ "$status" != 0 ]; then
   if [ -f "$book/_build/site/content/index.json" ] && grep -q "templates/site/myst/book-theme" "$log"; then
     say "site content built; the theme download failed, as it must here"
@@ -30,4 +30,4 @@ if [ "$status" != 0 ]; then
   fi
 fi
 say "Playwright: the book's figures (tests/myst/)"
-CHROME_PATH=$(find_chromium) timeout 180 node_modules/.bin/playwright test -c tests/myst/playwright.config.mjs
+CHROME_PATH=$(find_chromium) timeout 600 node_modules/.bin/playwright test -c tests/myst/playwright.config.mjs

@@ -1,66 +1,64 @@
 #!/usr/bin/env bash
-# `npm test`: provision what is missing, then every check CI holds.
-set -euo pipefail
+# `npm test`: provision what is missing, then every check CI holds, as stages
+# (scripts/stages.sh). Every stage runs even when one before it failed, unless
+# it needs what failed; the run ends with one table of them all (and the time
+# per spec file), and exits non-zero if any failed.
+set -uo pipefail
 source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"
+source scripts/stages.sh
 
-bash scripts/provision.sh
+stage provision check -- bash scripts/provision.sh
 
-WMS_STEP=lint
-say "cargo fmt --check"
-cargo fmt --check
-say "cargo clippy (native, warnings denied)"
-cargo clippy --quiet --all-targets -- -D warnings
+# -- Rust --------------------------------------------------------------------
+stage fmt check -- cargo fmt --check
+stage clippy check -- cargo clippy --quiet --all-targets -- -D warnings
+stage native cargo -- cargo test --quiet
 
-WMS_STEP=native
-say "cargo test (native: physics against closed forms)"
-cargo test --quiet
-
-(
+wasm_lint() {
   use_wasm_toolchain
-  WMS_STEP=wasm
   if [ -z "${CARGO_TARGET_DIR:-}" ]; then
-    say "cargo clippy (wasm32 facade, warnings denied)"
     cargo clippy --quiet --target wasm32-unknown-unknown --all-targets -- -D warnings
   else
-    # Debian's rustc-web ships no clippy; rustc's own warnings still fail the build.
-    say "no clippy for $WMS_WASM_RUST: the wasm32 facade is linted with rustc warnings denied"
+    echo "no clippy for $WMS_WASM_RUST: the wasm32 facade is linted with rustc warnings denied"
     RUSTFLAGS="-D warnings" cargo build --quiet --target wasm32-unknown-unknown
   fi
-  say "wasm-pack test --headless --chrome (the JS API in a real browser)"
-  CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web
-  if find_firefox >/dev/null && find_geckodriver >/dev/null; then
-    say "wasm-pack test --headless --firefox"
-    PATH="$(dirname "$(find_firefox)"):$PATH" wasm-pack test --headless --firefox --geckodriver "$(find_geckodriver)" -- --test web
-  else
-    say "skipped in Firefox: no Firefox with geckodriver here (see the provisioning message above)"
-  fi
-  if find_webkitdriver >/dev/null && have_display; then
-    say "wasm-pack test --headless --safari (WebKitGTK's WebKitWebDriver)"
-    with_display wasm-pack test --headless --safari --safaridriver "$(find_webkitdriver)" -- --test web
-  else
-    say "skipped in WebKit: no WebKitWebDriver with a display or Xvfb here (see the provisioning message above)"
-  fi
-)
+}
+stage wasm-lint check --needs provision -- wasm_lint
 
-bash scripts/build.sh
-WMS_STEP=js
-# After the build: the type check reads the generated www/pkg/*.d.ts.
-say "front-end type check (tsc --checkJs)"
-node_modules/.bin/tsc -p tsconfig.json
-say "node --test (the generated bindings as JS sees them)"
-node --test tests/js/
-say "Playwright: the built pages in headless Chromium"
-CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test
-say "the cross-engine suite (tests/engines/) in Chromium, Firefox and WebKitGTK through WebDriver"
-bash scripts/test-engines.sh
-
-WMS_STEP=jupyter
-say "notebooks: pytest on python/, the widget in headless JupyterLab, the Jupyter Book example"
-if ! bash scripts/test-jupyter.sh; then
-  # JupyterLab's start-up has timed out once on a heavily loaded machine; a
-  # second failure is a real one.
-  say "the JupyterLab run failed; running it once more"
-  bash scripts/test-jupyter.sh
+# wasm-pack test --headless: the JS API in each real engine (tests/web.rs).
+wasm_test() { # chrome|firefox|safari
+  use_wasm_toolchain
+  case $1 in
+    chrome) CHROMEDRIVER=$(find_chromedriver) wasm-pack test --headless --chrome -- --test web ;;
+    firefox) PATH="$(dirname "$(find_firefox)"):$PATH" wasm-pack test --headless --firefox --geckodriver "$(find_geckodriver)" -- --test web ;;
+    safari) with_display wasm-pack test --headless --safari --safaridriver "$(find_webkitdriver)" -- --test web ;;
+  esac
+}
+stage wasm-chromium cargo --needs provision -- wasm_test chrome
+if find_firefox >/dev/null && find_geckodriver >/dev/null; then
+  stage wasm-firefox cargo --needs provision -- wasm_test firefox
+else
+  skip wasm-firefox "no Firefox with geckodriver here (see provision)"
 fi
-bash scripts/test-myst.sh
+if find_webkitdriver >/dev/null && have_display; then
+  stage wasm-webkit cargo --needs provision -- wasm_test safari
+else
+  skip wasm-webkit "no WebKitWebDriver with a display or Xvfb here (see provision)"
+fi
+
+# -- the built pages -----------------------------------------------------------
+stage build check --needs provision -- bash scripts/build.sh
+# After the build: the type check reads the generated www/pkg/*.d.ts.
+stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
+stage node node --needs build -- node --test tests/js/
+playwright() { CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test "$@"; }
+stage playwright report --needs build -- playwright
+stage engines report --needs build -- bash scripts/test-engines.sh
+
+# -- the notebooks ---------------------------------------------------------------
+stage pytest pytest --needs build -- bash scripts/test-jupyter.sh --pytest
+stage jupyterlab report --needs build -- bash scripts/test-jupyter.sh --lab
+stage myst report --needs build -- bash scripts/test-myst.sh
+
+summary

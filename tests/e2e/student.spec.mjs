@@ -3,7 +3,7 @@
 // canvases in words, the phone layout, the readouts, the hop flag, the
 // equilibrium jump, the spin-up time, notation as markup, the author's
 // attributes (heading-level, controls), and the ζ text node.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 import { mm } from "../../www/src/numbers.js";
 
 async function ready(page) {

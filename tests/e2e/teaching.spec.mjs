@@ -2,7 +2,7 @@
 // the new presets play and show what their notes promise, measured from the
 // motion; the equation panel's numbers follow a change; the `window`
 // attribute fixes the chart's span; the response table downloads.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 
 async function ready(page) {
   await page.waitForFunction(() => {

@@ -1,6 +1,6 @@
 // The widget as a student and a textbook author use it, in headless Chromium
 // against the built dist/ pages.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 import { PRESETS } from "../../www/src/presets.js";
 
 /** Waits until every widget on the page has drawn its first frame. */

@@ -7,7 +7,7 @@ export default defineConfig({
   testDir: ".",
   workers: 1,
   retries: 0,
-  reporter: [["list"]],
+  reporter: [["list"], ["../timing-reporter.mjs"]],
   timeout: 150_000,
   expect: { timeout: 30_000 },
   outputDir: "../../test-results/jupyter",

@@ -7,7 +7,7 @@ export default defineConfig({
   testDir: ".",
   workers: 1,
   retries: 0,
-  reporter: [["list"]],
+  reporter: [["list"], ["../timing-reporter.mjs"]],
   timeout: 60_000,
   outputDir: "../../test-results/myst",
   use: { launchOptions: launchOptions(), viewport: { width: 1280, height: 900 } },

@@ -1,0 +1,140 @@
+// What the browser specs share: waiting for the widgets with a message that
+// names what was awaited, collecting page errors, and moving the page's time
+// on without waiting for the wall clock.
+//
+// Time. A test that needs the run to move on does not sleep: `tick(page, ms)`
+// advances the page's own clock when the test has installed Playwright's
+// (`page.clock.install()`, through `test.use({ pageClock: true })` below),
+// firing every animation frame and timer of those `ms` as fast as the machine
+// can, so a loaded machine takes longer but sees exactly the same frames.
+// Without the installed clock it waits until the page's requestAnimationFrame
+// has run for `ms` of the page's own time (however long that takes on the
+// wall), so it too asks for frames, never for a pace.
+import { test as base, expect } from "@playwright/test";
+
+export { expect };
+
+/**
+ * Playwright's `test`, with `pageClock`: when true, the page's clock (Date,
+ * performance.now, timers, requestAnimationFrame) is Playwright's, installed
+ * before the first navigation and running at the wall's pace until a test
+ * pauses it or `tick`s it on.
+ */
+export const test = base.extend({
+  pageClock: [false, { option: true }],
+  frameRate: [Number(process.env.WMS_TEST_FPS ?? 20), { option: true }],
+  page: async ({ page, pageClock, frameRate }, use) => {
+    if (frameRate > 0) await page.addInitScript(throttleFrames, frameRate);
+    if (pageClock) {
+      await page.clock.install();
+      clocked.add(page);
+    }
+    await use(page);
+  },
+});
+/** The pages whose clock is Playwright's. @type {WeakSet<import("@playwright/test").Page>} */
+const clocked = new WeakSet();
+
+/**
+ * The page's requestAnimationFrame at `fps` frames a second at most (in every
+ * frame and worker of the page): the engine draws only when asked, so a page
+ * that animates costs a third of the CPU at 20 frames/s that it does at 60,
+ * and the suite's two workers leave the machine room for the tests' own
+ * work. The widget integrates the wall time between frames, so its simulated
+ * time keeps real time at any frame rate; tests that count real frames
+ * (pacing, repaint, ink) ask for `frameRate: 0`, the engine's own.
+ * @param {number} fps
+ */
+function throttleFrames(fps) {
+  const nativeFrame = window.requestAnimationFrame.bind(window);
+  const gap = 1000 / fps;
+  /** @type {Map<number, FrameRequestCallback>} */
+  const queue = new Map();
+  let id = 0;
+  let last = -Infinity;
+  let scheduled = false;
+  const run = (/** @type {number} */ now) => {
+    scheduled = false;
+    last = now;
+    const due = [...queue.values()];
+    queue.clear();
+    for (const cb of due) {
+      try {
+        cb(now);
+      } catch (e) {
+        setTimeout(() => {
+          throw e; // reported as the page's own uncaught error, as a native frame's would be
+        });
+      }
+    }
+  };
+  const schedule = () => {
+    if (scheduled) return;
+    scheduled = true;
+    const wait = last + gap - performance.now();
+    if (wait <= 1) nativeFrame(run);
+    else setTimeout(() => nativeFrame(run), wait);
+  };
+  window.requestAnimationFrame = (cb) => {
+    queue.set(++id, cb);
+    schedule();
+    return id;
+  };
+  window.cancelAnimationFrame = (handle) => void queue.delete(handle);
+}
+
+/** How long a page may take to load and start its widgets on a busy machine. */
+export const READY_MS = 60_000;
+
+/**
+ * Waits until every widget on the page (or frame) has its simulation and has
+ * drawn its first frame; fails naming what was awaited and how far it got.
+ * @param {import("@playwright/test").Page | import("@playwright/test").Frame} where
+ * @param {{ count?: number, timeout?: number }} [opts] `count`: at least so many widgets
+ */
+export async function ready(where, { count = 1, timeout = READY_MS } = {}) {
+  const state = () =>
+    where.evaluate((n) => {
+      const all = [...document.querySelectorAll("washing-machine-sim")];
+      const started = all.filter((el) => el.sim && Number.isFinite(el.firstFrameAt)).length;
+      return { ok: all.length >= n && started === all.length, all: all.length, started };
+    }, count);
+  let last = { all: 0, started: 0 };
+  try {
+    await expect.poll(async () => ((last = await state()), last.ok), { timeout, intervals: [50, 100, 250] }).toBe(true);
+  } catch {
+    throw new Error(`waited ${timeout / 1000} s for ${count > 1 ? `${count} widgets` : "the widgets"} on ${where.url()} to start and draw: ${last.started} of ${last.all} had`);
+  }
+}
+
+/**
+ * Moves the page's time on by `ms`: with the installed clock, at once (every
+ * frame and timer fired); without it, by waiting for the page's own frames.
+ * @param {import("@playwright/test").Page} page
+ */
+export async function tick(page, ms) {
+  if (clocked.has(page)) {
+    await page.clock.runFor(ms);
+    return;
+  }
+  await page.evaluate(
+    (span) =>
+      new Promise((done) => {
+        const start = performance.now();
+        const step = (now) => (now - start >= span ? done(undefined) : requestAnimationFrame(step));
+        requestAnimationFrame(step);
+      }),
+    ms,
+  );
+}
+
+/** Every uncaught error and console error or warning on the page, for a test to assert empty. */
+export function pageErrors(page) {
+  /** @type {string[]} */
+  const seen = [];
+  page.on("pageerror", (e) => seen.push(`uncaught: ${e.message}`));
+  page.on("console", (m) => {
+    if (m.type() === "error" || m.type() === "warning") seen.push(`console ${m.type()}: ${m.text()}`);
+  });
+  return seen;
+}
