@@ -2,7 +2,7 @@
 // from node_modules, nothing fetched) on every page, light and dark, desktop
 // and phone widths, the widgets' open shadow roots included. WCAG 2.2 A/AA
 // and best-practice rules: zero violations.
-import { test, expect } from "@playwright/test";
+import { test, expect, ready, tick } from "./support.mjs";
 import { createRequire } from "node:module";
 
 const AXE = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
@@ -15,16 +15,9 @@ const PAGES = [
   "/embed.html?preset=beats&panels=scene+controls&sliders=damping+drumSpeed",
 ];
 
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
-
 /** axe's violations on the page as it is now, as "rule: target" lines. */
 async function violations(page) {
-  await page.addScriptTag({ path: AXE });
+  if (!(await page.evaluate(() => "axe" in window))) await page.addScriptTag({ path: AXE });
   const result = await page.evaluate(async () => {
     // @ts-ignore axe is the injected global
     const r = await window.axe.run(document, {
@@ -36,20 +29,23 @@ async function violations(page) {
   return result;
 }
 
-for (const scheme of /** @type {const} */ (["light", "dark"])) {
-  for (const width of [1280, 390]) {
-    for (const url of PAGES) {
-      test(`axe: ${url} ${scheme} ${width}px`, async ({ page }) => {
-        await page.setViewportSize({ width, height: 900 });
+// One page per address and width, checked in both palettes: the page's
+// colour scheme changes under it (the widgets follow it), and axe runs again.
+for (const width of [1280, 390]) {
+  for (const url of PAGES) {
+    test(`axe: ${url} ${width}px, light and dark`, async ({ page }) => {
+      await page.setViewportSize({ width, height: 900 });
+      await page.emulateMedia({ colorScheme: "light", reducedMotion: "reduce" });
+      await page.goto(url);
+      await ready(page);
+      for (const scheme of /** @type {const} */ (["light", "dark"])) {
         await page.emulateMedia({ colorScheme: scheme, reducedMotion: "reduce" });
-        await page.goto(url);
-        await ready(page);
         // The widgets' own theme follows the page; check that it did, so both palettes are really checked.
-        const themes = await page.evaluate(() => [...document.querySelectorAll("washing-machine-sim")].map((el) => el.theme));
-        expect(themes.every((t) => t === scheme)).toBe(true);
-        expect(await violations(page)).toEqual([]);
-      });
-    }
+        const themes = () => page.evaluate(() => [...new Set([...document.querySelectorAll("washing-machine-sim")].map((el) => el.theme))]);
+        await expect.poll(themes, { message: `every widget's theme once the page turned ${scheme}` }).toEqual([scheme]);
+        expect(await violations(page), `axe on the ${scheme} page`).toEqual([]);
+      }
+    });
   }
 }
 
@@ -57,7 +53,7 @@ test("axe: a dark widget on a light page (theme attribute), playing", async ({ p
   await page.emulateMedia({ colorScheme: "light" });
   await page.goto("/embed.html?preset=hop&theme=dark&autoplay");
   await ready(page);
-  await page.waitForTimeout(400);
+  await tick(page, 400); // a few frames of the run
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").theme)).toBe("dark");
   expect(await violations(page)).toEqual([]);
 });

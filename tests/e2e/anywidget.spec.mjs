@@ -4,8 +4,13 @@
 // nothing else, and imports the module from a blob: URL, as JupyterLab
 // (string _esm) and MyST do. The module is bundled in memory with the same
 // configuration as dist/anywidget.mjs (scripts/anywidget-bundle.mjs).
-import { test, expect } from "@playwright/test";
+import { test, expect, tick } from "./support.mjs";
 import { anywidgetBundle } from "../../scripts/anywidget-bundle.mjs";
+
+// The page's clock is Playwright's: the module sends the chart's samples on a
+// timer of its own (once a second), so `tick` fires that timer and the
+// frames together, without waiting for them.
+test.use({ pageClock: true });
 
 /** @type {string} */
 let esm;
@@ -118,7 +123,7 @@ test("renders from a blob: URL and animates; the model's traits configure it", a
     });
   const t0 = await simTime(page);
   const p0 = await pixels();
-  await page.waitForTimeout(600);
+  await tick(page, 600);
   expect(await simTime(page)).toBeGreaterThan(t0);
   expect(await pixels()).not.toBe(p0);
   // The widget wrote its state back: full params and derived values.
@@ -131,7 +136,7 @@ test("renders from a blob: URL and animates; the model's traits configure it", a
 
 test("a host change applies mid-run through setParams, without a restart; a refusal carries the simulation's message", async ({ page }) => {
   await open(page, { preset: "spin", autoplay: true });
-  await page.waitForTimeout(400);
+  await tick(page, 400);
   const before = await simTime(page);
   expect(before).toBeGreaterThan(0);
   await page.evaluate(() => window.host.model.hostSet({ damping: 200, clothesMass: 1.5 }));
@@ -210,7 +215,7 @@ test("typing 100 into drum speed sets 100 rad/s, writes it back and saves; no ke
 
 test("the chart's samples reach the model as bytes: five columns, t rising at even steps, SI units", async ({ page }) => {
   await open(page, { preset: "resonance", autoplay: true });
-  await page.waitForTimeout(1300);
+  await tick(page, 1300);
   await page.evaluate(() => window.host.model.message({ cmd: "pause" }));
   const s = await page.evaluate(() => {
     const dv = window.host.model.get("_samples");
@@ -242,7 +247,7 @@ test("under a host whose save_changes throws (MyST), nothing escapes and it stil
   await box.press("Control+a");
   await page.keyboard.type("300");
   await page.keyboard.press("Enter");
-  await page.waitForTimeout(1200);
+  await tick(page, 1200);
   const s = await page.evaluate(() => ({
     damping: document.querySelector("washing-machine-sim").params().damping,
     model: window.host.model.get("damping"),
@@ -275,6 +280,6 @@ test("the cleanup removes the widget, frees the simulation and leaves no listene
   await sim.dispose();
   // Host changes after the cleanup touch nothing.
   await page.evaluate(() => window.host.model.hostSet({ damping: 10 }));
-  await page.waitForTimeout(1200);
+  await tick(page, 1200);
   expect(errors).toEqual([]);
 });

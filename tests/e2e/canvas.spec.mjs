@@ -3,7 +3,7 @@
 // they draw them), the strip chart's scrolling by copy against a full
 // repaint, fixed axes, the ghost and the static sag. Screenshots of what was
 // checked go to screenshots/canvas/ (ignored by git).
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 import { mkdirSync } from "node:fs";
 
 const SHOTS = "screenshots/canvas"; // ignored by git; test-results/ is emptied by each run
@@ -83,7 +83,7 @@ test.describe("HiDPI", () => {
       await new Promise(requestAnimationFrame);
       el.style.display = "block";
       el.style.width = "520px";
-      await new Promise((done) => setTimeout(done, 300));
+      for (let i = 0; i < 3; i++) await new Promise(requestAnimationFrame); // the observer's callback, then the frame that resizes
       ro.disconnect();
       return { before, inCallback, after: canvas.width, box: canvas.getBoundingClientRect().width * devicePixelRatio };
     });

@@ -3,7 +3,7 @@
 // student's on the same sample grid; the chart draws its Δy and floor force
 // and the response plot its X(r) in the same axes, in the comparison colour.
 // Every expected value is computed here from an independent Simulation.
-import { test, expect } from "@playwright/test";
+import { test, expect, advance, frames } from "./support.mjs";
 import { wakeTools } from "./tools.mjs";
 
 async function host(page, attrs) {
@@ -37,7 +37,7 @@ function comparePixels(page, panel = "chart") {
 
 test("compare-damping: the second machine's trace is an independent run with c = 1600, sample for sample, and its X(r) is drawn", async ({ page }) => {
   await host(page, 'preset="resonance" compare-damping="1600"');
-  await page.waitForTimeout(1500);
+  await advance(page, 1500);
   const out = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     el.pause();
@@ -80,7 +80,7 @@ test("compare-damping: the second machine's trace is an independent run with c =
 
 test("without a comparison nothing is drawn in its colour; a bad compare attribute names itself, the value and the range", async ({ page }) => {
   await host(page, 'preset="resonance"');
-  await page.waitForTimeout(800);
+  await advance(page, 800);
   expect(await comparePixels(page)).toBe(0);
   const w = widget(page);
   await w.evaluate((el) => el.setAttribute("compare-damping", "-5"));
@@ -110,7 +110,7 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
 
 test("Pin this run: the pinned copy starts in the run's state, keeps its design while the student changes c, follows the drum, and goes on Remove", async ({ page }) => {
   await host(page, 'preset="resonance"');
-  await page.waitForTimeout(600);
+  await advance(page, 600);
   const w = widget(page);
   const pin = w.locator('[data-act="pin"]');
   await expect(pin).toHaveText("Pin this run");
@@ -129,7 +129,7 @@ test("Pin this run: the pinned copy starts in the run's state, keeps its design 
   await box.press("Enter");
   // And a new drum speed: the pinned machine follows it (an operating parameter).
   await w.evaluate((el) => el.setParams({ drumSpeed: 30 }));
-  await page.waitForTimeout(1000);
+  await advance(page, 1000);
   const after = await w.evaluate((el) => ({ c: el.params().damping, cc: el.comparison.sim.params().damping, w: el.comparison.sim.params().drumSpeed, label: el.compareLabel, y: el.sim.displacement, yc: el.comparison.sim.displacement, said: el.shadowRoot.querySelector("[aria-live]").textContent }));
   expect(after.c).toBe(3000);
   expect(after.cc).toBe(800);
@@ -147,7 +147,7 @@ test("Pin this run: the pinned copy starts in the run's state, keeps its design 
   await expect(pin).toHaveText("Pin this run");
   const gone = await w.evaluate((el) => ({ sim: el.comparison.sim, curve: el.panels.response.plot.compare, caption: el.shadowRoot.querySelector('[data-out="compare"]').hidden }));
   expect(gone).toEqual({ sim: null, curve: null, caption: true });
-  await page.waitForTimeout(1200); // a window's worth of new samples without it
+  await advance(page, 1200); // a window's worth of new samples without it
   expect(await comparePixels(page)).toBe(0);
 });
 
@@ -156,7 +156,7 @@ test("a bare compare attribute keeps the loaded design; Stop the drum stops both
   const w = widget(page);
   await w.evaluate((el) => el.setParams({ stiffness: 60000 }));
   await w.locator('[data-act="stop"]').click();
-  await page.waitForTimeout(500);
+  await advance(page, 500);
   const s = await w.evaluate((el) => ({ k: el.comparison.sim.params().stiffness, kMain: el.params().stiffness, target: el.comparison.sim.params().drumSpeed, label: el.compareLabel, w: el.comparison.sim.drumSpeedNow, wMain: el.sim.drumSpeedNow }));
   expect(s.k).toBe(100000);
   expect(s.kMain).toBe(60000);
@@ -167,7 +167,7 @@ test("a bare compare attribute keeps the loaded design; Stop the drum stops both
 
 test("the run's CSV gains the comparison's columns, the same values as the chart's samples", async ({ page }) => {
   await host(page, 'preset="resonance" compare-stiffness="4e4"');
-  await page.waitForTimeout(800);
+  await advance(page, 800);
   const w = widget(page);
   await w.evaluate((el) => el.pause());
   const [download] = await Promise.all([page.waitForEvent("download"), w.locator('[data-act="csv"]').click()]);
@@ -201,7 +201,7 @@ test("the run's CSV gains the comparison's columns, the same values as the chart
 
 test("the read-off cursor reads the comparison too: its X on the response, its Δy on the chart", async ({ page }) => {
   await host(page, 'preset="resonance" compare-damping="1600"');
-  await page.waitForTimeout(1200);
+  await advance(page, 1200);
   const w = widget(page);
   await w.evaluate((el) => el.pause());
   const label = (panel) =>
@@ -231,7 +231,7 @@ test("the read-off cursor reads the comparison too: its X on the response, its �
 
 test("screen readers hear of the comparison in the chart's and the response's descriptions", async ({ page }) => {
   await host(page, 'preset="resonance" compare-damping="1600"');
-  await page.waitForTimeout(1500);
+  await advance(page, 1500);
   const words = await widget(page).evaluate((el) => {
     el.readouts(true);
     return {
@@ -297,6 +297,6 @@ test("the transmissibility and phase plots draw the comparison's TR and φ over 
   const [topWithout, wantWithout] = await topOf(false);
   expect(topWithout).toBe(wantWithout);
   expect(topWithout).toBeLessThan(topWith); // the stiff feet's peak had raised it
-  await page.waitForTimeout(200);
+  await frames(page, 3); // repainted without it
   expect(await comparePixels(page, "transmissibility")).toBe(0);
 });

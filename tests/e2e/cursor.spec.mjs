@@ -4,7 +4,7 @@
 // own numbers (steadyAmplitudeAt, phaseAt, transmissibilityAt, the recorded
 // samples), never against the cursor's own mapping; the crosshair's dot must
 // sit on the curve's or the trace's drawn pixels.
-import { test, expect } from "@playwright/test";
+import { test, expect, advance, frames } from "./support.mjs";
 import { wakeTools } from "./tools.mjs";
 
 const URL = "/index.html?preset=resonance&panels=scene+chart+response+transmissibility+phase+controls";
@@ -30,7 +30,7 @@ const widget = (page) => page.locator("washing-machine-sim");
 /** Plays for `ms` then pauses, so the chart holds samples. */
 async function run(page, ms) {
   await widget(page).evaluate((el) => el.play());
-  await page.waitForTimeout(ms);
+  await advance(page, ms);
   await widget(page).evaluate((el) => el.pause());
 }
 
@@ -367,7 +367,7 @@ test.describe("the read-off cursor", () => {
     await page.mouse.move(p.x, p.y);
     const a = await crosshair(page, "chart");
     await w.evaluate((el) => el.play());
-    await page.waitForTimeout(2500);
+    await advance(page, 2500);
     const b = await crosshair(page, "chart");
     await w.evaluate((el) => el.pause());
     expect(b.shown).toBe(true);
@@ -384,7 +384,7 @@ test.describe("the read-off cursor", () => {
     for (let i = 0; i < 5; i++) await page.keyboard.press("Shift+ArrowRight");
     const r = num((await crosshair(page, "response")).text, "r");
     await page.setViewportSize({ width: 390, height: 900 });
-    await page.waitForTimeout(300);
+    await frames(page, 3);
     await expect.poll(async () => {
       const axis = axisFrom(await responseTicks(page));
       return Math.abs((await crosshair(page, "response")).x - axis.xOf(r));
@@ -434,7 +434,7 @@ test("touch: a tap shows the values; a second tap on the cursor sets the drum sp
   expect(after).toBeCloseTo(r, 9);
   // The chart too.
   await w.evaluate((el) => el.play());
-  await page.waitForTimeout(800);
+  await advance(page, 800);
   await w.evaluate((el) => el.pause());
   await w.locator(".chart").scrollIntoViewIfNeeded();
   const pane = await w.evaluate((el) => el.panels.chart.plot.geom.pane1);

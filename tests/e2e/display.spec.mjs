@@ -1,7 +1,7 @@
 // Issue 9: what a student sees must agree with the motion. The spin-up's
 // measured trace against a reference envelope of the exact motion, and
 // undamped resonance shown as growth in proportion to t.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 
 async function ready(page) {
   await page.waitForFunction(() => {

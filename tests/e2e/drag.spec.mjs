@@ -3,7 +3,7 @@
 // The expected Δy is computed from what the page reports: where the scene
 // drew the housing (el.panels.scene.housing(): its bottom, the equilibrium line, pixels per
 // metre, the magnification) and how far the pointer moved, never a constant.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 
 async function ready(page) {
   await page.waitForFunction(() => {

@@ -3,7 +3,7 @@
 // and fallback content. The test server (scripts/serve.mjs) serves dist/ under
 // /csp/ with the strict policy as a real header, and under /csp-no-wasm/
 // without 'wasm-unsafe-eval'.
-import { test, expect } from "@playwright/test";
+import { test, expect, frames } from "./support.mjs";
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
@@ -45,9 +45,8 @@ test.describe("3. strict CSP and Trusted Types", () => {
       await ready(page);
       const t0 = await times(page);
       const playing = await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing && el.visible)); // off-screen widgets rest
-      await page.waitForTimeout(600);
-      const t1 = await times(page);
-      playing.forEach((p, i) => p && expect(t1[i]).toBeGreaterThan(t0[i]));
+      // Each playing widget's own frames move it on, under this policy too.
+      await expect.poll(async () => (await times(page)).every((t, i) => !playing[i] || t > t0[i]), { message: "every playing widget moves on" }).toBe(true);
       expect(playing.some(Boolean)).toBe(true);
       // The adopted stylesheet applied: real colours, canvases sized by CSS (not 300 × 150).
       const look = await page.locator("washing-machine-sim").first().evaluate((el) => {
@@ -115,7 +114,7 @@ test.describe("8. host API: setParams, params, play, pause, reset", () => {
     await w.evaluate((el) => el.pause());
     await expect(w.locator('[data-act="play"]:visible')).toHaveText("Play");
     const parked = await t();
-    await page.waitForTimeout(300);
+    await frames(page, 6);
     expect(await t()).toBe(parked);
     await w.evaluate((el) => el.play());
     await expect(w.locator('[data-act="play"]:visible')).toHaveAttribute("aria-pressed", "true");
@@ -234,7 +233,7 @@ test.describe("2. the single file", () => {
     expect(origin).toBe("null"); // really sandboxed
     const t0 = (await times(inner))[0];
     await expect.poll(async () => (await times(inner))[0]).toBeGreaterThan(t0);
-    await page.waitForTimeout(300);
+    await frames(page, 6); // room for any late request
     expect(urls).toEqual([`${baseURL}/host-sandbox.html`, `${baseURL}/washing-machine-sim.html?preset=resonance&autoplay`]);
     expect(seen.errors).toEqual([]);
   });
@@ -245,7 +244,7 @@ test.describe("2. the single file", () => {
     await page.goto(`${file}?preset=spinup&autoplay`);
     await ready(page);
     await expect.poll(async () => (await times(page))[0]).toBeGreaterThan(0.1);
-    await page.waitForTimeout(300);
+    await frames(page, 6); // room for any late request
     expect(urls).toEqual([`${file}?preset=spinup&autoplay`]);
     await expect(page.locator("washing-machine-sim canvas").first()).toBeVisible();
   });
@@ -304,7 +303,7 @@ canvas { width: 100% !important; height: auto !important; } h3 { font-size: 3rem
   const shoot = async (page, name) => {
     await host(page, `/host-${name}.html`, page_(name));
     await ready(page);
-    await page.waitForTimeout(300);
+    await frames(page, 6);
     return page.locator("washing-machine-sim").screenshot({ animations: "disabled", caret: "hide" });
   };
 

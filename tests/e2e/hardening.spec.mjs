@@ -1,7 +1,7 @@
 // Issue 6, the pages and the element: no link or attribute can run script,
 // stop another widget, restart a run by changing the view, or turn a typo
 // into a number. Every test also fails on any dialog or uncaught page error.
-import { test, expect } from "@playwright/test";
+import { test, expect, advance, frames } from "./support.mjs";
 
 /** Records every dialog (dismissed at once) and uncaught error on the page. */
 function watch(page) {
@@ -63,7 +63,7 @@ test.describe("1. URL state can never run script", () => {
       const w = widget(page);
       await w.hover();
       await w.click({ position: { x: 20, y: 20 } });
-      await page.waitForTimeout(400);
+      await frames(page, 8);
       clean(seen);
       const notice = page.locator("#url-problems");
       await expect(notice).toBeVisible();
@@ -160,7 +160,7 @@ test.describe("3. one widget can never stop the others", () => {
         },
       });
     });
-    await page.waitForTimeout(200);
+    await frames(page, 4);
     const before = await times(page);
     await expect.poll(async () => {
       const now = await times(page);
@@ -169,7 +169,7 @@ test.describe("3. one widget can never stop the others", () => {
     clean(seen);
     await expect(bad.locator(".error")).toContainText("This widget stopped: injected failure");
     const stopped = await simTime(bad);
-    await page.waitForTimeout(200);
+    await frames(page, 4);
     expect(await simTime(bad)).toBe(stopped);
     await expect(bad.locator('[data-act="play"]:visible')).toHaveText("Play");
     // Fixed, and any attribute change (here the view) sets it going again.
@@ -309,8 +309,8 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   await page.goto("/index.html?preset=resonance&damping=0");
   await ready(page, seen);
   const w = widget(page);
-  await expect.poll(() => simTime(w), { timeout: 15_000 }).toBeGreaterThan(1); // ×0.25: 4 s of wall time, more on a loaded machine
-  await page.waitForTimeout(300);
+  await advance(page, 4500); // ×0.25: a little over 1 s of the run, in its own time
+  expect(await simTime(w)).toBeGreaterThan(1);
   const text = await w.evaluate((el) => [...el.shadowRoot.querySelectorAll("[data-out], .msg, .error, [data-live]")].map((e) => e.textContent).join(" | "));
   expect(text).not.toMatch(/\d{7,}/);
   expect(text).not.toMatch(/NaN|Infinity|undefined/);
@@ -322,11 +322,11 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   clean(seen);
 });
 
-test("churn: attributes changed at random on several widgets for 20 s", async ({ page }) => {
-  test.setTimeout(60_000);
+test("churn: 450 attribute changes at random on several widgets, three to a frame", async ({ page }) => {
+  test.setTimeout(120_000);
   const seen = watch(page);
   await fixture(page, seen, ['preset="spin"', 'preset="resonance"', 'preset="beats" panels="scene chart"', 'preset="hop" panels="chart"', 'preset="spinup" panels="response"', 'preset="above" panels="scene controls"']);
-  const report = await page.evaluate(async (seconds) => {
+  const report = await page.evaluate(async (count) => {
     // mulberry32, seeded: the same sequence of changes on every run.
     let seed = 0x5eed6;
     const random = () => {
@@ -361,15 +361,16 @@ test("churn: attributes changed at random on several widgets for 20 s", async ({
     const names = Object.keys(valid);
     const all = [...document.querySelectorAll("washing-machine-sim")];
     let changes = 0;
-    const end = performance.now() + seconds * 1000;
-    while (performance.now() < end) {
+    // A count of changes, not a duration: a loaded machine takes longer over the same ones.
+    while (changes < count) {
       const el = pick(all);
       const name = pick(names);
       const r = random();
       if (r < 0.1) el.removeAttribute(name);
       else el.setAttribute(name, r < 0.45 ? pick(hostile) : pick(valid[name]));
       changes++;
-      if (changes % 3 === 0) await new Promise((ok) => setTimeout(ok, 15 + random() * 40));
+      // The widgets draw a frame between every three changes, some of them a few.
+      if (changes % 3 === 0) for (let f = random() < 0.2 ? 3 : 1; f > 0; f--) await new Promise((ok) => requestAnimationFrame(ok));
     }
     // Leave each widget on screen with a valid view, as an author would end up.
     for (const el of all) {
@@ -377,9 +378,8 @@ test("churn: attributes changed at random on several widgets for 20 s", async ({
       el.setAttribute("time-scale", "1");
     }
     return { changes, halted: all.map((el) => el.halted) };
-  }, 20);
-  // Hundreds of changes (a few per 15–55 ms pause; fewer on a loaded machine, where each costs more).
-  expect(report.changes).toBeGreaterThan(300);
+  }, 450);
+  expect(report.changes).toBe(450);
   await allAdvance(page);
   expect(await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing))).toEqual(Array(6).fill(true));
   clean(seen);
@@ -408,7 +408,7 @@ test("6. the element's API holds against its own events and odd arguments", asyn
   await page.route("**/ready.html", (route) => route.fulfill({ contentType: "text/html", body: html }));
   await page.goto("/ready.html");
   await expect.poll(() => page.evaluate(() => Object.keys(window.readyAt).sort().join())).toBe("gone,paused,plain");
-  await page.waitForTimeout(600);
+  await frames(page, 10);
   const after = await page.evaluate(() => {
     const p = document.getElementById("paused");
     return { ready: window.readyAt, paused: { playing: p.playing, t: p.sim.time }, gone: { connected: window.gone.isConnected, frames: window.gone.frameCount } };
@@ -416,7 +416,7 @@ test("6. the element's API holds against its own events and odd arguments", asyn
   // The event comes once the widget has started: with the parameters set before it, and already playing.
   expect(after.ready.plain).toEqual({ playing: true, damping: 321 });
   expect(after.paused).toEqual({ playing: false, t: 0 });
-  await page.waitForTimeout(500);
+  await frames(page, 10);
   expect(await page.evaluate(() => window.gone.frameCount)).toBe(after.gone.frames); // no more frames
   expect(after.gone.connected).toBe(false);
 

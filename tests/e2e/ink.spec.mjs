@@ -3,7 +3,7 @@
 // them by instrumenting the 2D contexts), against the area of all its
 // canvases. Frames are driven in simulated time (el.frame(1/60)), so the
 // count does not depend on the machine's speed.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 import { INK_COUNTER } from "./ink-counter.mjs";
 
 /** Per frame: device px written, and whole-canvas copies, over `n` frames of 1/60 s from a reset. */

@@ -2,7 +2,7 @@
 // (dist/src/panels/: equation.js, energy.js, transmissibility.js and phase.js, the last two sharing ratio-plot.js) are fetched only by
 // a page whose figures show them, once per page however many do, and a
 // panel added at run time arrives and draws.
-import { test, expect } from "@playwright/test";
+import { test, expect, advance, frames } from "./support.mjs";
 
 const ready = (page) =>
   page.waitForFunction(() => {
@@ -155,7 +155,7 @@ test("a widget taken out while its comparison's module loads has the comparison 
     window.__put = () => parent.append(el);
   });
   await page.waitForResponse("**/src/tools/compare.js");
-  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 100)));
+  await frames(page, 2); // the module is evaluated while the widget is out
   await page.evaluate(() => window.__put());
   await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison.sim.params().damping)).toBe(200);
@@ -168,12 +168,12 @@ test("a comparison whose module comes while the page prints starts with the live
   await page.evaluate(() => document.querySelector("washing-machine-sim").setAttribute("compare-damping", "200"));
   await page.emulateMedia({ media: "print" });
   await page.waitForResponse("**/src/tools/compare.js");
-  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 300)));
+  await frames(page, 4); // the module is evaluated, while printing
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison)).toBeNull(); // it waits for the live run
   await page.emulateMedia({ media: "screen" });
   await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
   // Stepped with the live run, from its state: both at the same simulated time, sample for sample.
-  await page.evaluate(() => new Promise((ok) => setTimeout(ok, 500)));
+  await advance(page, 500);
   const r = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     el.pause();

@@ -6,7 +6,7 @@
 // the state it shows (playing: no fresh widget can be put in a state reached
 // by real frames). Simulated time is driven by the test (el.advance), never
 // by the wall clock; the only waits are for animation frames.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 
 const PANELS = "scene chart response controls equation energy transmissibility phase";
 const SPAN = 2.5; // s of simulated time before hiding: every plot has a trace and a trail

@@ -2,7 +2,7 @@
 // from README.md and served as a host page (the module and pages from dist/
 // under the paths the snippets use), so the documentation cannot drift from
 // what works.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
 import { readFileSync } from "node:fs";
 import { resolve, extname } from "node:path";
 import { pathToFileURL } from "node:url";

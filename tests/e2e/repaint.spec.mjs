@@ -7,7 +7,10 @@
 // jumps and the readout clock are meant to look as they do (the README's
 // Budgets say so); this holds the incremental drawing to its own whole
 // repaint.
-import { test, expect } from "@playwright/test";
+import { test, expect } from "./support.mjs";
+
+// The engine's own requestAnimationFrame here, not the suite's 20 frames/s: it waits on frames by the hundred.
+test.use({ frameRate: 0 });
 
 const PANELS = "scene chart response controls equation energy transmissibility phase";
 

@@ -3,7 +3,7 @@
 // canvases in words, the phone layout, the readouts, the hop flag, the
 // equilibrium jump, the spin-up time, notation as markup, the author's
 // attributes (heading-level, controls), and the ζ text node.
-import { test, expect } from "./support.mjs";
+import { test, expect, advance, frames } from "./support.mjs";
 import { mm } from "../../www/src/numbers.js";
 
 async function ready(page) {
@@ -27,7 +27,7 @@ test.describe("the preset menu", () => {
     const w = widget(page);
     const menu = w.locator('[data-act="preset"]');
     const state = () => w.evaluate((el) => ({ preset: el.preset, value: el.shadowRoot.querySelector('[data-act="preset"]').value, t: el.sim.time }));
-    await page.waitForTimeout(300);
+    await advance(page, 300);
     await menu.focus();
     await page.keyboard.press("ArrowDown");
     await page.keyboard.press("ArrowDown");
@@ -60,7 +60,7 @@ test("reflow at 320 CSS px (400 % zoom): no readout clipped, no page scrolling s
   for (const path of ["/index.html?preset=resonance", "/index.html?preset=hop", "/textbook.html", "/embed.html?preset=spinup&panels=chart+response"]) {
     await page.goto(path);
     await ready(page);
-    await page.waitForTimeout(300);
+    await frames(page, 6);
     if (path.includes("hop")) {
       // The longest readout is the flight's while in the air after a few hops: written then, and held.
       await page.waitForFunction(() => {
@@ -158,7 +158,7 @@ test.describe("the live region and the Play toggle", () => {
     const flags = [];
     for (let i = 0; i < 20; i++) {
       flags.push(await w.locator('[data-out="floor"]').textContent());
-      await page.waitForTimeout(100);
+      await advance(page, 100);
     }
     expect(flags.filter((f) => !f.includes("hops!"))).toEqual([]);
     await expect(w.locator("[data-live]")).toContainText("The machine hops");
@@ -169,7 +169,7 @@ test("canvases in words (at most once a second) and data tables computed by the 
   await page.goto("/index.html?preset=resonance");
   await ready(page);
   const w = widget(page);
-  await page.waitForTimeout(1500);
+  await advance(page, 1500);
   const chart = w.locator(".chart canvas");
   await expect(chart).toHaveAccessibleDescription(/^Δy oscillates ±[\d.]+ mm at 39\.1 rad\/s, lagging the forcing by 90°/);
   await expect(w.locator(".scene canvas")).toHaveAccessibleDescription(/The housing moves up and down about ±[\d.]+ mm \(drawn ×10\)/);

@@ -24,7 +24,7 @@ export const test = base.extend({
   pageClock: [false, { option: true }],
   frameRate: [Number(process.env.WMS_TEST_FPS ?? 20), { option: true }],
   page: async ({ page, pageClock, frameRate }, use) => {
-    if (frameRate > 0) await page.addInitScript(throttleFrames, frameRate);
+    if (frameRate > 0 && !pageClock) await page.addInitScript(throttleFrames, frameRate);
     if (pageClock) {
       await page.clock.install();
       clocked.add(page);
@@ -42,7 +42,7 @@ const clocked = new WeakSet();
  * and the suite's two workers leave the machine room for the tests' own
  * work. The widget integrates the wall time between frames, so its simulated
  * time keeps real time at any frame rate; tests that count real frames
- * (pacing, repaint, ink) ask for `frameRate: 0`, the engine's own.
+ * (pacing, repaint) ask for `frameRate: 0`, the engine's own.
  * @param {number} fps
  */
 function throttleFrames(fps) {
@@ -125,6 +125,51 @@ export async function tick(page, ms) {
         requestAnimationFrame(step);
       }),
     ms,
+  );
+}
+
+/**
+ * Moves every running widget of the page (or frame) on by `ms` of its own
+ * time, now: each one the shared loop would run (playing, on screen, not
+ * stopped or printing) gets the frames of those `ms` at 60 frames/s through
+ * its `frame()`, with the readout clock the loop gives (numbers every 15
+ * frames, words every 60), and then the engine paints one frame of its own.
+ * What the widgets show is the same on any machine; only the wall time it
+ * takes differs. A widget that is paused or parked does not move, as with
+ * the loop.
+ * @param {import("@playwright/test").Page | import("@playwright/test").Frame} where
+ */
+export async function advance(where, ms) {
+  await where.evaluate(async (span) => {
+    const running = [...document.querySelectorAll("washing-machine-sim")].filter(
+      (/** @type {any} */ el) => el.playing && el.visible && el.sim && !el.halted && !el.live,
+    );
+    const n = Math.round((span / 1000) * 60);
+    const w = /** @type {any} */ (window);
+    for (let i = 1; i <= n; i++) {
+      // The readout clock counts on across calls, as the loop's does.
+      const k = (w.__advanced = (w.__advanced ?? 0) + 1);
+      const tick = { readouts: k % 15 === 0, words: k % 60 === 0 };
+      for (const el of running) /** @type {any} */ (el).frame(1 / 60, tick);
+    }
+    await new Promise((done) => requestAnimationFrame(() => done(undefined)));
+  }, ms);
+}
+
+/**
+ * Waits for `n` of the page's own animation frames, however long they take:
+ * for a test that holds that nothing happens while frames go by.
+ * @param {import("@playwright/test").Page | import("@playwright/test").Frame} where
+ */
+export async function frames(where, n) {
+  await where.evaluate(
+    (count) =>
+      new Promise((done) => {
+        let k = 0;
+        const step = () => (++k >= count ? done(undefined) : requestAnimationFrame(step));
+        requestAnimationFrame(step);
+      }),
+    n,
   );
 }
 

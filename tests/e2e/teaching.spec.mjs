@@ -2,7 +2,7 @@
 // the new presets play and show what their notes promise, measured from the
 // motion; the equation panel's numbers follow a change; the `window`
 // attribute fixes the chart's span; the response table downloads.
-import { test, expect } from "./support.mjs";
+import { test, expect, advance as play, frames } from "./support.mjs";
 
 async function ready(page) {
   await page.waitForFunction(() => {
@@ -132,7 +132,7 @@ test("the equation panel typesets the model in MathML, and its numbers follow a 
   // Every line fits the panel, at a desktop's width and at a phone's: long ones wrap between their segments.
   for (const width of [1280, 390]) {
     await page.setViewportSize({ width, height: 900 });
-    await page.waitForTimeout(100);
+    await frames(page, 3);
     const over = await panel.evaluate((p) => {
       const body = p.querySelector(".eq-body");
       const box = body.getBoundingClientRect();
@@ -430,7 +430,10 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   await page.setViewportSize({ width: 390, height: 900 });
   await page.goto("/index.html?preset=free&panels=energy+controls");
   await ready(page);
-  await page.waitForTimeout(1200);
+  // The energy panel's module has come and its canvas has its phone-width box.
+  await expect.poll(() => widget(page).evaluate((el) => !!el.panels.energy?.plot && el.panels.energy.surface.canvas.width > 0), { message: "the energy panel made and sized" }).toBe(true);
+  await frames(page, 3);
+  await play(page, 1200);
   const narrow = await widget(page).evaluate((el) => {
     el.pause();
     return { lines: el.panels.energy?.plot.lines.map((l) => l[0]), words: el.panels.energy?.plot.describe() };
@@ -441,7 +444,7 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   expect(narrow.words).not.toMatch(/—|NaN/);
   expect(narrow.words).not.toContain("whole drum periods");
   await page.setViewportSize({ width: 1280, height: 900 });
-  await page.waitForTimeout(400);
+  await frames(page, 4);
   const wide = await widget(page).evaluate((el) => {
     el.singleStep();
     return el.panels.energy?.plot.lines.map((l) => l[0]);

@@ -1,6 +1,6 @@
 // The widget as a student and a textbook author use it, in headless Chromium
 // against the built dist/ pages.
-import { test, expect } from "./support.mjs";
+import { test, expect, advance, frames } from "./support.mjs";
 import { PRESETS } from "../../www/src/presets.js";
 
 /** Waits until every widget on the page has drawn its first frame. */
@@ -19,7 +19,7 @@ test("the scene's pixels change from frame to frame", async ({ page }) => {
   await page.goto("/index.html?preset=resonance");
   await ready(page);
   const a = await pixels(widget(page), "scene");
-  await page.waitForTimeout(150);
+  await advance(page, 150);
   const b = await pixels(widget(page), "scene");
   expect(a).not.toBe(b);
 });
@@ -50,7 +50,7 @@ test("reset restores the initial picture", async ({ page }) => {
   await ready(page);
   const w = widget(page, 2); // the beats figure: no autoplay
   await w.scrollIntoViewIfNeeded();
-  await page.waitForTimeout(200);
+  await frames(page, 4); // its canvases sized and painted where it now is
   const initial = [await pixels(w, "scene"), await pixels(w, "chart")];
   await w.locator('[data-act="play"]:visible').click();
   await expect.poll(() => simTime(w)).toBeGreaterThan(0.3);
@@ -147,7 +147,7 @@ for (const path of ["/index.html", "/textbook.html"]) {
     await page.goto(path);
     await ready(page);
     await page.mouse.wheel(0, 3000);
-    await page.waitForTimeout(1500);
+    await frames(page, 30); // every widget scrolled past has drawn, and parked or woken
     expect(messages).toEqual([]);
     expect(foreign).toEqual([]);
   });
@@ -163,7 +163,7 @@ test("reduced motion: nothing plays by itself", async ({ page }) => {
   await page.emulateMedia({ reducedMotion: "reduce" });
   await page.goto("/index.html");
   await ready(page);
-  await page.waitForTimeout(300);
+  await frames(page, 6);
   await expect(widget(page).locator('[data-act="play"]:visible')).toHaveText("Play");
   expect(await simTime(widget(page))).toBe(0);
 });
@@ -171,7 +171,7 @@ test("reduced motion: nothing plays by itself", async ({ page }) => {
 test("the chart's data downloads as CSV", async ({ page }) => {
   await page.goto("/index.html?preset=resonance");
   await ready(page);
-  await page.waitForTimeout(500);
+  await advance(page, 500);
   const [download] = await Promise.all([page.waitForEvent("download"), widget(page).locator('[data-act="csv"]').click()]);
   const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString());
   // A commented header lists every parameter with its unit, then the columns.
@@ -193,9 +193,10 @@ test("an off-screen widget stops and resumes where it was", async ({ page }) => 
   const a = widget(page, 0);
   await expect.poll(() => simTime(a)).toBeGreaterThan(0.02);
   await page.locator("h2").last().scrollIntoViewIfNeeded();
-  await page.waitForTimeout(200);
+  await frames(page, 4); // the observer has seen it leave
+  await expect.poll(async () => { const t = await simTime(a); await frames(page, 2); return (await simTime(a)) === t; }, { message: "the widget scrolled away stops" }).toBe(true);
   const parked = await simTime(a);
-  await page.waitForTimeout(400);
+  await frames(page, 10);
   expect(await simTime(a)).toBe(parked);
   await a.scrollIntoViewIfNeeded();
   await expect.poll(() => simTime(a)).toBeGreaterThan(parked);

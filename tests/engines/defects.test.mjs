@@ -1,6 +1,6 @@
 // Issue 10, items 1–3: defects first seen in WebKitGTK, tested in every engine.
 import assert from "node:assert/strict";
-import { test, sleep } from "./harness.mjs";
+import { test } from "./harness.mjs";
 
 // 1. A ResizeObserver loop error at load (about 2 % of loads in WebKitGTK),
 // with a canvas whose backing store missed its box's final size.
@@ -117,7 +117,7 @@ test("θ̇ shows its dot in the HTML readout “drum speed now θ̇”", async (
     dd.previousElementSibling.scrollIntoView({ block: "center" });
     return dd.previousElementSibling.textContent;
   });
-  await sleep(200);
+  await page.frames(3); // scrolled and painted
   const r = await page.eval(thetaRects, "[data-theta-label]");
   assert.ok(r, `a θ in the label ${JSON.stringify(label)}`);
   const shot = await page.screenshot();
@@ -205,7 +205,7 @@ test("scrolled to the bottom, the first click on a slider leaves the page where 
   await page.goto("/index.html?preset=resonance");
   await page.ready();
   await page.eval(() => scrollTo(0, document.scrollingElement.scrollHeight));
-  await sleep(400);
+  await page.frames(6); // the scroll has settled
   const before = await page.eval(() => ({ y: scrollY, max: document.scrollingElement.scrollHeight - innerHeight }));
   assert.ok(before.max > 50 && Math.abs(before.y - before.max) < 1, `the page is scrolled to its end (${JSON.stringify(before)})`);
   // A slider wholly in view, the damping one if it is.
@@ -219,7 +219,7 @@ test("scrolled to the bottom, the first click on a slider leaves the page where 
   assert.ok(slider, "a slider in view at the bottom of the page");
   const { width } = await slider.getRect();
   await page.actions().move({ origin: slider, x: Math.round(width / 4), y: 0 }).click().perform();
-  await sleep(400);
+  await page.frames(6); // what the click would scroll, it has
   const after = await page.eval(() => scrollY);
   assert.equal(after, before.y, `the click scrolled the page by ${after - before.y} px`);
 });

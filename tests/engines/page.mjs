@@ -74,8 +74,12 @@ export class Page {
     return [...injected, ...this.logged];
   }
 
-  /** Polls `fn` in the page until it returns something truthy; fails early on a page error. */
-  async until(fn, { timeout = 15_000, what = String(fn), args = [] } = {}) {
+  /**
+   * Polls `fn` in the page until it returns something truthy; fails early on
+   * a page error. The timeout is generous (a loaded machine, three engines
+   * side by side): it only bounds how long a failure takes to be reported.
+   */
+  async until(fn, { timeout = 60_000, what = String(fn), args = [] } = {}) {
     const t0 = Date.now();
     for (;;) {
       const v = await this.eval(fn, ...args);
@@ -85,6 +89,19 @@ export class Page {
       if (Date.now() - t0 > timeout) throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}`);
       await sleep(50);
     }
+  }
+
+  /**
+   * Waits for `n` of the page's own animation frames, however long they take
+   * (for a check that nothing happens while frames go by, or that the engine
+   * has painted).
+   */
+  async frames(n) {
+    await this.driver.executeAsyncScript(
+      "const done = arguments[arguments.length - 1]; let k = 0; const n = arguments[0];" +
+        "const step = () => (++k >= n ? done(null) : requestAnimationFrame(step)); requestAnimationFrame(step);",
+      n,
+    );
   }
 
   /** Waits until every widget in the page (or frame) has its simulation and a first frame. */

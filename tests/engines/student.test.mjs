@@ -7,7 +7,7 @@
 import assert from "node:assert/strict";
 import { PRESETS } from "../../www/src/presets.js";
 import { Key } from "selenium-webdriver";
-import { test, sleep } from "./harness.mjs";
+import { test } from "./harness.mjs";
 
 const simTime = (page, i = 0) => page.widget((el) => el.sim.time, i);
 /** Whether a play button says it is playing (aria-pressed="true"). */
@@ -37,9 +37,9 @@ for (const path of ["/index.html", "/textbook.html", "/embed.html?autoplay", "/c
     await page.goto(path);
     await page.ready();
     await page.eval(() => scrollTo(0, document.scrollingElement.scrollHeight));
-    await sleep(1500);
-    const blank = await page.eval(() =>
-      [...document.querySelectorAll("washing-machine-sim")].flatMap((el, i) =>
+    const blanks = () =>
+      page.eval(() =>
+        [...document.querySelectorAll("washing-machine-sim")].flatMap((el, i) =>
         [...el.shadowRoot.querySelectorAll("canvas")]
           .filter((c) => c.getClientRects().length > 0)
           .filter((c) => {
@@ -48,9 +48,16 @@ for (const path of ["/index.html", "/textbook.html", "/embed.html?autoplay", "/c
             return true;
           })
           .map((c) => `widget ${i}: ${c.getAttribute("aria-label")}`),
-      ),
-    );
-    assert.deepEqual(blank, [], "canvases with nothing drawn");
+        ),
+      );
+    // Each widget scrolled into view sizes and paints its canvases within a few frames of its own.
+    await page.frames(10);
+    let blank = await blanks();
+    for (let tries = 0; blank.length && tries < 20; tries++) {
+      await page.frames(5);
+      blank = await blanks();
+    }
+    assert.deepEqual(blank, [], "canvases with nothing drawn, after 110 frames");
   });
 }
 
@@ -63,7 +70,7 @@ test("Play and Pause stop and resume simulated time", async (page) => {
   await button.click();
   assert.equal(await pressed(button), false, "paused");
   const t = await simTime(page);
-  await sleep(400);
+  await page.frames(10);
   assert.equal(await simTime(page), t, "time stands still while paused");
   await button.click();
   assert.equal(await pressed(button), true, "playing again");
@@ -180,7 +187,7 @@ test("a host page's dark theme turns the widget dark, and back", async (page) =>
   const light = luminance(await page.screenshot(), rect, rect.dpr);
   await page.eval(() => document.documentElement.setAttribute("data-theme", "dark"));
   await page.until(() => document.querySelector("washing-machine-sim").theme === "dark", { what: "the widget to follow the host's theme" });
-  await sleep(300);
+  await page.frames(3); // repainted in it
   const dark = luminance(await page.screenshot(), rect, rect.dpr);
   await page.eval(() => document.documentElement.setAttribute("data-theme", "light"));
   await page.until(() => document.querySelector("washing-machine-sim").theme === "light", { what: "the widget to turn light again" });
@@ -196,7 +203,7 @@ test("embed.html in an LMS's frame tells its height and runs", async (page) => {
   // The height settles once the widget has its layout; then the frame is exactly as tall as its document.
   let h = 0;
   for (let i = 0; i < 40; i++) {
-    await sleep(250);
+    await page.frames(8);
     const now = await page.eval(() => (Math.abs(document.getElementById("figure").getBoundingClientRect().height - window.lastHeight) < 1 ? window.lastHeight : 0));
     if (now && now === h) break;
     h = now;
@@ -224,7 +231,7 @@ test("a hostile link is refused with a visible message, and nothing it carries r
   // Hover and click on the widget: an alert would stop the next command with "unexpected alert open".
   const host = await page.eval(() => document.querySelector("washing-machine-sim"));
   await page.actions().move({ origin: host }).click().perform();
-  await sleep(300);
+  await page.frames(6);
   const after = await page.widget((el) => ({ attrs: el.getAttributeNames(), imgs: el.shadowRoot.querySelectorAll("img").length, t: el.sim.time }));
   assert.deepEqual(after.attrs.filter((n) => n.startsWith("on") || n === "style"), []);
   assert.equal(after.imgs, 0);

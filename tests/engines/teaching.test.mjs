@@ -23,6 +23,9 @@ function pace(page, ms) {
 test("at 3 frames/s simulated time keeps up with real time; at 1 frame/s the widget says how far behind it is", async (page) => {
   await page.goto("/__engines/slow.html?interval=300");
   await page.ready();
+  // Real frames from a timer here (WebDriver has no clock to drive): what is
+  // asserted holds at any speed, measured between frames by their own
+  // timestamps; a loaded machine only delays the timer's frames.
   await sleep(1000); // past the start (its first frame is a nominal 1/60 s)
   const frames = await page.eval(() => typeof window.__frameAt);
   assert.equal(frames, "number", "the page's frames come from the slow timer");
@@ -96,7 +99,7 @@ test("dragging the housing with the mouse sets Δy(0) by the pointer's travel an
   await page.until(() => document.querySelector("washing-machine-sim").panels.scene.housing(), { what: "the housing drawn" });
   const canvas = await page.part(".scene canvas");
   await page.driver.executeScript("arguments[0].scrollIntoView({ block: 'center' })", canvas);
-  await sleep(300);
+  await page.frames(3);
   const g = await page.widget((el) => {
     el.pause(); // the housing stays where it is read
     el.draw();
@@ -109,7 +112,7 @@ test("dragging the housing with the mouse sets Δy(0) by the pointer's travel an
   const dx = Math.round(g.x - g.cx);
   const dy = Math.round(g.y - g.cy);
   await page.actions().move({ origin: canvas, x: dx, y: dy }).press().move({ origin: canvas, x: dx, y: dy - 10 }).move({ origin: canvas, x: dx, y: dy - lift }).release().perform();
-  await sleep(200);
+  await page.frames(3);
   const after = await page.widget((el) => ({ y0: el.params().initialDisplacement, v0: el.params().initialVelocity, playing: el.playing }));
   // Grabbed where it was drawn (Δy then, rounded to whole px by the driver), lifted by 20 px.
   const want = Math.min(g.shown + lift * g.perPx, g.limit);
@@ -155,7 +158,7 @@ test("the read-off cursor: hover, arrow keys and Enter on the response plot, aga
   // Keys on the focused plot: Right moves it to a larger r, said in the live region.
   await page.driver.executeScript("arguments[0].focus()", canvas);
   await page.actions().sendKeys("\uE014").perform(); // ArrowRight
-  await sleep(150);
+  await page.frames(2);
   const r1 = await check();
   assert.ok(r1 > r0, `ArrowRight moved r from ${r0} to ${r1}`);
   const said = await page.widget((el) => el.shadowRoot.querySelector("[aria-live]").textContent);
