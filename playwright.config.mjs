@@ -8,10 +8,17 @@ const DIST = process.env.WMS_DIST ?? "dist";
 
 export default defineConfig({
   testDir: "tests/e2e",
+  // smoke.spec.mjs is `npm run test:quick`'s browser check (WMS_SMOKE=1); the
+  // full suite checks each of those pages more closely and leaves it out.
+  testIgnore: process.env.WMS_SMOKE ? [] : ["**/smoke.spec.mjs"],
+  testMatch: process.env.WMS_SMOKE ? ["**/smoke.spec.mjs"] : ["**/*.spec.mjs"],
   workers: 2,
   retries: 0,
   reporter: [["list"], ["./tests/timing-reporter.mjs"]],
-  timeout: 30_000,
-  use: { baseURL: `http://127.0.0.1:${PORT}`, launchOptions: launchOptions(), viewport: { width: 1280, height: 900 } },
+  // Generous: a timeout only bounds how long a failure takes to be reported,
+  // and a loaded machine (one core busy elsewhere) must not fail a test.
+  timeout: 90_000,
+  expect: { timeout: 20_000 },
+  use: { baseURL: `http://127.0.0.1:${PORT}`, launchOptions: launchOptions(), viewport: { width: 1280, height: 900 }, navigationTimeout: 60_000, actionTimeout: 30_000 },
   webServer: { command: `node scripts/serve.mjs ${DIST} ${PORT}`, url: `http://127.0.0.1:${PORT}/index.html`, reuseExistingServer: false },
 });

@@ -14,6 +14,6 @@ stage clippy check -- cargo clippy --quiet --all-targets -- -D warnings
 stage build check -- bash scripts/build.sh
 stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
 stage native cargo -- cargo test --quiet
-stage node node --needs build -- node --test tests/js/
-stage smoke report --needs build -- env CHROME_PATH="$(find_chromium)" node_modules/.bin/playwright test tests/e2e/smoke.spec.mjs
+stage node node --needs build -- node --test --test-concurrency=2 tests/js/
+stage smoke report --needs build -- env WMS_SMOKE=1 CHROME_PATH="$(find_chromium)" node_modules/.bin/playwright test
 summary

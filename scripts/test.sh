@@ -51,7 +51,7 @@ fi
 stage build check --needs provision -- bash scripts/build.sh
 # After the build: the type check reads the generated www/pkg/*.d.ts.
 stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
-stage node node --needs build -- node --test tests/js/
+stage node node --needs build -- node --test --test-concurrency=2 tests/js/
 playwright() { CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test "$@"; }
 stage playwright report --needs build -- playwright
 stage engines report --needs build -- bash scripts/test-engines.sh

@@ -2,7 +2,7 @@
 // from node_modules, nothing fetched) on every page, light and dark, desktop
 // and phone widths, the widgets' open shadow roots included. WCAG 2.2 A/AA
 // and best-practice rules: zero violations.
-import { test, expect, ready, tick } from "./support.mjs";
+import { test, expect, ready, advance } from "./support.mjs";
 import { createRequire } from "node:module";
 
 const AXE = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
@@ -53,7 +53,7 @@ test("axe: a dark widget on a light page (theme attribute), playing", async ({ p
   await page.emulateMedia({ colorScheme: "light" });
   await page.goto("/embed.html?preset=hop&theme=dark&autoplay");
   await ready(page);
-  await tick(page, 400); // a few frames of the run
+  await advance(page, 400); // a few frames of the run
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").theme)).toBe("dark");
   expect(await violations(page)).toEqual([]);
 });

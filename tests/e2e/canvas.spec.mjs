@@ -3,18 +3,12 @@
 // they draw them), the strip chart's scrolling by copy against a full
 // repaint, fixed axes, the ghost and the static sag. Screenshots of what was
 // checked go to screenshots/canvas/ (ignored by git).
-import { test, expect } from "./support.mjs";
+import { test, expect, ready } from "./support.mjs";
 import { mkdirSync } from "node:fs";
 
 const SHOTS = "screenshots/canvas"; // ignored by git; test-results/ is emptied by each run
 mkdirSync(SHOTS, { recursive: true });
 
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 const frames = (page, n = 3) => page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
 /** Every canvas's backing size against its CSS box × devicePixelRatio. */

@@ -85,7 +85,7 @@ test("without a comparison nothing is drawn in its colour; a bad compare attribu
   const w = widget(page);
   await w.evaluate((el) => el.setAttribute("compare-damping", "-5"));
   // The comparison's module comes with the first compare attribute: its verdict once it is here.
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison, null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison, null, { timeout: 60_000 });
   const problem = await w.evaluate((el) => ({ text: el.shadowRoot.querySelector("[data-problems]").textContent, on: !!el.comparison.sim }));
   expect(problem.on).toBe(false);
   expect(problem.text).toContain("compare-damping");

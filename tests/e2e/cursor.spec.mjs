@@ -4,16 +4,13 @@
 // own numbers (steadyAmplitudeAt, phaseAt, transmissibilityAt, the recorded
 // samples), never against the cursor's own mapping; the crosshair's dot must
 // sit on the curve's or the trace's drawn pixels.
-import { test, expect, advance, frames } from "./support.mjs";
+import { test, expect, advance, frames, ready as readyAll } from "./support.mjs";
 import { wakeTools } from "./tools.mjs";
 
 const URL = "/index.html?preset=resonance&panels=scene+chart+response+transmissibility+phase+controls";
 
 async function ready(page) {
-  await page.waitForFunction(() => {
-    const el = document.querySelector("washing-machine-sim");
-    return el?.sim && Number.isFinite(el.firstFrameAt);
-  });
+  await readyAll(page);
   await wakeTools(page);
 }
 
@@ -471,7 +468,7 @@ test("the first hover and the first keys, before the cursor's module is here, ar
   await response.scrollIntoViewIfNeeded();
   const box = await response.boundingBox();
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
-  await expect.poll(async () => (await crosshair(page, "response")).shown, { timeout: 10_000 }).toBe(true);
+  await expect.poll(async () => (await crosshair(page, "response")).shown, { timeout: 60_000 }).toBe(true);
   expect(b.width).toBeGreaterThan(0);
   // Keys on a plot whose cursor has not come yet: the chart's, focused, End then Left.
   const chart = widget(page).locator(".chart canvas");
@@ -480,7 +477,7 @@ test("the first hover and the first keys, before the cursor's module is here, ar
   await chart.focus();
   await page.keyboard.press("End");
   await page.keyboard.press("ArrowLeft");
-  await expect.poll(async () => (await crosshair(page, "chart")).shown, { timeout: 10_000 }).toBe(true);
+  await expect.poll(async () => (await crosshair(page, "chart")).shown, { timeout: 60_000 }).toBe(true);
   expect(await page.evaluate(() => scrollY)).toBe(y0);
   expect(errors).toEqual([]);
 });

@@ -1,14 +1,8 @@
 // Issue 9: what a student sees must agree with the motion. The spin-up's
 // measured trace against a reference envelope of the exact motion, and
 // undamped resonance shown as growth in proportion to t.
-import { test, expect } from "./support.mjs";
+import { test, expect, ready } from "./support.mjs";
 
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 const widget = (page, i = 0) => page.locator("washing-machine-sim").nth(i);
 
 test("spin-up: the measured trace follows the envelope of the motion, and the ring is its latest point", async ({ page }) => {

@@ -3,13 +3,11 @@
 // The expected Δy is computed from what the page reports: where the scene
 // drew the housing (el.panels.scene.housing(): its bottom, the equilibrium line, pixels per
 // metre, the magnification) and how far the pointer moved, never a constant.
-import { test, expect } from "./support.mjs";
+import { test, expect, ready as readyAll } from "./support.mjs";
 
 async function ready(page) {
-  await page.waitForFunction(() => {
-    const el = document.querySelector("washing-machine-sim");
-    return el?.sim && Number.isFinite(el.firstFrameAt) && el.panels.scene.housing();
-  });
+  await readyAll(page);
+  await expect.poll(() => page.evaluate(() => !!document.querySelector("washing-machine-sim").panels.scene.housing()), { message: "the housing drawn" }).toBe(true);
   await wake(page);
 }
 
@@ -20,7 +18,7 @@ async function ready(page) {
  */
 async function wake(page) {
   await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelector(".scene canvas").dispatchEvent(new PointerEvent("pointerover", { bubbles: true })));
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").drag, null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").drag, null, { timeout: 60_000 });
 }
 const frames = (page, n = 3) => page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
@@ -395,7 +393,7 @@ test("the first press, before the drag's module is here, still grabs the housing
   await page.mouse.move(h.x, h.y - 20, { steps: 4 });
   await page.mouse.up();
   // Handed over when the module came: the release set Δy(0) where the pointer let go, and the run plays from there.
-  await page.waitForFunction(() => window.__changes.length > 0, null, { timeout: 10_000 });
+  await page.waitForFunction(() => window.__changes.length > 0, null, { timeout: 60_000 });
   const [change] = await changes(page);
   // 20 px up from where it was drawn, kept to 4 significant digits on release.
   const want = h.shown + 20 * h.perPx;

@@ -3,7 +3,7 @@
 // and fallback content. The test server (scripts/serve.mjs) serves dist/ under
 // /csp/ with the strict policy as a real header, and under /csp-no-wasm/
 // without 'wasm-unsafe-eval'.
-import { test, expect, frames } from "./support.mjs";
+import { test, expect, ready, frames } from "./support.mjs";
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
@@ -21,13 +21,6 @@ async function watch(page) {
   return seen;
 }
 
-/** Waits until every widget in `frame` (a Page or Frame) has drawn its first frame. */
-async function ready(frame) {
-  await frame.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 /** The page's (first) iframe's Frame, once it is attached. */
 async function innerFrame(page) {
   const frame = await (await page.waitForSelector("iframe")).contentFrame();

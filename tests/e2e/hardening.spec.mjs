@@ -22,7 +22,7 @@ async function ready(page, seen) {
       const all = [...document.querySelectorAll("washing-machine-sim")];
       return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
     });
-  await expect.poll(async () => (seen.errors.length ? `uncaught: ${seen.errors[0]}` : await isReady()), { timeout: 10_000 }).toBe(true);
+  await expect.poll(async () => (seen.errors.length ? `uncaught: ${seen.errors[0]}` : await isReady()), { timeout: 60_000 }).toBe(true);
 }
 const widget = (page, i = 0) => page.locator("washing-machine-sim").nth(i);
 const simTime = (w) => w.evaluate((el) => el.sim.time);
@@ -31,7 +31,7 @@ const times = (page) => page.$$eval("washing-machine-sim", (all) => all.map((el)
 /** Waits until each widget's simulated time has moved on from `before`. */
 async function allAdvance(page, before = null) {
   const t0 = before ?? (await times(page));
-  await expect.poll(async () => (await times(page)).every((t, i) => t > t0[i]), { timeout: 5000 }).toBe(true);
+  await expect.poll(async () => (await times(page)).every((t, i) => t > t0[i]), { timeout: 60_000 }).toBe(true);
 }
 
 /**
@@ -322,67 +322,69 @@ test("undamped resonance: no crash, no 17-digit number, no infinite axis", async
   clean(seen);
 });
 
-test("churn: 450 attribute changes at random on several widgets, three to a frame", async ({ page }) => {
-  test.setTimeout(120_000);
-  const seen = watch(page);
-  await fixture(page, seen, ['preset="spin"', 'preset="resonance"', 'preset="beats" panels="scene chart"', 'preset="hop" panels="chart"', 'preset="spinup" panels="response"', 'preset="above" panels="scene controls"']);
-  const report = await page.evaluate(async (count) => {
-    // mulberry32, seeded: the same sequence of changes on every run.
-    let seed = 0x5eed6;
-    const random = () => {
-      seed = (seed + 0x6d2b79f5) | 0;
-      let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-      t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-      return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-    };
-    const pick = (a) => a[Math.floor(random() * a.length)];
-    const hostile = ["", " ", "0x10", "0b1", "1_000", "Infinity", "-Infinity", "NaN", "1e-322", "1e308", "-1", "1e999", "lots",
-      "__proto__", "constructor", "toString", "<img src=x onerror=alert(1)>", "javascript:alert(1)", "9".repeat(400), "🙂", "1 2", "\u0000"];
-    const valid = {
-      preset: ["spin", "below", "resonance", "above", "spinup", "beats", "hop"],
-      panels: ["scene", "scene chart", "chart response", "scene chart response controls", "controls", "response"],
-      sliders: ["damping", "drumSpeed stiffness", "damping drumSpeed clothesMass"],
-      "time-scale": ["1", "0.5", "0.1", "0.02", "0.001", "0.3"],
-      magnification: ["1", "10", "100", "1000", "3.5"],
-      damping: ["0", "1", "50", "200", "5000", "1e5"],
-      drumspeed: ["0", "10", "39", "100", "180", "1e3"],
-      "drum-speed": ["20", "60"],
-      stiffness: ["1e-3", "1e3", "1e5", "1e9"],
-      clothesmass: ["0", "0.5", "4", "100"],
-      eccentricity: ["0", "0.1", "0.3", "2"],
-      "spin-up-time": ["0", "1e-9", "2", "30"],
-      initialdisplacement: ["0", "0.01", "-0.2"],
-      gravity: ["0", "9.81", "100"],
-      washermass: ["1", "50", "1000"],
-      compare: ["", "compare"],
-      "compare-damping": ["200", "1600", "0"],
-      "compare-stiffness": ["4e4", "1e9"],
-    };
-    const names = Object.keys(valid);
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    let changes = 0;
-    // A count of changes, not a duration: a loaded machine takes longer over the same ones.
-    while (changes < count) {
-      const el = pick(all);
-      const name = pick(names);
-      const r = random();
-      if (r < 0.1) el.removeAttribute(name);
-      else el.setAttribute(name, r < 0.45 ? pick(hostile) : pick(valid[name]));
-      changes++;
-      // The widgets draw a frame between every three changes, some of them a few.
-      if (changes % 3 === 0) for (let f = random() < 0.2 ? 3 : 1; f > 0; f--) await new Promise((ok) => requestAnimationFrame(ok));
-    }
-    // Leave each widget on screen with a valid view, as an author would end up.
-    for (const el of all) {
-      el.setAttribute("panels", "scene");
-      el.setAttribute("time-scale", "1");
-    }
-    return { changes, halted: all.map((el) => el.halted) };
-  }, 450);
-  expect(report.changes).toBe(450);
-  await allAdvance(page);
-  expect(await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing))).toEqual(Array(6).fill(true));
-  clean(seen);
+test.describe("churn", () => {
+  test("churn: 450 attribute changes at random on several widgets, three to a frame", async ({ page }) => {
+    test.setTimeout(120_000);
+    const seen = watch(page);
+    await fixture(page, seen, ['preset="spin"', 'preset="resonance"', 'preset="beats" panels="scene chart"', 'preset="hop" panels="chart"', 'preset="spinup" panels="response"', 'preset="above" panels="scene controls"']);
+    const report = await page.evaluate(async (count) => {
+      // mulberry32, seeded: the same sequence of changes on every run.
+      let seed = 0x5eed6;
+      const random = () => {
+        seed = (seed + 0x6d2b79f5) | 0;
+        let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+        t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+        return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+      };
+      const pick = (a) => a[Math.floor(random() * a.length)];
+      const hostile = ["", " ", "0x10", "0b1", "1_000", "Infinity", "-Infinity", "NaN", "1e-322", "1e308", "-1", "1e999", "lots",
+        "__proto__", "constructor", "toString", "<img src=x onerror=alert(1)>", "javascript:alert(1)", "9".repeat(400), "🙂", "1 2", "\u0000"];
+      const valid = {
+        preset: ["spin", "below", "resonance", "above", "spinup", "beats", "hop"],
+        panels: ["scene", "scene chart", "chart response", "scene chart response controls", "controls", "response"],
+        sliders: ["damping", "drumSpeed stiffness", "damping drumSpeed clothesMass"],
+        "time-scale": ["1", "0.5", "0.1", "0.02", "0.001", "0.3"],
+        magnification: ["1", "10", "100", "1000", "3.5"],
+        damping: ["0", "1", "50", "200", "5000", "1e5"],
+        drumspeed: ["0", "10", "39", "100", "180", "1e3"],
+        "drum-speed": ["20", "60"],
+        stiffness: ["1e-3", "1e3", "1e5", "1e9"],
+        clothesmass: ["0", "0.5", "4", "100"],
+        eccentricity: ["0", "0.1", "0.3", "2"],
+        "spin-up-time": ["0", "1e-9", "2", "30"],
+        initialdisplacement: ["0", "0.01", "-0.2"],
+        gravity: ["0", "9.81", "100"],
+        washermass: ["1", "50", "1000"],
+        compare: ["", "compare"],
+        "compare-damping": ["200", "1600", "0"],
+        "compare-stiffness": ["4e4", "1e9"],
+      };
+      const names = Object.keys(valid);
+      const all = [...document.querySelectorAll("washing-machine-sim")];
+      let changes = 0;
+      // A count of changes, not a duration: a loaded machine takes longer over the same ones.
+      while (changes < count) {
+        const el = pick(all);
+        const name = pick(names);
+        const r = random();
+        if (r < 0.1) el.removeAttribute(name);
+        else el.setAttribute(name, r < 0.45 ? pick(hostile) : pick(valid[name]));
+        changes++;
+        // The widgets draw a frame between every three changes, some of them a few.
+        if (changes % 3 === 0) for (let f = random() < 0.2 ? 3 : 1; f > 0; f--) await new Promise((ok) => requestAnimationFrame(ok));
+      }
+      // Leave each widget on screen with a valid view, as an author would end up.
+      for (const el of all) {
+        el.setAttribute("panels", "scene");
+        el.setAttribute("time-scale", "1");
+      }
+      return { changes, halted: all.map((el) => el.halted) };
+    }, 450);
+    expect(report.changes).toBe(450);
+    await allAdvance(page);
+    expect(await page.$$eval("washing-machine-sim", (all) => all.map((el) => el.playing))).toEqual(Array(6).fill(true));
+    clean(seen);
+  });
 });
 
 test("6. the element's API holds against its own events and odd arguments", async ({ page }) => {

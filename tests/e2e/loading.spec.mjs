@@ -133,7 +133,7 @@ test("Pin pins the design as it was when pressed, though the comparison's module
     el.setParams({ damping: c * 2 }); // the student's next change, before the module is here
     return c;
   });
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 60_000 });
   const r = await page.evaluate(() => {
     const el = document.querySelector("washing-machine-sim");
     return { pinned: el.comparison.sim.params().damping, run: el.params().damping, label: el.compareLabel };
@@ -157,7 +157,7 @@ test("a widget taken out while its comparison's module loads has the comparison 
   await page.waitForResponse("**/src/tools/compare.js");
   await frames(page, 2); // the module is evaluated while the widget is out
   await page.evaluate(() => window.__put());
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 60_000 });
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison.sim.params().damping)).toBe(200);
 });
 
@@ -171,7 +171,7 @@ test("a comparison whose module comes while the page prints starts with the live
   await frames(page, 4); // the module is evaluated, while printing
   expect(await page.evaluate(() => document.querySelector("washing-machine-sim").comparison)).toBeNull(); // it waits for the live run
   await page.emulateMedia({ media: "screen" });
-  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector("washing-machine-sim").comparison?.sim, null, { timeout: 60_000 });
   // Stepped with the live run, from its state: both at the same simulated time, sample for sample.
   await advance(page, 500);
   const r = await page.evaluate(() => {

@@ -2,7 +2,7 @@
 // from README.md and served as a host page (the module and pages from dist/
 // under the paths the snippets use), so the documentation cannot drift from
 // what works.
-import { test, expect } from "./support.mjs";
+import { test, expect, ready } from "./support.mjs";
 import { readFileSync } from "node:fs";
 import { resolve, extname } from "node:path";
 import { pathToFileURL } from "node:url";
@@ -35,12 +35,6 @@ async function mountDist(page, prefix) {
 async function open(page, url, html, headers = {}) {
   await page.route(url, (route) => route.fulfill({ contentType: "text/html", body: `<!doctype html><meta charset="utf-8"><title>host</title>\n${html}`, headers }));
   await page.goto(url);
-}
-async function ready(frame) {
-  await frame.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
 }
 /** The page's (first) iframe's Frame, once it is attached. */
 async function innerFrame(page) {

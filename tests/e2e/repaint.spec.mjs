@@ -9,9 +9,6 @@
 // repaint.
 import { test, expect } from "./support.mjs";
 
-// The engine's own requestAnimationFrame here, not the suite's 20 frames/s: it waits on frames by the hundred.
-test.use({ frameRate: 0 });
-
 const PANELS = "scene chart response controls equation energy transmissibility phase";
 
 for (const dpr of [1, 2]) {

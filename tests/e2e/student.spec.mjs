@@ -3,15 +3,9 @@
 // canvases in words, the phone layout, the readouts, the hop flag, the
 // equilibrium jump, the spin-up time, notation as markup, the author's
 // attributes (heading-level, controls), and the ζ text node.
-import { test, expect, advance, frames } from "./support.mjs";
+import { test, expect, ready, advance, frames } from "./support.mjs";
 import { mm } from "../../www/src/numbers.js";
 
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 const widget = (page, i = 0) => page.locator("washing-machine-sim").nth(i);
 async function host(page, path, body) {
   const html = `<!doctype html><html lang="en"><meta charset="utf-8"><title>host</title><main>${body}</main><script type="module" src="/washing-machine-sim.js"></script>`;

@@ -1,15 +1,17 @@
 // What the browser specs share: waiting for the widgets with a message that
 // names what was awaited, collecting page errors, and moving the page's time
-// on without waiting for the wall clock.
+// on without waiting for the wall clock. No test sleeps:
 //
-// Time. A test that needs the run to move on does not sleep: `tick(page, ms)`
-// advances the page's own clock when the test has installed Playwright's
-// (`page.clock.install()`, through `test.use({ pageClock: true })` below),
-// firing every animation frame and timer of those `ms` as fast as the machine
-// can, so a loaded machine takes longer but sees exactly the same frames.
-// Without the installed clock it waits until the page's requestAnimationFrame
-// has run for `ms` of the page's own time (however long that takes on the
-// wall), so it too asks for frames, never for a pace.
+//   advance(page, ms)  runs the running widgets' own frames for `ms` of their
+//                      time, now (the widget's frame stepping): the same
+//                      motion on an idle machine and a loaded one;
+//   frames(page, n)    waits for n of the page's own animation frames, for a
+//                      check that nothing moves while frames go by, or that
+//                      the engine has painted;
+//   tick(page, ms)     with `test.use({ pageClock: true })`, runs Playwright's
+//                      clock on by `ms`, firing every timer and frame of that
+//                      span at once (for what runs on timers: the notebook
+//                      module's sample sync, the pace of slow frames).
 import { test as base, expect } from "@playwright/test";
 
 export { expect };
@@ -22,9 +24,7 @@ export { expect };
  */
 export const test = base.extend({
   pageClock: [false, { option: true }],
-  frameRate: [Number(process.env.WMS_TEST_FPS ?? 20), { option: true }],
-  page: async ({ page, pageClock, frameRate }, use) => {
-    if (frameRate > 0 && !pageClock) await page.addInitScript(throttleFrames, frameRate);
+  page: async ({ page, pageClock }, use) => {
     if (pageClock) {
       await page.clock.install();
       clocked.add(page);
@@ -34,54 +34,6 @@ export const test = base.extend({
 });
 /** The pages whose clock is Playwright's. @type {WeakSet<import("@playwright/test").Page>} */
 const clocked = new WeakSet();
-
-/**
- * The page's requestAnimationFrame at `fps` frames a second at most (in every
- * frame and worker of the page): the engine draws only when asked, so a page
- * that animates costs a third of the CPU at 20 frames/s that it does at 60,
- * and the suite's two workers leave the machine room for the tests' own
- * work. The widget integrates the wall time between frames, so its simulated
- * time keeps real time at any frame rate; tests that count real frames
- * (pacing, repaint) ask for `frameRate: 0`, the engine's own.
- * @param {number} fps
- */
-function throttleFrames(fps) {
-  const nativeFrame = window.requestAnimationFrame.bind(window);
-  const gap = 1000 / fps;
-  /** @type {Map<number, FrameRequestCallback>} */
-  const queue = new Map();
-  let id = 0;
-  let last = -Infinity;
-  let scheduled = false;
-  const run = (/** @type {number} */ now) => {
-    scheduled = false;
-    last = now;
-    const due = [...queue.values()];
-    queue.clear();
-    for (const cb of due) {
-      try {
-        cb(now);
-      } catch (e) {
-        setTimeout(() => {
-          throw e; // reported as the page's own uncaught error, as a native frame's would be
-        });
-      }
-    }
-  };
-  const schedule = () => {
-    if (scheduled) return;
-    scheduled = true;
-    const wait = last + gap - performance.now();
-    if (wait <= 1) nativeFrame(run);
-    else setTimeout(() => nativeFrame(run), wait);
-  };
-  window.requestAnimationFrame = (cb) => {
-    queue.set(++id, cb);
-    schedule();
-    return id;
-  };
-  window.cancelAnimationFrame = (handle) => void queue.delete(handle);
-}
 
 /** How long a page may take to load and start its widgets on a busy machine. */
 export const READY_MS = 60_000;
@@ -108,24 +60,13 @@ export async function ready(where, { count = 1, timeout = READY_MS } = {}) {
 }
 
 /**
- * Moves the page's time on by `ms`: with the installed clock, at once (every
- * frame and timer fired); without it, by waiting for the page's own frames.
+ * Runs the page's clock (Playwright's, with `test.use({ pageClock: true })`)
+ * on by `ms`, firing every timer and animation frame of the span at once.
  * @param {import("@playwright/test").Page} page
  */
 export async function tick(page, ms) {
-  if (clocked.has(page)) {
-    await page.clock.runFor(ms);
-    return;
-  }
-  await page.evaluate(
-    (span) =>
-      new Promise((done) => {
-        const start = performance.now();
-        const step = (now) => (now - start >= span ? done(undefined) : requestAnimationFrame(step));
-        requestAnimationFrame(step);
-      }),
-    ms,
-  );
+  if (!clocked.has(page)) throw new Error("tick() needs the page's clock: test.use({ pageClock: true })");
+  await page.clock.runFor(ms);
 }
 
 /**

@@ -2,14 +2,8 @@
 // the new presets play and show what their notes promise, measured from the
 // motion; the equation panel's numbers follow a change; the `window`
 // attribute fixes the chart's span; the response table downloads.
-import { test, expect, advance as play, frames } from "./support.mjs";
+import { test, expect, ready, advance as play, frames } from "./support.mjs";
 
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 const widget = (page) => page.locator("washing-machine-sim").first();
 
 /** Runs the widget's own loop body for `seconds` of simulated time, paused, in 60 frames/s steps. */

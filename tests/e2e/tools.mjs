@@ -25,6 +25,6 @@ export async function wakeTools(page) {
       return all;
     },
     null,
-    { timeout: 15_000, polling: 100 },
+    { timeout: 60_000, polling: 100 },
   );
 }

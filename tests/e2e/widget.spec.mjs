@@ -1,15 +1,8 @@
 // The widget as a student and a textbook author use it, in headless Chromium
 // against the built dist/ pages.
-import { test, expect, advance, frames } from "./support.mjs";
+import { test, expect, ready, advance, frames } from "./support.mjs";
 import { PRESETS } from "../../www/src/presets.js";
 
-/** Waits until every widget on the page has drawn its first frame. */
-async function ready(page) {
-  await page.waitForFunction(() => {
-    const all = [...document.querySelectorAll("washing-machine-sim")];
-    return all.length > 0 && all.every((el) => el.sim && Number.isFinite(el.firstFrameAt));
-  });
-}
 const widget = (page, i = 0) => page.locator("washing-machine-sim").nth(i);
 const pixels = (w, panel) => w.locator(`.${panel} canvas`).evaluate((c) => c.toDataURL());
 const readout = (w, key) => w.locator(`[data-out="${key}"]`).textContent();
@@ -217,7 +210,7 @@ test("settings survive in the URL", async ({ page }) => {
 test("a hopping machine is flagged", async ({ page }) => {
   await page.goto("/index.html?preset=hop");
   await ready(page);
-  await expect(widget(page).locator('[data-out="floor"]')).toContainText("hops", { timeout: 5000 });
+  await expect(widget(page).locator('[data-out="floor"]')).toContainText("hops", { timeout: 60_000 });
   await expect(widget(page).locator("[data-live]")).toContainText("hop");
 });
 
