@@ -79,7 +79,8 @@ cargo_tool() { # name version bin-dir crate [extra cargo-install flags]
   shift 4
   if [ -x "$bin/$name" ] && "$bin/$name" --version 2>/dev/null | grep -q " $version"; then return; fi
   say "building $crate $version with cargo install (a few minutes, once per machine)"
-  cargo install --quiet --force "$crate" --version "$version" --root "$(dirname "$bin")" "$@" ||
+  # One build directory for every tool: the crates they share are compiled once.
+  CARGO_TARGET_DIR=$TOOLS_CACHE/.build cargo install --quiet --force "$crate" --version "$version" --root "$(dirname "$bin")" "$@" ||
     die "cargo install $crate --version $version failed; it needs the crates registry and a C compiler."
 }
 
@@ -105,12 +106,26 @@ other_browsers() {
 }
 
 npm_deps
+# The notebook tests' tools (a virtualenv with JupyterLab and anywidget, and
+# mystmd) mostly download: they come beside the compiling below, not after it.
+jupyter_pid=""
+jupyter_log=$(mktemp)
+trap 'rm -f "$jupyter_log"' EXIT
+if [ "$mode" != --web ]; then
+  bash scripts/provision-jupyter.sh >"$jupyter_log" 2>&1 &
+  jupyter_pid=$!
+fi
 [ "$mode" = --web ] || browser
 [ "$mode" = --web ] || other_browsers
 wasm_rust
 cargo_tool wasm-bindgen "$(wasm_bindgen_version)" "$(wasm_bindgen_bin)" wasm-bindgen-cli
 cargo_tool wasm-pack "$WASM_PACK_VERSION" "$(wasm_pack_bin)" wasm-pack
+rm -rf "$TOOLS_CACHE/.build" # the tools are installed; their build is not needed again
 use_wasm_toolchain || die "no Rust here can build wasm32 (unexpected after provisioning)."
-# The notebook tests: a virtualenv with JupyterLab and anywidget, and mystmd.
-[ "$mode" = --web ] || bash scripts/provision-jupyter.sh
+if [ -n "$jupyter_pid" ]; then
+  jupyter_status=0
+  wait "$jupyter_pid" || jupyter_status=$?
+  cat "$jupyter_log" >&2
+  [ "$jupyter_status" = 0 ] || exit "$jupyter_status"
+fi
 say "ready: wasm built with $WMS_WASM_RUST"

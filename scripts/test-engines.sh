@@ -5,7 +5,7 @@
 # An engine that is missing is skipped with a sentence saying what is
 # missing; none at all is an error.
 #
-#   bash scripts/test-engines.sh [--engines chromium,firefox,webkit] [--grep REGEXP]
+#   bash scripts/test-engines.sh [--engines chromium,firefox,webkit] [--grep REGEXP] [--jobs N]
 #
 # WMS_DIST serves another folder (default dist/, e.g. WMS_DIST=www);
 # WMS_ENGINE_PORT the pages (default 4183, the drivers take the next four);
