@@ -79,8 +79,11 @@ cargo_tool() { # name version bin-dir crate [extra cargo-install flags]
   shift 4
   if [ -x "$bin/$name" ] && "$bin/$name" --version 2>/dev/null | grep -q " $version"; then return; fi
   say "building $crate $version with cargo install (a few minutes, once per machine)"
-  # One build directory for every tool: the crates they share are compiled once.
-  CARGO_TARGET_DIR=$TOOLS_CACHE/.build cargo install --quiet --force "$crate" --version "$version" --root "$(dirname "$bin")" "$@" ||
+  # One build directory for every tool: the crates they share are compiled
+  # once. Unoptimised (--debug): these are test tools that handle one small
+  # wasm module or relay WebDriver commands, and an optimised build of the
+  # three takes most of a bare machine's first `npm test`.
+  CARGO_TARGET_DIR=$TOOLS_CACHE/.build cargo install --quiet --debug --force "$crate" --version "$version" --root "$(dirname "$bin")" "$@" ||
     die "cargo install $crate --version $version failed; it needs the crates registry and a C compiler."
 }
 
