@@ -94,7 +94,7 @@ summary() {
   local row name p f s secs cores note total_f=0 width=8
   for row in "${STAGE_ROWS[@]}"; do name=${row%%|*}; [ ${#name} -gt $width ] && width=${#name}; done
   {
-    printf '\n\033[1mnpm test: every stage (logs in target/test-logs/)\033[0m\n'
+    printf '\n\033[1m%s: every stage (logs in target/test-logs/)\033[0m\n' "${STAGE_RUN:-npm test}"
     printf "  %-${width}s  %6s  %6s  %7s  %6s  %5s  %s\n" stage passed failed skipped time cores "skipped because / note"
     for row in "${STAGE_ROWS[@]}"; do
       IFS='|' read -r name p f s secs cores note <<<"$row"

@@ -7,6 +7,7 @@
 set -uo pipefail
 source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"
+STAGE_RUN="npm run test:quick"
 source scripts/stages.sh
 
 stage fmt check -- cargo fmt --check
