@@ -2,8 +2,8 @@
 # Every stage runs, whatever failed before it, unless it needs a stage that
 # failed (then it is skipped, saying which); each one's output goes to the
 # terminal and to target/test-logs/<stage>.log. `summary` prints one table
-# (stage, passed, failed, skipped and why, time), the time per spec file of
-# the browser suites, and returns non-zero if anything failed.
+# (stage, passed, failed, skipped and why, time, cores busy), the time per
+# spec file of the browser suites, and returns non-zero if anything failed.
 #
 #   stage NAME KIND [--needs A,B] -- COMMAND...
 #   skip NAME "why"
@@ -49,7 +49,7 @@ stage_counts() { # kind log report rc
 
 # The machine's busy CPU time so far, in clock ticks (all cores, from /proc/stat):
 # a stage's share of it over its wall time says how much it used the cores.
-busy_cs() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8; exit }' /proc/stat 2>/dev/null || echo 0; }
+busy_ticks() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8; exit }' /proc/stat 2>/dev/null || echo 0; }
 
 stage() {
   local name=$1 kind=$2 needs="" dep
@@ -65,7 +65,7 @@ stage() {
   done
   local log=$STAGE_LOGS/$name.log report=$STAGE_LOGS/$name.json t0 c0 rc=0 counts note="" secs cores
   t0=$(date +%s)
-  c0=$(busy_cs)
+  c0=$(busy_ticks)
   printf '\n\033[1;34m── %s\033[0m\n' "$name" >&2
   # A subshell with errexit: a stage stops at its own first failure, the run
   # does not. (Not `( … ) || rc=$?`: bash ignores errexit inside the left of ||.)
@@ -81,7 +81,7 @@ stage() {
   fi
   secs=$(($(date +%s) - t0))
   # Cores busy on average (the whole machine's, so other load counts too).
-  cores=$(awk -v c="$(($(busy_cs) - c0))" -v s="$secs" -v hz="$(getconf CLK_TCK)" 'BEGIN { printf "%.1f", (s > 0 ? c / hz / s : 0) }')
+  cores=$(awk -v c="$(($(busy_ticks) - c0))" -v s="$secs" -v hz="$(getconf CLK_TCK)" 'BEGIN { printf "%.1f", (s > 0 ? c / hz / s : 0) }')
   STAGE_ROWS+=("$name|$p|$f|$s|$secs|$cores|${note%; }")
 }
 

@@ -118,7 +118,10 @@ export async function startSession(engine, log = () => {}) {
     try {
       await waitReady(engine.driverPort, child);
       const driver = await new Builder().disableEnvironmentOverrides().usingServer(`http://127.0.0.1:${engine.driverPort}`).withCapabilities(engine.capabilities).build();
-      await driver.manage().setTimeouts({ script: 20_000, pageLoad: 30_000 });
+      // Generous: they only bound how long a failure takes to be reported. One
+      // script (the never-blank check, its frames in the page) took over 20 s
+      // with one core busy elsewhere.
+      await driver.manage().setTimeouts({ script: 150_000, pageLoad: 120_000 });
       const stop = async () => {
         try { await Promise.race([driver.quit(), sleep(10_000)]); } catch {}
         await kill();
