@@ -30,8 +30,10 @@ async function slowFrames(page, ms) {
       return !!el?.sim && Number.isFinite(el.firstFrameAt) && el.sim.time > 0;
     }), { message: "the widget started and ran a frame", timeout: 60_000 })
     .toBe(true);
-  // From here the page's time moves only when the test runs it on.
-  await page.clock.pauseAt(await page.evaluate(() => Date.now() + 1));
+  // From here the page's time moves only when the test runs it on. The clock
+  // still runs while the pause is asked for, so it is asked for half a second
+  // ahead (a loaded machine once took longer than 1 ms between the two).
+  await page.clock.pauseAt(await page.evaluate(() => Date.now() + 500));
   // Past the start: the loop's first frame after it (re)starts is a nominal 1/60 s, and the
   // widget's visibility is settled a few frames in.
   await page.clock.runFor(1000);
