@@ -3,13 +3,12 @@
 // they draw them), the strip chart's scrolling by copy against a full
 // repaint, fixed axes, the ghost and the static sag. Screenshots of what was
 // checked go to screenshots/canvas/ (ignored by git).
-import { test, expect, ready } from "./support.mjs";
+import { test, expect, ready, frames } from "./support.mjs";
 import { mkdirSync } from "node:fs";
 
 const SHOTS = "screenshots/canvas"; // ignored by git; test-results/ is emptied by each run
 mkdirSync(SHOTS, { recursive: true });
 
-const frames = (page, n = 3) => page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
 /** Every canvas's backing size against its CSS box × devicePixelRatio. */
 const sizes = (page) =>
@@ -48,7 +47,7 @@ test.describe("HiDPI", () => {
     page.on("pageerror", (e) => errors.push(e.message));
     await page.goto("/textbook.html");
     await ready(page);
-    await frames(page);
+    await frames(page, 3);
     for (const width of [1280, 700, 390]) {
       await page.setViewportSize({ width, height: 900 });
       await frames(page, 4);

@@ -3,7 +3,7 @@
 // The expected Δy is computed from what the page reports: where the scene
 // drew the housing (el.panels.scene.housing(): its bottom, the equilibrium line, pixels per
 // metre, the magnification) and how far the pointer moved, never a constant.
-import { test, expect, ready as readyAll } from "./support.mjs";
+import { test, expect, ready as readyAll, frames } from "./support.mjs";
 
 async function ready(page) {
   await readyAll(page);
@@ -20,7 +20,6 @@ async function wake(page) {
   await page.evaluate(() => document.querySelector("washing-machine-sim").shadowRoot.querySelector(".scene canvas").dispatchEvent(new PointerEvent("pointerover", { bubbles: true })));
   await page.waitForFunction(() => document.querySelector("washing-machine-sim").drag, null, { timeout: 60_000 });
 }
-const frames = (page, n = 3) => page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
 /** Console errors and uncaught exceptions, collected for the end of a test. */
 function watchErrors(page) {

@@ -6,14 +6,11 @@
 // the state it shows (playing: no fresh widget can be put in a state reached
 // by real frames). Simulated time is driven by the test (el.advance), never
 // by the wall clock; the only waits are for animation frames.
-import { test, expect } from "./support.mjs";
+import { test, expect, frames } from "./support.mjs";
 
 const PANELS = "scene chart response controls equation energy transmissibility phase";
 const SPAN = 2.5; // s of simulated time before hiding: every plot has a trace and a trail
 
-/** Waits for `n` animation frames in the page. */
-const frames = (page, n = 2) =>
-  page.evaluate((n) => new Promise((done) => { let k = 0; const f = () => (++k >= n ? done(null) : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
 /**
  * On a page with the module loaded: a widget of `preset` with every panel,
