@@ -12,12 +12,37 @@ const TOKEN = process.env.WMS_JUPYTER_TOKEN ?? "";
 // Outside test-results/, which every Playwright run empties (screenshots/ is git-ignored).
 const SHOTS = process.env.WMS_JUPYTER_SHOTS ?? "screenshots/jupyter";
 
-/** Runs cell `i` of the open notebook (selects it in command mode, then Shift+Enter). */
+/** The prompt of cell `i` ("[ ]:", "[*]:" while it runs, "[3]:" when done) and its output's text. */
+async function cellState(page, i) {
+  return page.locator(".jp-Notebook .jp-Cell").nth(i).evaluate((cell) => ({
+    prompt: (cell.querySelector(".jp-InputPrompt")?.textContent ?? "").trim(),
+    output: (cell.querySelector(".jp-OutputArea")?.textContent ?? "").trim(),
+  }));
+}
+
+/**
+ * Runs cell `i` of the open notebook (selects it in command mode, then
+ * Shift+Enter) and waits until the kernel has finished it: its prompt holds
+ * a new execution count. A timeout says what the prompt and output showed.
+ */
 async function runCell(page, i) {
   const cell = page.locator(".jp-Notebook .jp-Cell").nth(i);
+  const before = (await cellState(page, i)).prompt;
   await cell.locator(".jp-InputPrompt").click();
   await page.keyboard.press("Shift+Enter");
+  try {
+    await expect.poll(async () => {
+      const { prompt } = await cellState(page, i);
+      return /\[\d+\]/.test(prompt) && prompt !== before;
+    }, { timeout: 90_000 }).toBe(true);
+  } catch {
+    const { prompt, output } = await cellState(page, i);
+    throw new Error(`cell ${i} did not finish within 90 s: its prompt reads ${JSON.stringify(prompt)}, its output ${JSON.stringify(output.slice(0, 400))}`);
+  }
 }
+
+/** Two of the page's animation frames. */
+const twoFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /** The widget element's state, read in the page. */
 const widget = (page) =>
@@ -31,23 +56,30 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   page.on("pageerror", (e) => errors.push(String(e)));
   await page.goto(`/lab/tree/widget.ipynb?token=${TOKEN}`);
   await expect(page.locator(".jp-Notebook .jp-Cell")).toHaveCount(3, { timeout: 90_000 });
-  // The kernel is up when its status says idle.
-  await expect(page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle'], .jp-Toolbar-kernelStatus:has-text('Idle')").first()).toBeVisible({ timeout: 60_000 }).catch(() => {});
+  // The kernel is up when the notebook's execution indicator says idle.
+  await expect(page.locator(".jp-Notebook-ExecutionIndicator"), "the kernel's status: idle").toHaveAttribute("data-status", "idle", { timeout: 120_000 });
 
   await runCell(page, 0);
-  await page.waitForFunction(() => {
-    const w = /** @type {any} */ (document.querySelector("washing-machine-sim"));
-    return w?.sim && Number.isFinite(w.firstFrameAt);
-  }, null, { timeout: 60_000 });
+  try {
+    await page.waitForFunction(() => {
+      const w = /** @type {any} */ (document.querySelector("washing-machine-sim"));
+      return w?.sim && Number.isFinite(w.firstFrameAt);
+    }, null, { timeout: 60_000 });
+  } catch {
+    const { prompt, output } = await cellState(page, 0);
+    const view = await page.evaluate(() => {
+      const w = /** @type {any} */ (document.querySelector("washing-machine-sim"));
+      return w ? { sim: Boolean(w.sim), firstFrameAt: w.firstFrameAt, text: w.shadowRoot?.textContent?.slice(0, 300) } : "no <washing-machine-sim> element";
+    });
+    throw new Error(`the widget did not start within 60 s of cell 0 finishing (prompt ${prompt}); output ${JSON.stringify(output.slice(0, 400))}; element: ${JSON.stringify(view)}`);
+  }
   const el = page.locator("washing-machine-sim");
   await el.scrollIntoViewIfNeeded();
 
   // It animates: simulated time advances and the scene's pixels change.
   const t0 = (await widget(page)).time;
-  await page.waitForTimeout(800);
-  const first = await widget(page);
-  expect(first.playing).toBe(true);
-  expect(first.time).toBeGreaterThan(t0);
+  await expect.poll(async () => (await widget(page)).time, { message: "simulated time advances" }).toBeGreaterThan(t0);
+  expect((await widget(page)).playing).toBe(true);
 
   // Typing "100" into drum speed: all three keys reach the box, none reaches
   // JupyterLab's shortcuts ("0 0" would ask to restart the kernel).
@@ -58,7 +90,7 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   expect(await box.inputValue()).toBe("100");
   await page.keyboard.press("Enter");
   await expect.poll(async () => (await widget(page)).params.drumSpeed).toBe(100);
-  await page.waitForTimeout(500);
+  await twoFrames(page); // a shortcut's dialog would be open by now
   await expect(page.locator(".jp-Dialog")).toHaveCount(0);
   // The cell is still a code cell (the "1" was not "to heading 1" / "to markdown").
   await expect(page.locator(".jp-Notebook .jp-Cell").nth(0)).toHaveClass(/jp-CodeCell/);
@@ -78,13 +110,16 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   for (let i = 0; i < 5; i++) await page.keyboard.press("ArrowRight");
   await expect.poll(async () => (await widget(page)).params.damping).not.toBe(200);
   const moved = (await widget(page)).params.damping;
-  await page.waitForTimeout(500); // the comm message on its way to the kernel
-  await runCell(page, 2);
+  // The comm message is on its way to the kernel: print until Python holds the moved value.
   const out = page.locator(".jp-Notebook .jp-Cell").nth(2).locator(".jp-OutputArea-output");
-  await expect(out).toContainText("python:", { timeout: 30_000 });
+  const movedPy = `damping=${JSON.stringify(moved).replace(/^(-?\d+)$/, "$1.0")}`;
+  await expect.poll(async () => {
+    await runCell(page, 2);
+    return out.innerText();
+  }, { message: `Python's view of the slider (${movedPy})`, timeout: 60_000 }).toContain(movedPy);
   const text = await out.innerText();
   expect(text).toContain("drumSpeed=100.0");
-  expect(text).toContain(`damping=${JSON.stringify(moved).replace(/^(-?\d+)$/, "$1.0")}`);
+  expect(text).toContain(movedPy);
   expect(text).toContain(`params.damping=${moved}`);
   expect(text).toContain("error=''");
   // The chart's samples reached Python (a DataFrame: pandas is in the test virtualenv).
@@ -101,7 +136,9 @@ test("the widget in JupyterLab: animates, takes typed numbers without shortcuts,
   await page.locator(".lm-Menu-itemLabel", { hasText: /^Theme$/ }).click();
   await page.locator(".lm-Menu-itemLabel", { hasText: /^JupyterLab Dark$/ }).click();
   await expect.poll(() => page.evaluate(() => /** @type {any} */ (document.querySelector("washing-machine-sim")).theme)).toBe("dark");
-  await page.waitForTimeout(1500); // the theme's own CSS
+  // JupyterLab marks the body once the dark theme's CSS has loaded.
+  await expect(page.locator("body")).toHaveAttribute("data-jp-theme-light", "false");
+  await twoFrames(page);
   await el.scrollIntoViewIfNeeded();
   await page.screenshot({ path: `${SHOTS}/jupyterlab-dark.png` });
   expect(errors).toEqual([]);
