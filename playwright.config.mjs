@@ -19,6 +19,13 @@ export default defineConfig({
   // and a loaded machine (one core busy elsewhere) must not fail a test.
   timeout: 90_000,
   expect: { timeout: 20_000 },
-  use: { baseURL: `http://127.0.0.1:${PORT}`, launchOptions: launchOptions(), viewport: { width: 1280, height: 900 }, navigationTimeout: 60_000, actionTimeout: 30_000 },
+  // reuseContext: each worker keeps one browser context and one tab, which
+  // Playwright resets between tests (storage, routes, init scripts, clock,
+  // viewport and media emulation; the tab goes to about:blank), so a test
+  // starts as on a new page; a test whose context options differ
+  // (deviceScaleFactor, touch) gets a context of its own. The widget keeps no
+  // storage. Measured (target/probe): a page load and start costs 1.0 CPU-s
+  // in a kept context against 1.6 in a new one; the suite 239 s against 312.
+  use: { reuseContext: true, baseURL: `http://127.0.0.1:${PORT}`, launchOptions: launchOptions(), viewport: { width: 1280, height: 900 }, navigationTimeout: 60_000, actionTimeout: 30_000 },
   webServer: { command: `node scripts/serve.mjs ${DIST} ${PORT}`, url: `http://127.0.0.1:${PORT}/index.html`, reuseExistingServer: false },
 });
