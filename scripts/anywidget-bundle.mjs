@@ -3,7 +3,7 @@
 // scripts/build-anywidget.sh and the stand-in host test
 // (tests/e2e/anywidget.spec.mjs), which bundles it in memory.
 //   node scripts/anywidget-bundle.mjs <out.mjs>
-import { writeFile } from "node:fs/promises";
+import { rename, writeFile } from "node:fs/promises";
 import { bundleInline } from "./bundle-inline.mjs";
 
 /** The module's text: one minified ES module with the wasm inline. */
@@ -12,5 +12,9 @@ export async function anywidgetBundle() {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  await writeFile(process.argv[2], await anywidgetBundle());
+  // Written whole, then renamed over the old one: the notebook stages rebuild
+  // it while the browser suites may be reading dist/ (scripts/test.sh).
+  const out = process.argv[2];
+  await writeFile(`${out}.${process.pid}.tmp`, await anywidgetBundle());
+  await rename(`${out}.${process.pid}.tmp`, out);
 }

@@ -4,6 +4,6 @@ set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"
 bash scripts/provision.sh --web
-cargo bench --quiet --bench throughput
+cargo_locked cargo bench --quiet --bench throughput
 bash scripts/build-wasm.sh --bench target/pkg-bench
 node scripts/bench-wasm.mjs target/pkg-bench

@@ -25,18 +25,22 @@ case "${1:-}" in
 esac
 use_wasm_toolchain || die "no Rust here can build wasm32-unknown-unknown: run scripts/provision.sh (npm test does)."
 case $out in /*) ;; *) out=$ROOT/$out ;; esac
-wasm-pack --quiet build --profile wasm --target web --out-dir "$out" --no-pack -- "${features[@]}" >/dev/null
-mv "$out/washing_machine_sim.js" "$out/washing_machine_sim_glue.js"
-cp src/facade.js "$out/washing_machine_sim.js"
-if [ ${#features[@]} -gt 0 ]; then
-  echo 'export const Rk4Baseline = guarded(glue.Rk4Baseline, "Rk4Baseline");' >>"$out/washing_machine_sim.js"
-fi
 wasm=$out/washing_machine_sim_bg.wasm
-# Features as rustc emits them for wasm32-unknown-unknown; names and debug
-# info are dropped here rather than by `strip`, which would also drop the
-# target_features section that wasm-bindgen reads.
-node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-multivalue --enable-reference-types "${strip[@]}" --strip-producers \
-  "$wasm" -o "$wasm.opt"
-mv "$wasm.opt" "$wasm"
+build() {
+  wasm-pack --quiet build --profile wasm --target web --out-dir "$out" --no-pack -- "${features[@]}" >/dev/null
+  mv "$out/washing_machine_sim.js" "$out/washing_machine_sim_glue.js"
+  cp src/facade.js "$out/washing_machine_sim.js"
+  if [ ${#features[@]} -gt 0 ]; then
+    echo 'export const Rk4Baseline = guarded(glue.Rk4Baseline, "Rk4Baseline");' >>"$out/washing_machine_sim.js"
+  fi
+  # Features as rustc emits them for wasm32-unknown-unknown; names and debug
+  # info are dropped here rather than by `strip`, which would also drop the
+  # target_features section that wasm-bindgen reads.
+  node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-multivalue --enable-reference-types "${strip[@]}" --strip-producers \
+    "$wasm" -o "$wasm.opt"
+  mv "$wasm.opt" "$wasm"
+}
+# Locked to the end: wasm-opt reads cargo's output in the shared build directory.
+cargo_locked build
 say "${out#"$ROOT"/}: $(wc -c <"$wasm") bytes of wasm, $(gzip -9c "$wasm" | wc -c) gzipped"

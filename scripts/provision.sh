@@ -60,6 +60,7 @@ wasm_rust() {
   say "building the wasm32 standard library from rust-web-src (about a minute)"
   (
     cd "$scratch"
+    unset CARGO_TARGET_DIR # its own target/, read below
     mkdir src
     printf '[package]\nname = "wasm-std"\nversion = "0.0.0"\nedition = "2021"\n[lib]\npath = "src/lib.rs"\n' >Cargo.toml
     : >src/lib.rs

@@ -6,8 +6,14 @@
 # spec file of the browser suites, and returns non-zero if anything failed.
 #
 #   stage NAME KIND [--needs A,B] -- COMMAND...
+#   stage_bg NAME KIND [--needs A,B] -- COMMAND...
 #   skip NAME "why"
 #   summary
+#
+# stage_bg runs its stage beside the ones that follow, its output to its log
+# only; background stages run one after another, in the order given, and
+# `summary` waits for them and prints their logs. It is for stages that mostly
+# wait (a notebook server, a kernel) rather than compute. None may need one.
 #
 # KIND says how the stage's tests are counted: cargo (cargo test and
 # wasm-pack test: "test result:" lines), node (node --test), pytest, report
@@ -85,6 +91,39 @@ stage() {
   STAGE_ROWS+=("$name|$p|$f|$s|$secs|$cores|${note%; }")
 }
 
+STAGE_BG=()
+STAGE_BG_PID=""
+stage_bg() {
+  local name=$1 prev=$STAGE_BG_PID
+  STAGE_BG+=("$name")
+  printf '\n\033[1;34m── %s\033[0m in the background (its log at the end)\n' "$name" >&2
+  (
+    [ -n "$prev" ] && while kill -0 "$prev" 2>/dev/null; do sleep 0.5; done
+    stage "$@" >/dev/null 2>&1
+    printf '%s\n' "${STAGE_ROWS[-1]}" >"$STAGE_LOGS/$name.row"
+  ) &
+  STAGE_BG_PID=$!
+}
+
+# Waits for the background stages; prints each one's log and adds its row.
+wait_bg() {
+  local name row
+  [ ${#STAGE_BG[@]} = 0 ] && return 0
+  printf '\n\033[1;34m── waiting for the background stages (%s)\033[0m\n' "${STAGE_BG[*]}" >&2
+  wait
+  for name in "${STAGE_BG[@]}"; do
+    printf '\n\033[1;34m── %s\033[0m (ran in the background)\n' "$name" >&2
+    cat "$STAGE_LOGS/$name.log" >&2 2>/dev/null || true
+    if row=$(cat "$STAGE_LOGS/$name.row" 2>/dev/null); then
+      IFS='|' read -r _ p f s secs cores note <<<"$row"
+      STAGE_ROWS+=("$name|$p|$f|$s|$secs|$cores|${note:+$note; }in the background")
+    else
+      STAGE_ROWS+=("$name|0|1|0|0|-|the background stage left no result")
+    fi
+  done
+  STAGE_BG=()
+}
+
 skip() { # name why
   printf '\n\033[1;33m── %s skipped:\033[0m %s\n' "$1" "$2" >&2
   STAGE_ROWS+=("$1|0|0|all|0|-|$2")
@@ -92,6 +131,7 @@ skip() { # name why
 
 summary() {
   local row name p f s secs cores note total_f=0 width=8
+  wait_bg
   for row in "${STAGE_ROWS[@]}"; do name=${row%%|*}; [ ${#name} -gt $width ] && width=${#name}; done
   {
     printf '\n\033[1m%s: every stage (logs in target/test-logs/)\033[0m\n' "${STAGE_RUN:-npm test}"

@@ -11,10 +11,10 @@ STAGE_RUN="npm run test:quick"
 source scripts/stages.sh
 
 stage fmt check -- cargo fmt --check
-stage clippy check -- cargo clippy --quiet --all-targets -- -D warnings
+stage clippy check -- cargo_locked cargo clippy --quiet --all-targets -- -D warnings
 stage build check -- bash scripts/build.sh
 stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
-stage native cargo -- cargo test --quiet
+stage native cargo -- cargo_locked cargo test --quiet
 stage node node --needs build -- node --test --test-concurrency=2 tests/js/
 stage smoke report --needs build -- env WMS_SMOKE=1 CHROME_PATH="$(find_chromium)" node_modules/.bin/playwright test
 summary

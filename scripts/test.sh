@@ -12,19 +12,19 @@ stage provision check -- bash scripts/provision.sh
 
 # -- Rust --------------------------------------------------------------------
 stage fmt check -- cargo fmt --check
-stage clippy check -- cargo clippy --quiet --all-targets -- -D warnings
-stage native cargo -- cargo test --quiet
+stage clippy check -- cargo_locked cargo clippy --quiet --all-targets -- -D warnings
+stage native cargo -- cargo_locked cargo test --quiet
 
 wasm_lint() {
   use_wasm_toolchain
-  if [ -z "${CARGO_TARGET_DIR:-}" ]; then
+  if [ "${WMS_WASM_RUST#Debian}" = "$WMS_WASM_RUST" ]; then
     cargo clippy --quiet --target wasm32-unknown-unknown --all-targets -- -D warnings
   else
     echo "no clippy for $WMS_WASM_RUST: the wasm32 facade is linted with rustc warnings denied"
     RUSTFLAGS="-D warnings" cargo build --quiet --target wasm32-unknown-unknown
   fi
 }
-stage wasm-lint check --needs provision -- wasm_lint
+stage wasm-lint check --needs provision -- cargo_locked wasm_lint
 
 # wasm-pack test --headless: the JS API in each real engine (tests/web.rs).
 wasm_test() { # chrome|firefox|safari
@@ -35,14 +35,14 @@ wasm_test() { # chrome|firefox|safari
     safari) with_display wasm-pack test --headless --safari --safaridriver "$(find_webkitdriver)" -- --test web ;;
   esac
 }
-stage wasm-chromium cargo --needs provision -- wasm_test chrome
+stage wasm-chromium cargo --needs provision -- cargo_locked wasm_test chrome
 if find_firefox >/dev/null && find_geckodriver >/dev/null; then
-  stage wasm-firefox cargo --needs provision -- wasm_test firefox
+  stage wasm-firefox cargo --needs provision -- cargo_locked wasm_test firefox
 else
   skip wasm-firefox "no Firefox with geckodriver here (see provision)"
 fi
 if find_webkitdriver >/dev/null && have_display; then
-  stage wasm-webkit cargo --needs provision -- wasm_test safari
+  stage wasm-webkit cargo --needs provision -- cargo_locked wasm_test safari
 else
   skip wasm-webkit "no WebKitWebDriver with a display or Xvfb here (see provision)"
 fi
@@ -53,12 +53,11 @@ stage build check --needs provision -- bash scripts/build.sh
 stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
 stage node node --needs build -- node --test --test-concurrency=2 tests/js/
 playwright() { CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test "$@"; }
+# The notebooks mostly wait (a server, a kernel, pip), so they run beside the browser suites.
+stage_bg pytest pytest --needs build -- bash scripts/test-jupyter.sh --pytest
+stage_bg jupyterlab report --needs build -- bash scripts/test-jupyter.sh --lab
+stage_bg myst report --needs build -- bash scripts/test-myst.sh
 stage playwright report --needs build -- playwright
 stage engines report --needs build -- bash scripts/test-engines.sh
-
-# -- the notebooks ---------------------------------------------------------------
-stage pytest pytest --needs build -- bash scripts/test-jupyter.sh --pytest
-stage jupyterlab report --needs build -- bash scripts/test-jupyter.sh --lab
-stage myst report --needs build -- bash scripts/test-myst.sh
 
 summary

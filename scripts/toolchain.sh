@@ -12,6 +12,47 @@ WASM_PACK_VERSION=0.15.1
 # geckodriver packages download prebuilt binaries, which cannot work here.
 GECKODRIVER_VERSION=0.37.1
 
+# -- cargo's build directory ---------------------------------------------------
+# Outside the clone, beside the tools, and shared by every checkout of this
+# project on the machine: a fresh clone (CI's, a reviewer's) then compiles
+# this crate only, not its dependencies again (measured on a second clone:
+# the native test build 23 s -> 7 s, the wasm32 clippy 22 s -> 2 s).
+# WMS_CARGO_TARGET moves it. Sharing needs two guards, both in cargo_locked:
+#  - a lock, so one checkout's cargo (and what reads its output) runs at a time;
+#  - cargo decides that a path crate is built from its files' times, so a
+#    checkout whose files are older than another checkout's build would be
+#    taken as built: when the checkout differs from the one that built last,
+#    this crate's fingerprints are dropped and cargo rebuilds it from its
+#    own sources (the dependencies, from the registry, are kept).
+WMS_CARGO_BASE=${WMS_CARGO_TARGET:-${XDG_CACHE_HOME:-$HOME/.cache}/washing-machine-sim/cargo-target}
+export CARGO_TARGET_DIR=$WMS_CARGO_BASE
+
+# Runs a command (cargo, wasm-pack, or a function around them) with the build
+# directory locked and this checkout's build its own; nested calls pass through.
+cargo_locked() {
+  if [ -n "${WMS_CARGO_LOCKED:-}" ]; then
+    "$@"
+    return
+  fi
+  mkdir -p "$WMS_CARGO_BASE"
+  (
+    if command -v flock >/dev/null 2>&1; then
+      exec 9>"$WMS_CARGO_BASE/.wms-lock"
+      if ! flock -n 9; then
+        say "waiting for another checkout's cargo to finish with $WMS_CARGO_BASE"
+        flock 9
+      fi
+    fi
+    mark=$WMS_CARGO_BASE/.wms-checkout
+    if [ "$(cat "$mark" 2>/dev/null)" != "$ROOT" ]; then
+      find "$WMS_CARGO_BASE" -maxdepth 6 -type d -name 'washing-machine-sim-*' -path '*/.fingerprint/*' -prune -exec rm -rf {} +
+      printf '%s\n' "$ROOT" >"$mark"
+    fi
+    export WMS_CARGO_LOCKED=1
+    "$@"
+  )
+}
+
 say() { printf '\033[1m[%s]\033[0m %s\n' "${WMS_STEP:-setup}" "$*" >&2; }
 die() {
   printf '\n\033[1;31mcannot continue:\033[0m %s\n' "$*" >&2
@@ -54,7 +95,7 @@ use_wasm_toolchain() {
     export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER=$(debian_lld)
     # Keep its artefacts apart from the native toolchain's.
-    export CARGO_TARGET_DIR="$ROOT/target/wasm-debian"
+    export CARGO_TARGET_DIR="$WMS_CARGO_BASE/wasm-debian"
     WMS_WASM_RUST="Debian ($(/usr/bin/rustc --version))"
   else
     return 1
