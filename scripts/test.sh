@@ -9,6 +9,13 @@ cd "$ROOT"
 source scripts/stages.sh
 
 stage provision check -- bash scripts/provision.sh
+# The build first: the notebook stages need it, and they mostly wait (a
+# server, a kernel, pip), so they run in the background beside the Rust
+# stages, which leave part of the machine idle (their `cores` column).
+stage build check --needs provision -- bash scripts/build.sh
+stage_bg pytest pytest --needs build -- bash scripts/test-jupyter.sh --pytest
+stage_bg jupyterlab report --needs build -- bash scripts/test-jupyter.sh --lab
+stage_bg myst report --needs build -- bash scripts/test-myst.sh
 
 # -- Rust --------------------------------------------------------------------
 stage fmt check -- cargo fmt --check
@@ -48,15 +55,10 @@ else
 fi
 
 # -- the built pages -----------------------------------------------------------
-stage build check --needs provision -- bash scripts/build.sh
 # After the build: the type check reads the generated www/pkg/*.d.ts.
 stage typecheck check --needs build -- node_modules/.bin/tsc -p tsconfig.json
 stage node node --needs build -- node --test --test-concurrency=2 tests/js/
 playwright() { CHROME_PATH=$(find_chromium) node_modules/.bin/playwright test "$@"; }
-# The notebooks mostly wait (a server, a kernel, pip), so they run beside the browser suites.
-stage_bg pytest pytest --needs build -- bash scripts/test-jupyter.sh --pytest
-stage_bg jupyterlab report --needs build -- bash scripts/test-jupyter.sh --lab
-stage_bg myst report --needs build -- bash scripts/test-myst.sh
 stage playwright report --needs build -- playwright
 stage engines report --needs build -- bash scripts/test-engines.sh
 

@@ -5,8 +5,10 @@ import { test } from "./harness.mjs";
 // 1. A ResizeObserver loop error at load (about 2 % of loads in WebKitGTK),
 // with a canvas whose backing store missed its box's final size.
 // 50 loads in WebKitGTK, where it showed (a 2 % defect then shows with odds
-// of 64 %), 20 in the others; WMS_ENGINE_LOADS sets the count for all.
-const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? (engine === "webkit" ? 50 : 20));
+// of 64 %), 20 in Firefox, 6 in Chromium (where tests/e2e/canvas.spec.mjs
+// checks the same, and the Playwright suite loads the pages ~200 times more);
+// WMS_ENGINE_LOADS sets the count for all.
+const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? ({ webkit: 50, firefox: 20 }[engine] ?? 6));
 test("repeated page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio", async (page) => {
   const LOADS = loads(page.engine);
   // Both pages, at a desktop width and at WebKitGTK's default window width,
