@@ -23,13 +23,26 @@ async function cellState(page, i) {
 /**
  * Runs cell `i` of the open notebook (selects it in command mode, then
  * Shift+Enter) and waits until the kernel has finished it: its prompt holds
- * a new execution count. A timeout says what the prompt and output showed.
+ * a new execution count. A Shift+Enter that JupyterLab drops while it is
+ * still settling (the prompt neither "[*]" nor a new count after 15 s) is
+ * pressed once more; the cell cannot run twice, as it never started. A
+ * timeout says what the prompt and output showed.
  */
 async function runCell(page, i) {
   const cell = page.locator(".jp-Notebook .jp-Cell").nth(i);
   const before = (await cellState(page, i)).prompt;
-  await cell.locator(".jp-InputPrompt").click();
-  await page.keyboard.press("Shift+Enter");
+  const press = async () => {
+    await cell.locator(".jp-InputPrompt").click();
+    await page.keyboard.press("Shift+Enter");
+  };
+  const changed = async () => (await cellState(page, i)).prompt !== before;
+  await press();
+  try {
+    await expect.poll(changed, { timeout: 15_000 }).toBe(true);
+  } catch {
+    console.log(`cell ${i}: Shift+Enter changed nothing in 15 s (prompt ${before}); pressing it again`);
+    await press();
+  }
   try {
     await expect.poll(async () => {
       const { prompt } = await cellState(page, i);
