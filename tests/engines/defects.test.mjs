@@ -6,8 +6,8 @@ import { test } from "./harness.mjs";
 // with a canvas whose backing store missed its box's final size.
 // 50 loads in WebKitGTK, where it showed (a 2 % defect then shows with odds
 // of 64 %), 20 in Firefox, 6 in Chromium (where tests/e2e/canvas.spec.mjs
-// checks the same, and 83 goto calls of the Playwright suite, some in loops
-// over presets, load these two pages);
+// checks the same, and 83 goto calls in the Playwright specs load these two
+// pages);
 // WMS_ENGINE_LOADS sets the count for all.
 const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? ({ webkit: 50, firefox: 20 }[engine] ?? 6));
 test("repeated page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio", async (page) => {
