@@ -61,9 +61,12 @@
 //! the forcing, and it enters only the forced part of the state within one
 //! substep). The running sums are compensated. Measured in
 //! `tests/energy.rs` and `tests/rundown.rs`: the balance closes to ~1e-14 of
-//! the larger of `E_v`, `W`, `D` at every frame of spin-ups and run-downs,
-//! and `W`, `D` agree with an RK4 of the augmented equation to 2e-11 (the
-//! reference's own level).
+//! the largest energy the run has held or moved (`E_v`, `|W|`, `D`) at every
+//! frame of spin-ups, run-downs and undamped beats from rest; `W`, `D` agree
+//! with an RK4 of the augmented equation to 2e-11 (the reference's own
+//! level). Over whole steady cycles `D` is exact to a few `√n ε` (`n`
+//! substeps), while `W`, the small mean `½ F₀ X ω sin φ` of a power that
+//! swings `1/sin φ` times more, is exact to a few `√n ε / sin φ`.
 //!
 //! Cost: per substep, eight 4-vector dot-product pairs at constant speed
 //! (about 140 flops beside the substep's `sin_cos` and 4×4 product) and an

@@ -171,13 +171,41 @@ pub fn constant_speed_from(p: &Params, theta0: f64, start: (f64, f64), tau: f64)
     (pt + u, dpt + du)
 }
 
-/// The prescribed spin-up, written out: `(θ, θ̇, θ̈)`.
-fn spin_up_law(w: f64, ts: f64, t: f64) -> (f64, f64, f64) {
-    if ts > 0.0 && t < ts {
-        (0.5 * w / ts * t * t, w * t / ts, w / ts)
+/// `a + b` exactly as `(s, err)` (Knuth).
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// The product of two unevaluated sums `a.0 + a.1` and `b.0 + b.1`, to about
+/// 1e-32 of itself.
+fn mul2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    let (p, e) = two_prod(a.0, b.0);
+    two_sum(p, e + (a.0 * b.1 + a.1 * b.0))
+}
+
+/// The prescribed spin-up, written out: `(sin θ, cos θ, θ̇, θ̈)`. The angle
+/// `θ = ω t²/(2 T_s)` (then `ω T_s/2 + ω (t − T_s)`) is formed as an
+/// unevaluated sum `θ_hi + θ_lo`, with `t / T_s` to a double-double, so it
+/// is exact to ~1e-32 of itself: rounded to one `f64`, θ ≈ 9e4 rad (12 s
+/// towards 1e4 rad/s) is off by up to 7e-12 rad, which is the size of the
+/// error the references are meant to measure.
+fn spin_up_law(w: f64, ts: f64, t: f64) -> (f64, f64, f64, f64) {
+    let ((hi, lo), dth, ddth) = if ts > 0.0 && t < ts {
+        let q = t / ts;
+        let q = (q, (-q).mul_add(ts, t) / ts);
+        let (h, l) = mul2(two_prod(w, t), q);
+        ((0.5 * h, 0.5 * l), w * q.0, w / ts)
     } else {
-        (0.5 * w * ts + w * (t - ts), w, 0.0)
-    }
+        let (h, l) = two_prod(w, ts);
+        let after = two_sum(t, -ts);
+        let (a, b) = mul2((w, 0.0), after);
+        let (s, e) = two_sum(0.5 * h, a);
+        ((s, e + 0.5 * l + b), w, 0.0)
+    };
+    let (sh, ch) = hi.sin_cos();
+    (sh + lo * ch, ch - lo * sh, dth, ddth)
 }
 
 /// 5-point Gauss–Legendre on [−1, 1].
@@ -195,8 +223,8 @@ pub fn spin_up(p: &Params, times: &[f64], panel: f64) -> Vec<(f64, f64)> {
     let unbalance = p.clothes_mass * p.eccentricity;
     let (w, ts) = (p.drum_speed, p.spin_up_time);
     let force = |t: f64| {
-        let (th, dth, ddth) = spin_up_law(w, ts, t);
-        unbalance * (dth * dth * th.sin() - ddth * th.cos())
+        let (sn, cs, dth, ddth) = spin_up_law(w, ts, t);
+        unbalance * (dth * dth * sn - ddth * cs)
     };
     duhamel(p, times, panel, (p.initial_displacement, p.initial_velocity), force, ts)
 }
@@ -226,18 +254,18 @@ pub fn spin_up_centre_of_mass(p: &Params, times: &[f64], panel: f64) -> Vec<(f64
     let u = p.clothes_mass * p.eccentricity / p.total_mass();
     let (w, ts) = (p.drum_speed, p.spin_up_time);
     let force = |t: f64| {
-        let (th, dth, _) = spin_up_law(w, ts, t);
-        u * (c * dth * th.cos() + k * th.sin())
+        let (sn, cs, dth, _) = spin_up_law(w, ts, t);
+        u * (c * dth * cs + k * sn)
     };
-    let (_, dth0, _) = spin_up_law(w, ts, 0.0);
+    let (_, _, dth0, _) = spin_up_law(w, ts, 0.0);
     let start = (p.initial_displacement, p.initial_velocity + u * dth0);
     let z = duhamel(p, times, panel, start, force, ts);
     times
         .iter()
         .zip(z)
         .map(|(&t, (z, dz))| {
-            let (th, dth, _) = spin_up_law(w, ts, t);
-            (z - u * th.sin(), dz - u * dth * th.cos())
+            let (sn, cs, dth, _) = spin_up_law(w, ts, t);
+            (z - u * sn, dz - u * dth * cs)
         })
         .collect()
 }

@@ -36,8 +36,13 @@
 //! while `z ≈ u sin θ` is not), so the frame follows the drum: the centre of
 //! mass whenever its steady motion is the smaller one, which is above
 //! resonance unless the damping dominates ([`Frame::for_motion`]), the housing
-//! otherwise; during a ramp the ramp's top speed decides, and the state
-//! changes frame where the ramp ends.
+//! otherwise. The present speed `θ̇(t)` decides, also during a ramp: a slow
+//! spin-up towards a speed above resonance spends its first seconds at
+//! `r(t) ≪ 1`, where `Δy = z − u sin θ` would be a small difference of large
+//! numbers (it lost four digits when the ramp's top speed decided). So a
+//! step changes frame inside a ramp where `|θ̇|` crosses
+//! [`Frame::crossover`], at `t₀ + (±ω_× − ω₀)/θ̈`; the map between the
+//! frames is exact (`z = Δy + u sin θ`, `ż = Δẏ + u θ̇ cos θ`).
 //!
 //! # Scaled coordinates and substeps
 //!
@@ -159,6 +164,15 @@ impl Frame {
         } else {
             Frame::Housing
         }
+    }
+
+    /// The speed `ω_×` (rad/s) above which [`Frame::for_motion`] chooses the
+    /// centre of mass: `ω_×⁴ = ω_n⁴ + (2σ ω_×)²`, so
+    /// `ω_×² = ((2σ)² + √((2σ)⁴ + 4 ω_n⁴)) / 2`.
+    pub fn crossover(omega_n: f64, two_sigma: f64) -> f64 {
+        let b = two_sigma * two_sigma;
+        let wn2 = omega_n * omega_n;
+        (0.5 * (b + (b * b + 4.0 * wn2 * wn2).sqrt())).sqrt()
     }
 
     /// `(Δy, Δẏ)` from a state in this frame, with `u = m_c e / m_T` (m) and
@@ -330,13 +344,26 @@ impl Integrator {
         (m, s)
     }
 
-    /// The frame a state at time `t` under `spin` is kept in: chosen for the
-    /// ramp's top speed during a ramp, for the final speed after it (see
-    /// [`Frame::for_motion`]). [`Integrator::advance`] changes frame at the
-    /// end of a ramp.
+    /// The frame a state at time `t` under `spin` is kept in: the one for the
+    /// drum's present speed `θ̇(t)` ([`Frame::for_motion`]), during a ramp as
+    /// after it. [`Integrator::advance`] changes frame where the choice flips.
     pub fn frame_at(&self, spin: &Spin, t: f64) -> Frame {
-        let speed = if spin.ramping_at(t) { spin.max_speed() } else { spin.omega1 };
-        Frame::for_motion(speed, self.omega_n, self.two_sigma)
+        Frame::for_motion(spin.speed(t), self.omega_n, self.two_sigma)
+    }
+
+    /// The first time in `(from, to)` at which the ramp of `spin` takes the
+    /// drum's speed across the [`Frame::crossover`] (`|θ̇| = ω_×`), if any.
+    /// `θ̇ = ω₀ + θ̈ (t − t₀)` is linear, so there are at most two.
+    fn flip_in(&self, spin: &Spin, from: f64, to: f64) -> Option<f64> {
+        let (accel, w) = (spin.accel(), Frame::crossover(self.omega_n, self.two_sigma));
+        if accel == 0.0 {
+            return None;
+        }
+        [-w, w]
+            .into_iter()
+            .map(|speed| spin.t0 + (speed - spin.omega0) / accel)
+            .filter(|&t| from < t && t < to)
+            .min_by(f64::total_cmp)
     }
 
     /// Substep rate `ρ` at constant speed `omega`, 1/s.
@@ -363,7 +390,8 @@ impl Integrator {
     }
 
     /// Work units (see [`RAMP_COST`]) that [`Integrator::advance`] from `t`
-    /// by `dt` takes, to within one substep per segment.
+    /// by `dt` takes, to within one substep per piece (at most four: the
+    /// ramp split at up to two frame changes, and the constant speed after it).
     pub fn work(&self, spin: &Spin, t: f64, dt: f64) -> f64 {
         let (ramp_left, ramp_rate, constant_rate) = self.rates(spin, t);
         let ramp = dt.min(ramp_left);
@@ -390,22 +418,43 @@ impl Integrator {
     pub fn advance(&mut self, q: &mut State, spin: &Spin, t: f64, dt: f64) -> Flow {
         let mut flow = Flow::default();
         let end = t + dt;
-        if spin.ramping_at(t) {
-            let ramp_frame = self.frame_at(spin, t);
-            let to = end.min(spin.ramp_end());
-            self.advance_ramp(q, ramp_frame, spin, t, to, &mut flow);
-            let frame = self.frame_at(spin, to);
-            if frame != ramp_frame {
-                let at = spin.state(to);
-                *q = frame.from_housing(ramp_frame.to_housing(*q, self.offset, at), self.offset, at);
+        // Pieces that no frame change and no end of ramp falls inside: at
+        // most two crossovers, the end of the ramp, and the constant speed
+        // after it. Each piece is integrated in the frame of its own
+        // midpoint, so a crossover time that rounds to either side of the
+        // flip only moves which frame a sliver is done in. The state is
+        // mapped exactly between frames (`Frame::to_housing`), and left in
+        // the frame of `end`.
+        let (mut frame, mut at) = (self.frame_at(spin, t), t);
+        while at < end {
+            let ramping = spin.ramping_at(at);
+            let to = if ramping {
+                let stop = end.min(spin.ramp_end());
+                self.flip_in(spin, at, stop).unwrap_or(stop)
+            } else {
+                end
+            };
+            let piece = self.frame_at(spin, 0.5 * (at + to));
+            self.change_frame(q, &mut frame, piece, spin, at);
+            if ramping {
+                self.advance_ramp(q, frame, spin, at, to, &mut flow);
+            } else {
+                self.advance_constant(q, frame, spin, at, to, &mut flow);
             }
-            if to < end {
-                self.advance_constant(q, frame, spin, to, end, &mut flow);
-            }
-        } else {
-            self.advance_constant(q, self.frame_at(spin, t), spin, t, end, &mut flow);
+            at = to;
         }
+        let last = self.frame_at(spin, end);
+        self.change_frame(q, &mut frame, last, spin, end);
         flow
+    }
+
+    /// Maps `q` at time `t` from `frame` to `to` (exactly: Δy = z − u sin θ).
+    fn change_frame(&self, q: &mut State, frame: &mut Frame, to: Frame, spin: &Spin, t: f64) {
+        if *frame != to {
+            let at = spin.state(t);
+            *q = to.from_housing(frame.to_housing(*q, self.offset, at), self.offset, at);
+            *frame = to;
+        }
     }
 
     fn substeps(rate: f64, span: f64) -> (usize, f64) {

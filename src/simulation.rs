@@ -1064,9 +1064,11 @@ mod tests {
     #[test]
     fn work_estimate_counts_the_substeps() {
         // The bound is only as good as the estimate: the work an advance
-        // actually does is the estimate rounded up per segment.
-        // Housing frame (ω < ω_n), then centre of mass (ω > ω_n); each with a
-        // spin-up whose end falls inside the second step.
+        // actually does is the estimate rounded up per piece (a ramp is
+        // split where the frame changes, then at its end).
+        // Housing frame (ω < ω_n), then centre of mass (ω > ω_n, so the
+        // frame changes inside the ramp); each with a spin-up whose end falls
+        // inside the second step.
         let mut stiff = stiff_light_spin_up();
         stiff.set(Param::SpinUpTime, 0.25).unwrap();
         let mut ordinary = Params::default();
@@ -1079,7 +1081,7 @@ mod tests {
                 sim.step(dt).unwrap();
                 let done = sim.integrator.work_done() - before;
                 assert!(
-                    done >= estimate && done <= estimate + crate::integrator::RAMP_COST + 1.0,
+                    done >= estimate && done <= estimate + 3.0 * crate::integrator::RAMP_COST + 1.0,
                     "{estimate} vs {done}"
                 );
             }

@@ -176,6 +176,16 @@ impl Spin {
         self.ramp > 0.0 && t < self.ramp_end()
     }
 
+    /// `θ̇` at time `t ≥ t0`, rad/s: the speed [`Spin::state`] gives, without the angle.
+    #[inline]
+    pub fn speed(&self, t: f64) -> f64 {
+        if self.ramping_at(t) {
+            self.omega0 + self.accel() * (t - self.t0)
+        } else {
+            self.omega1
+        }
+    }
+
     /// `(θ, θ̇, θ̈)` at time `t ≥ t0`, with θ rounded to one `f64` (see
     /// [`Spin::state`] for the angle to full accuracy).
     pub fn at(&self, t: f64) -> (f64, f64, f64) {

@@ -2,9 +2,11 @@
 //! shows, at the frame steps a browser produces.
 //!
 //! Metric: the largest |Δy error| over 12 s divided by the largest |Δy|.
-//! Bars: 1e-9 at constant speed, 1e-7 during spin-up (the issue's figures).
-//! Both are far above round-off (the errors seen are ~1e-12), so a failure
-//! means a real loss of accuracy, not noise.
+//! Bars: 1e-9 at constant speed (the first issue's figure), 1e-11 during
+//! spin-up (issue 23: the frame follows the drum's present speed, and the
+//! references' drum angle is exact, so the errors seen are ≤ 1.1e-12). Both
+//! are far above round-off, so a failure means a real loss of accuracy, not
+//! noise.
 
 use washing_machine_sim::exact;
 use washing_machine_sim::{Param, Params, Simulation};
@@ -132,7 +134,7 @@ const PANEL: f64 = 5e-4;
 #[test]
 fn duhamel_reference_has_converged() {
     // Halving the panels must not move the reference: its own error is then
-    // far below the 1e-7 bar it is used to check.
+    // far below the 1e-11 bar it is used to check.
     let mut p = machine(3.0, 0.05);
     p.set(Param::SpinUpTime, 6.0).unwrap();
     let times: Vec<f64> = (1..=120).map(|i| f64::from(i) * 0.1).collect();
@@ -156,7 +158,7 @@ fn spin_up_matches_duhamel_reference_in_every_regime() {
             let want: Vec<f64> = exact::spin_up(&p, &times, PANEL).iter().map(|s| s.0).collect();
             let err = relative_error(&got, &want);
             report.push(format!("{name:26} {sched:18} {err:.2e}"));
-            assert!(err <= 1e-7, "{name}, {sched}: relative error {err:e} > 1e-7\n{}", report.join("\n"));
+            assert!(err <= 1e-11, "{name}, {sched}: relative error {err:e} > 1e-11\n{}", report.join("\n"));
         }
     }
     println!("spin-up, max |error| / max |Δy|:\n{}", report.join("\n"));
@@ -423,7 +425,104 @@ fn spin_up_keeps_the_bar_far_above_resonance() {
         let err = relative_error(&got, &want);
         let err_v = velocity_error(&p, &got_v, &want_v, &want);
         report.push(format!("ω = {omega:6} r = {r:8.2e} ζ = {zeta:4} {err:.2e} (velocity {err_v:.2e})"));
-        assert!(err <= 1e-7 && err_v <= 1e-7, "{}", report.join("\n"));
+        assert!(err <= 1e-11 && err_v <= 1e-11, "{}", report.join("\n"));
     }
     println!("spin-up, high r, max |error| / max |Δy|:\n{}", report.join("\n"));
+}
+
+/// `p` with stiffness `k`, damping `c`, the drum ramped from rest to `omega`
+/// over `spin_up` seconds.
+fn ramp_machine(k: f64, c: f64, omega: f64, spin_up: f64) -> Params {
+    let mut p = Params::default();
+    for (key, v) in
+        [(Param::Stiffness, k), (Param::Damping, c), (Param::DrumSpeed, omega), (Param::SpinUpTime, spin_up)]
+    {
+        p.set(key, v).unwrap();
+    }
+    p
+}
+
+#[test]
+fn a_slow_spin_up_does_not_depend_on_its_top_speed() {
+    // Two ramps of the same acceleration, one towards a speed above
+    // resonance and one towards a speed below, turn the drum identically
+    // until the shorter one ends, so Δy must agree there to round-off. The
+    // top speed once chose the frame for the whole ramp: the one heading
+    // above resonance was integrated in the centre-of-mass frame while
+    // r(t) ≪ 1 and differed by 1.6e-9 (k = 1e7) and 5.6e-9 (k = 1e9) of
+    // max |Δy|. Halving speed and ramp time together by a power of two keeps
+    // θ̈ = ω/T_s bit-identical. Each pair is also held to the Duhamel
+    // reference through the housing, accurate at r ≪ 1.
+    let mut report = Vec::new();
+    for (k, c, omega, spin_up, halvings, dt) in [
+        (1e7, 1.0, 1000.0, 1e4, 2, 0.5f64),
+        (1e9, 1.0, 1e4, 1e4, 2, 0.5),
+        (1e9, 800.0, 1e4, 1e4, 3, 1.0 / 60.0),
+        (1e5, 0.0, 400.0, 1e4, 4, 1.0 / 60.0),
+    ] {
+        let scale = 0.5f64.powi(halvings);
+        let above = ramp_machine(k, c, omega, spin_up);
+        let below = ramp_machine(k, c, omega * scale, spin_up * scale);
+        assert!(above.drum_speed > above.natural_frequency() && below.drum_speed < below.natural_frequency());
+        let steps = vec![dt; (10.0 / dt).round() as usize];
+        let (times, a) = run(above, &steps);
+        let (_, b) = run(below, &steps);
+        let panel = 0.1 / (omega * 10.0 / spin_up + above.natural_frequency() + c / above.total_mass());
+        let want: Vec<f64> = exact::spin_up(&above, &times, panel.min(PANEL)).iter().map(|s| s.0).collect();
+        let (apart, err) = (relative_error(&a, &b), relative_error(&a, &want));
+        report.push(format!(
+            "k = {k:.0e} c = {c:5} ω = {omega:5} T_s = {spin_up:.0e}: the two runs {apart:.2e}, reference {err:.2e}"
+        ));
+        assert!(apart <= 1e-12 && err <= 1e-11, "{}", report.join("\n"));
+    }
+    println!("ramps from rest, the first 10 s, max |difference| / max |Δy|:\n{}", report.join("\n"));
+}
+
+#[test]
+fn spin_ups_from_rest_through_resonance_keep_the_bar() {
+    // Ramps of 1e4 s from rest to far above resonance: the drum crosses
+    // resonance after T_s / r_top and the state changes frame there, inside
+    // the ramp; the windows of 20 s cover the crossing. Reference: the
+    // Duhamel integral through the housing for a window that ends below
+    // resonance, through the centre of mass for one that ends above it.
+    // There max |Δy| ≈ u, so the centre-of-mass integral's cancellation
+    // early on (ε u, while Δy is still small) stays far below the bar.
+    let mut report = Vec::new();
+    let mut worst: f64 = 0.0;
+    let r_max = 1e4 / (1e-3f64 / 2.1e4).sqrt() * (1.0 - 1e-12);
+    let cases = [
+        (1e4, 1e3, 0.1, 20.0),
+        (1e4, 1e3, 0.01, 20.0),
+        (1e4, 1e3, 0.0, 20.0),
+        (1e3, 1e3, 0.1, 20.0),
+        (1e4, 1e2, 0.05, 5.0),
+        (1e4, 1e5, 0.1, 12.0),
+        (1e4, r_max, 0.1, 12.0),
+    ];
+    for (omega, r, zeta, window) in cases {
+        let mut p = machine_at(omega, r, zeta);
+        p.set(Param::SpinUpTime, 1e4).unwrap();
+        let steps: Vec<f64> = vec![1.0 / 60.0; (window * 60.0) as usize];
+        let (times, got, got_v) = run_with_velocity(p, &steps);
+        let speed_at_end = omega * window / 1e4;
+        let panel = PANEL.min(0.1 / (speed_at_end + p.natural_frequency() + p.damping / p.total_mass()));
+        let reference = if speed_at_end > p.natural_frequency() {
+            exact::spin_up_centre_of_mass(&p, &times, panel)
+        } else {
+            exact::spin_up(&p, &times, panel)
+        };
+        let (want, want_v): (Vec<f64>, Vec<f64>) = reference.into_iter().unzip();
+        let err = relative_error(&got, &want);
+        let err_v = velocity_error(&p, &got_v, &want_v, &want);
+        worst = worst.max(err).max(err_v);
+        report.push(format!(
+            "ω_top = {omega:6} r_top = {r:8.2e} ζ = {zeta:4} T_s = 1e4 s, 0-{window} s (r up to {:.2e}): {err:.2e} (velocity {err_v:.2e})",
+            speed_at_end / p.natural_frequency()
+        ));
+        assert!(err <= 1e-11 && err_v <= 1e-11, "{}", report.join("\n"));
+    }
+    println!(
+        "spin-ups from rest through resonance, max |error| / max |Δy|:\n{}\nworst: {worst:.2e}",
+        report.join("\n")
+    );
 }

@@ -62,12 +62,57 @@ fn a_steady_cycle_dissipates_what_the_motor_puts_in() {
     println!("worst steady-cycle discrepancy {worst:.1e}");
 }
 
-/// Scale for the balance: the largest of the energy, the work and the loss so far.
-fn balance_error(sim: &Simulation, e0: f64) -> (f64, f64) {
+#[test]
+fn a_cycles_work_is_as_accurate_as_its_phase_allows() {
+    // W over whole cycles is the small mean of a power that swings 1/sin φ
+    // times more than it (f Δẏ = ½ F0 X ω [sin φ + sin(2ωt − φ)]), so its
+    // rounding, summed over n substeps as a random walk, is about
+    // √n ε / sin φ of it; D's integrand is never negative, so it keeps √n ε.
+    // Here n = t (ω_n + c/m_T + ω), about the substeps taken. Over ζ from
+    // 1e-4 to 10 and r from 0.003 to 250 the measured constants stay below
+    // 10 (9.1 for W, 6.6 for D when this was written); the bar is 16.
+    let eps = f64::EPSILON;
+    let (mut worst_w, mut worst_d): (f64, f64) = (0.0, 0.0);
+    for zeta in [1e-4, 1e-3, 0.01, 0.05, 0.156, 0.5, 1.0, 3.0, 10.0] {
+        for r in [0.003, 0.01, 0.05, 0.1, 0.3, 0.7, 0.95, 1.0, 1.05, 1.5, 3.0, 20.0, 100.0, 250.0] {
+            let p = on_steady_motion(machine(r, zeta));
+            let (w, c) = (p.drum_speed, p.damping);
+            let (x, phi) = p.steady_response(w);
+            for cycles in [1.0, 10.0] {
+                let mut sim = Simulation::new(p).unwrap();
+                let period = TAU / w;
+                for _ in 0..(7.0 * cycles) as usize {
+                    sim.step(period / 7.0).unwrap();
+                }
+                let (t, e) = (sim.time(), sim.energy());
+                let per = PI * c * w * x * x * cycles;
+                let loss =
+                    c * x * x * w * w * (0.5 * t + ((2.0 * (w * t - phi)).sin() + (2.0 * phi).sin()) / (4.0 * w));
+                let n = t * (p.natural_frequency() + c / p.total_mass() + w);
+                let kw = (e.motor_work - per).abs() / per * phi.sin() / (n.sqrt() * eps);
+                let kd = (e.damping_loss - loss).abs() / loss / (n.sqrt() * eps);
+                assert!(
+                    kw <= 16.0 && kd <= 16.0,
+                    "ζ = {zeta}, r = {r}, {cycles} cycles: W off by {kw:.1} √n ε / sin φ, D by {kd:.1} √n ε"
+                );
+                worst_w = worst_w.max(kw);
+                worst_d = worst_d.max(kd);
+            }
+        }
+    }
+    println!("over whole steady cycles: |W − π c ω X²| ≤ {worst_w:.1} √n ε / sin φ of it, |D − closed form| ≤ {worst_d:.1} √n ε");
+}
+
+/// The balance's residual now, and the size it is measured against: the
+/// largest energy the run has held or moved so far (`largest`, updated here
+/// with E_v, |W| and D). At a node of an undamped beat E_v, W and D can all be
+/// near 0 at once while the run has held far more; the residual then is
+/// still the rounding of those larger amounts.
+fn balance_error(sim: &Simulation, e0: f64, largest: &mut f64) -> (f64, f64) {
     let e = sim.energy();
     let residual = (e.vibration - e0) - (e.motor_work - e.damping_loss + e.parameter_work);
-    let scale = e.vibration.max(e0).max(e.motor_work.abs()).max(e.damping_loss);
-    (residual.abs(), scale)
+    *largest = largest.max(e.vibration).max(e0).max(e.motor_work.abs()).max(e.damping_loss);
+    (residual.abs(), *largest)
 }
 
 #[test]
@@ -81,17 +126,56 @@ fn the_balance_holds_at_every_frame_along_a_spin_up() {
         p.set(Param::InitialDisplacement, 0.002).unwrap();
         let mut sim = Simulation::new(p).unwrap();
         let e0 = sim.energy().vibration;
+        let mut largest = 0.0;
         let mut seed: u64 = 7;
         while sim.time() < 12.0 {
             seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
             let dt = if sim.time() < 6.0 { 1.0 / 60.0 } else { 0.001 + 0.049 * ((seed >> 11) as f64 / 2f64.powi(53)) };
             sim.step(dt).unwrap();
-            let (err, scale) = balance_error(&sim, e0);
+            let (err, scale) = balance_error(&sim, e0, &mut largest);
             assert!(err <= 1e-10 * scale, "r = {r}, t = {}: residual {err:e} of {scale:e}", sim.time());
             worst = worst.max(err / scale);
         }
     }
-    println!("worst balance residual along spin-ups: {worst:.1e} of the largest of E_v, W, D");
+    println!("worst balance residual along spin-ups: {worst:.1e} of the largest energy held or moved so far");
+}
+
+#[test]
+fn the_balance_holds_from_rest_and_through_a_beat_node() {
+    // From rest E_v(0) = 0, so only what the run has held or moved can
+    // measure the residual. Three runs no other test makes: the spin-up
+    // preset (1000 rpm in 12 s, the default machine), a spin-up from rest
+    // through resonance on a lightly damped machine, and an undamped machine
+    // at r = 2 from rest, whose free and forced motions beat: at a node E_v
+    // falls to ~1e-9 J while it has held ~1e-4 J (against the instantaneous
+    // max(E_v, |W|, D), the residual there read 5.5e-5).
+    let mut preset = Params::default();
+    preset.set(Param::SpinUpTime, 12.0).unwrap();
+    let mut light = machine(3.0, 0.01);
+    light.set(Param::SpinUpTime, 6.0).unwrap();
+    let beats = machine(2.0, 0.0);
+    let mut report = Vec::new();
+    for (name, p, until) in
+        [("the spin-up preset", preset, 14.0), ("a light spin-up", light, 8.0), ("undamped, r = 2", beats, 20.0)]
+    {
+        let mut sim = Simulation::new(p).unwrap();
+        let e0 = sim.energy().vibration;
+        assert_eq!(e0, 0.0, "{name} starts at rest");
+        let (mut largest, mut worst, mut least): (f64, f64, f64) = (0.0, 0.0, f64::INFINITY);
+        while sim.time() < until {
+            sim.step(1.0 / 60.0).unwrap();
+            let (err, scale) = balance_error(&sim, e0, &mut largest);
+            assert!(err <= 1e-12 * scale, "{name}, t = {}: residual {err:e} of {scale:e}", sim.time());
+            worst = worst.max(err / scale);
+            if sim.time() > 1.0 {
+                least = least.min(sim.energy().vibration / largest);
+            }
+        }
+        report.push(format!("{name}: {worst:.1e} (E_v fell to {least:.1e} of the largest)"));
+        // The beat really passes a node: E_v there is a sliver of what it held.
+        assert!(name != "undamped, r = 2" || least < 1e-3, "{name}: E_v only fell to {least:e} of the largest");
+    }
+    println!("the balance from rest, worst residual of the largest energy held or moved:\n{}", report.join("\n"));
 }
 
 /// `(Δy, Δẏ, W, D)` of `m Δÿ + c Δẏ + k Δy = f(t)`, `Ẇ = f Δẏ`, `Ḋ = c Δẏ²`,
@@ -195,7 +279,7 @@ fn parameter_changes_keep_the_balance_with_their_own_work() {
     let p = machine(2.7, 0.156);
     let mut sim = Simulation::new(p).unwrap();
     let e0 = sim.energy().vibration;
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut largest): (f64, f64) = (0.0, 0.0);
     for (i, change) in
         [[(Param::Stiffness, 2.5e5), (Param::WasherMass, 60.0)], [(Param::Gravity, 3.0), (Param::Damping, 50.0)]]
             .iter()
@@ -213,7 +297,7 @@ fn parameter_changes_keep_the_balance_with_their_own_work() {
         assert!(after.parameter_work != 0.0, "change {i} moved nothing");
         for _ in 0..90 {
             sim.step(1.0 / 60.0).unwrap();
-            let (err, scale) = balance_error(&sim, e0);
+            let (err, scale) = balance_error(&sim, e0, &mut largest);
             worst = worst.max(err / scale);
         }
     }
@@ -326,10 +410,10 @@ fn the_balance_holds_again_after_a_stretch_with_feet_that_may_leave_the_floor() 
     let before = sim.energy();
     assert!(before.vibration.is_nan());
     sim.set_params_and_floor(&[], Some(FloorContact::Fixed)).unwrap();
-    let mut worst: f64 = 0.0;
+    let (mut worst, mut largest): (f64, f64) = (0.0, 0.0);
     for _ in 0..60 {
         sim.step(1.0 / 60.0).unwrap();
-        let (err, scale) = balance_error(&sim, e0);
+        let (err, scale) = balance_error(&sim, e0, &mut largest);
         worst = worst.max(err / scale);
     }
     assert!(worst <= 1e-10, "{worst:e}");
@@ -338,7 +422,7 @@ fn the_balance_holds_again_after_a_stretch_with_feet_that_may_leave_the_floor() 
     sim.step(0.3).unwrap();
     sim.set_params_and_floor(&[], Some(FloorContact::Fixed)).unwrap();
     sim.step(0.2).unwrap();
-    let (err, scale) = balance_error(&sim, e0);
+    let (err, scale) = balance_error(&sim, e0, &mut largest);
     assert!(err / scale <= 1e-10, "{:e}", err / scale);
     sim.set_params_and_floor(&[], Some(FloorContact::Unilateral)).unwrap();
     sim.reset();

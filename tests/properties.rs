@@ -9,7 +9,14 @@
 //! * Agreement: the largest error over the samples of the phase-space state
 //!   `(Δy, Δẏ/s)`, `s = max(ω_n, ω)`, relative to the largest size of that
 //!   state: at most 1e-9 at constant speed against the closed form, 1e-7
-//!   during a spin-up against the Duhamel integral (the README's bars).
+//!   during a spin-up against the Duhamel integral, and 1e-11 between two
+//!   ramps from rest of the same θ̈ (one towards a speed above resonance,
+//!   one below). The spin-up bar against Duhamel stays at 1e-7: the default
+//!   run's worst is 1.1e-12, but a longer one (scale 10, seed 7) found
+//!   1.5e-9 at ζ ~ 4e6 with a 1e-9 s ramp, where the velocity is measured
+//!   against max(ω_n, ω) ≪ c/m_T and the reference's own rounding grows
+//!   with its panel count (halving them twice moved it by 1e-12 at the same
+//!   machine with other steps); that case is not traced to either side.
 //! * Work per case is capped (a few thousand substeps) so that the default
 //!   run does its 1e5 cases in well under a minute on two cores; the capped
 //!   steps still range over every step length down to 1e-6 s.
@@ -288,6 +295,63 @@ fn spin_up_agrees_with_the_duhamel_integral() {
         panic!("{e}");
     }
     TALLY.report("spin-up");
+}
+
+#[test]
+fn slow_spin_ups_do_not_depend_on_their_top_speed() {
+    // A ramp from rest towards a speed above resonance, r_top = ω/ω_× drawn
+    // log-uniformly from 1.5 to 1e4 and T_s from 1e-2 to 1e4 s, turns the
+    // drum exactly as a ramp to ω 2^-k over T_s 2^-k does (θ̈ = ω/T_s is
+    // bit-identical) until the shorter ramp ends. With k such that ω 2^-k
+    // stays below half the crossover ω_× (the speed above which the centre
+    // of mass is the frame), Δy and Δẏ must agree over that span to
+    // round-off, whatever frame either run chooses on its way.
+    use washing_machine_sim::integrator::Frame;
+    static TALLY: Tally = Tally::new();
+    let strategy = (
+        params(),
+        log_uniform(1.5, 1e4),
+        log_uniform(1e-2, 1e4),
+        proptest::collection::vec(log_uniform(1e-3, 2.0), 1..10),
+    );
+    let result = runner(3_000, 3).run(&strategy, |(mut p, r_top, spin_up, steps)| {
+        // From rest, where the forced motion is all there is to see.
+        p.set(Param::InitialDisplacement, 0.0).unwrap();
+        p.set(Param::InitialVelocity, 0.0).unwrap();
+        let crossover = Frame::crossover(p.natural_frequency(), p.damping / p.total_mass());
+        let omega = r_top * crossover;
+        let k = (omega / (0.5 * crossover)).log2().ceil().max(1.0) as i32;
+        let scale = 0.5f64.powi(k);
+        let mut below = p;
+        for (q, key, v) in [(&mut p, Param::DrumSpeed, omega), (&mut below, Param::DrumSpeed, omega * scale)] {
+            if q.set(key, v).is_err() {
+                return Ok(());
+            }
+        }
+        if p.set(Param::SpinUpTime, spin_up).is_err() || below.set(Param::SpinUpTime, spin_up * scale).is_err() {
+            return Ok(());
+        }
+        let (Some(mut a), Some(mut b)) = (simulation(&p)?, simulation(&below)?) else { return Ok(()) };
+        let mut agreement = Agreement::new(velocity_scale(&below), (p.initial_displacement, p.initial_velocity));
+        let end = 0.999 * below.spin_up_time;
+        for dt in steps {
+            let dt = capped(&a, dt).min(capped(&b, dt)).min(end - a.time());
+            if dt <= 0.0 {
+                break;
+            }
+            a.step(dt).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            b.step(dt).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            agreement.add((a.displacement(), a.velocity()), (b.displacement(), b.velocity()));
+        }
+        let err = agreement.relative();
+        TALLY.record(err);
+        prop_assert!(err <= 1e-11, "the two runs differ by {err:e} at t = {}", a.time());
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    TALLY.report("slow spin-ups, above against below");
 }
 
 /// One call of a sequence.
