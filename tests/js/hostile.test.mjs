@@ -126,7 +126,11 @@ test("the externref table does not grow across 1e5 hostile calls", () => {
   sim.free();
 });
 
-test("calls on a freed object throw before entering wasm, 1e6 times over, and hurt no one", () => {
+// 1e5 calls, each one checked, and the table counted across them: a call on
+// a freed object that still entered wasm, or kept a slot, shows at once. (It
+// made 1e6 calls and counted nothing; the count is the stronger check, at a
+// tenth of the 7.5 s.)
+test("calls on a freed object throw before entering wasm, 1e5 times over, leave no externref slot, and hurt no one", () => {
   const healthy = new Simulation({ spinUpTime: 2 });
   healthy.step(0.5);
   const dead = new Simulation();
@@ -138,15 +142,17 @@ test("calls on a freed object throw before entering wasm, 1e6 times over, and hu
     () => dead.phaseAt(1), () => dead.sampleRecords(), () => dead.free(),
   ];
   for (const c of calls) assert.throws(c, /^Error: this Simulation has been freed$/);
+  const slots = externrefSlots();
   let refused = 0;
-  for (let i = 0; i < 1e6; i++) {
+  for (let i = 0; i < 1e5; i++) {
     try {
       calls[i % calls.length]();
-    } catch {
-      refused++;
+    } catch (e) {
+      if (/** @type {Error} */ (e).message === "this Simulation has been freed") refused++;
     }
   }
-  assert.equal(refused, 1e6);
+  assert.equal(refused, 1e5);
+  assert.equal(externrefSlots(), slots, "externref table slots");
   stillWorks(healthy, { spinUpTime: 2 });
   healthy.free();
 });
