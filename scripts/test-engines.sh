@@ -9,8 +9,8 @@
 #
 # WMS_DIST serves another folder (default dist/, e.g. WMS_DIST=www);
 # WMS_ENGINE_PORT the pages (default 4183, the drivers take the next four);
-# WMS_ENGINE_LOADS the page loads of the ResizeObserver test (default 50 in
-# WebKit, 20 in Firefox, 6 in Chromium).
+# WMS_ENGINE_LOADS the page loads of the ResizeObserver test (default 20 in
+# WebKit, 8 in Firefox, 4 in Chromium).
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"

@@ -3,28 +3,29 @@ import assert from "node:assert/strict";
 import { test } from "./harness.mjs";
 
 // 1. A ResizeObserver loop error at load (about 2 % of loads in WebKitGTK),
-// with a canvas whose backing store missed its box's final size.
-// 50 loads in WebKitGTK, where it showed (a 2 % defect then shows with odds
-// of 64 %), 20 in Firefox, 6 in Chromium (where tests/e2e/canvas.spec.mjs
-// checks the same, and 83 goto calls in the Playwright specs load these two
-// pages);
+// with a canvas whose backing store missed its box's final size. Its cause,
+// a backing store resized inside an observer callback, is seen on every
+// load of every test by tests/engines/errors.js, and the first round here
+// resizes each page after it has started so that every engine's observers
+// report new boxes. Checked with the cause put back (canvas.js resizing in
+// the callback): every engine failed at the first resize. The loads on top
+// look for what else a load's timing may do: 20 in WebKitGTK (where it
+// showed; it had 50 before the cause was checked directly), 8 in Firefox,
+// 4 in Chromium (where tests/e2e/canvas.spec.mjs checks the same, and 83
+// goto calls in the Playwright specs load these two pages): each a whole
+// number of rounds of both pages at both widths.
 // WMS_ENGINE_LOADS sets the count for all.
-const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? ({ webkit: 50, firefox: 20 }[engine] ?? 6));
+const loads = (engine) => Number(process.env.WMS_ENGINE_LOADS ?? ({ webkit: 20, firefox: 8 }[engine] ?? 4));
 test("repeated page loads: no ResizeObserver loop error, every canvas's backing store = its box × devicePixelRatio", async (page) => {
   const LOADS = loads(page.engine);
   // Both pages, at a desktop width and at WebKitGTK's default window width,
   // where the defect was seen (the scene's box 443 px wide).
   const paths = ["/index.html", "/textbook.html"];
   const widths = (process.env.WMS_ENGINE_WIDTHS ?? "1024,1280").split(",").map(Number);
-  for (let n = 0; n < LOADS; n++) {
-    const path = paths[n % paths.length];
-    if (n % paths.length === 0) await page.size(widths[(n / paths.length) % widths.length], 730);
-    await page.goto(path);
-    await page.ready();
-    // Two frames after the first: the layout and every resize callback have settled.
+  /** Two frames after the first (the layout and every resize callback settled), then no error and every canvas its box's size. */
+  const check = async (what) => {
     await page.evalAsync(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
-    const errors = await page.errors();
-    assert.deepEqual(errors, [], `load ${n + 1} of ${LOADS} (${path})`);
+    assert.deepEqual(await page.errors(), [], what);
     const off = await page.eval(() => {
       const dpr = Math.min(devicePixelRatio || 1, 3);
       const bad = [];
@@ -37,7 +38,27 @@ test("repeated page loads: no ResizeObserver loop error, every canvas's backing 
         }
       return bad;
     });
-    assert.deepEqual(off, [], `load ${n + 1} of ${LOADS} (${path})`);
+    assert.deepEqual(off, [], what);
+  };
+  for (let n = 0; n < LOADS; n++) {
+    const path = paths[n % paths.length];
+    const width = widths[Math.floor(n / paths.length) % widths.length];
+    if (n % paths.length === 0) await page.size(width, 730);
+    await page.goto(path);
+    await page.ready();
+    await check(`load ${n + 1} of ${LOADS} (${path} at ${width} px)`);
+    // The first round also resizes the window under each page and back, so
+    // that the observers report new boxes (and a layout switch) after the
+    // start: tests/engines/errors.js then sees, whatever the timing, any
+    // canvas resized inside an observer callback, the defect's cause.
+    // WebKit has no device-pixel box, so only a real change reaches it there.
+    if (n < paths.length * widths.length) {
+      const other = widths.find((w) => w !== width) ?? width - 256;
+      await page.size(other, 730);
+      await check(`${path} resized from ${width} to ${other} px`);
+      await page.size(width, 730);
+      await check(`${path} resized back to ${width} px`);
+    }
   }
 }, { timeout: 15_000 + loads("webkit") * 4000 });
 
