@@ -2,7 +2,7 @@
 // the new presets play and show what their notes promise, measured from the
 // motion; the equation panel's numbers follow a change; the `window`
 // attribute fixes the chart's span; the response table downloads.
-import { test, expect, ready, advance as play, frames } from "./support.mjs";
+import { test, expect, ready, frames } from "./support.mjs";
 
 const widget = (page) => page.locator("washing-machine-sim").first();
 
@@ -427,13 +427,19 @@ test("the energy panel's words fit a phone's column, and a drum at rest is said 
   // The energy panel's module has come and its canvas has its phone-width box.
   await expect.poll(() => widget(page).evaluate((el) => !!el.panels.energy?.plot && el.panels.energy.surface.canvas.width > 0), { message: "the energy panel made and sized" }).toBe(true);
   await frames(page, 3);
-  await play(page, 1200);
-  const narrow = await widget(page).evaluate((el) => {
+  // From t = 0, paused, by the widget's own steps: the same numbers (and so
+  // the same widths of words) on any machine. Played in real time first,
+  // the balance's residual at the moment read was sometimes 0 J, short
+  // enough for one line, and sometimes 10⁻¹⁶ J, which is not.
+  await widget(page).evaluate((el) => {
     el.pause();
-    return { lines: el.panels.energy?.plot.lines.map((l) => l[0]), words: el.panels.energy?.plot.describe() };
+    el.reset();
   });
-  // Cut in two where they did not fit: the balance and T, U each take two lines here.
-  expect(narrow.lines.length).toBeGreaterThan(4);
+  await advance(page, 1.2);
+  const narrow = await widget(page).evaluate((el) => ({ lines: el.panels.energy?.plot.lines.map((l) => l[0]), words: el.panels.energy?.plot.describe() }));
+  // Cut in two where they did not fit: T and U, and the balance unless its residual is a short 0 J.
+  expect(narrow.lines.filter((l) => /^\s/.test(l)).length, narrow.lines.join(" | ")).toBeGreaterThanOrEqual(/= 0 J/.test(narrow.lines[0]) ? 1 : 2);
+  expect(narrow.lines.some((l) => /^\s\(T includes/.test(l)), narrow.lines.join(" | ")).toBe(true);
   expect(narrow.lines).toContain("the drum stands still: the motor puts in nothing");
   expect(narrow.words).not.toMatch(/—|NaN/);
   expect(narrow.words).not.toContain("whole drum periods");
