@@ -184,6 +184,9 @@ test("a host page's dark theme turns the widget dark, and back", async (page) =>
     const r = document.querySelector("washing-machine-sim").shadowRoot.querySelector(".scene").getBoundingClientRect();
     return { left: r.left, top: r.top, width: r.width, height: r.height, dpr: devicePixelRatio };
   });
+  // Painted and on screen, as the dark one below: the first frame drawn is
+  // not yet in the window's picture (WebKitGTK once read 0.54 here, in about a dozen runs).
+  await page.frames(3);
   const light = luminance(await page.screenshot(), rect, rect.dpr);
   await page.eval(() => document.documentElement.setAttribute("data-theme", "dark"));
   await page.until(() => document.querySelector("washing-machine-sim").theme === "dark", { what: "the widget to follow the host's theme" });
