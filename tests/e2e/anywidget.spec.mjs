@@ -27,14 +27,14 @@ const HOST_PAGE = `<!doctype html><html><head><meta charset="utf-8"><title>stand
  * view for `state`. `saveThrows` makes save_changes throw, as MyST's does.
  * In the page: window.host = { model, cleanup, keysSeen, pointersSeen }.
  */
-async function open(page, state, { saveThrows = false } = {}) {
+async function open(page, state, { saveThrows = false, off = "works" } = {}) {
   const errors = [];
   page.on("pageerror", (e) => errors.push(String(e)));
   page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
   await page.route("**/anywidget-host.html", (route) => route.fulfill({ contentType: "text/html", body: HOST_PAGE }));
   await page.goto("/anywidget-host.html");
   await page.evaluate(
-    async ({ esm, state, saveThrows }) => {
+    async ({ esm, state, saveThrows, off }) => {
       class Model {
         constructor(initial) {
           this.state = { ...initial };
@@ -58,6 +58,7 @@ async function open(page, state, { saveThrows = false } = {}) {
           this.listeners.get(name).add(cb);
         }
         off(name, cb) {
+          if (off === "throws") throw new Error("MystAnyModel.off not implemented yet");
           this.listeners.get(name)?.delete(cb);
         }
         save_changes() {
@@ -85,6 +86,7 @@ async function open(page, state, { saveThrows = false } = {}) {
       const url = URL.createObjectURL(new Blob([esm], { type: "text/javascript" }));
       const mod = await import(url);
       const model = new Model(state);
+      if (off === "absent") Object.defineProperty(model, "off", { value: undefined });
       const el = document.createElement("div");
       document.getElementById("out").appendChild(el);
       const host = { model, el, keysSeen: [], pointersSeen: [], url };
@@ -94,7 +96,7 @@ async function open(page, state, { saveThrows = false } = {}) {
       host.cleanup = await mod.default.render({ model, el });
       window.host = host;
     },
-    { esm, state, saveThrows },
+    { esm, state, saveThrows, off },
   );
   await page.waitForFunction(() => {
     const w = document.querySelector("washing-machine-sim");
@@ -283,3 +285,39 @@ test("the cleanup removes the widget, frees the simulation and leaves no listene
   await tick(page, 1200);
   expect(errors).toEqual([]);
 });
+
+// Issue 20, item 5: MyST's model throws "off not implemented yet", and a
+// host may have no `off` at all. The cleanup still removes the widget and
+// frees its simulation, nothing escapes, and the handlers it could not
+// detach do nothing afterwards.
+for (const off of ["throws", "absent"]) {
+  test(`the cleanup under a host whose model.off ${off === "throws" ? "throws (MyST)" : "is absent"} still removes and frees everything`, async ({ page }) => {
+    const errors = await open(page, { preset: "beats", autoplay: true }, { off });
+    const left = await page.evaluate(() => {
+      const w = document.querySelector("washing-machine-sim");
+      const sim = w.sim;
+      let threw = "";
+      try {
+        window.host.cleanup();
+      } catch (e) {
+        threw = String(e);
+      }
+      let freed = false;
+      try {
+        sim.time;
+      } catch (e) {
+        freed = /freed/.test(String(e));
+      }
+      return { threw, inDom: !!document.querySelector("washing-machine-sim"), freed, sim: w.sim };
+    });
+    expect(left).toEqual({ threw: "", inDom: false, freed: true, sim: null });
+    // The kernel goes on talking: a change and a command reach handlers still attached, which do nothing.
+    await page.evaluate(() => {
+      window.host.model.hostSet({ damping: 10, preset: "resonance", theme: "dark" });
+      window.host.model.message({ cmd: "play" });
+    });
+    await tick(page, 1200);
+    expect(await page.evaluate(() => document.querySelectorAll("washing-machine-sim").length)).toBe(0);
+    expect(errors).toEqual([]);
+  });
+}

@@ -121,7 +121,7 @@ test.describe("README, Embedding", () => {
     }
   });
 
-  test("A sandboxed iframe: the single file runs with origin null", async ({ page, baseURL }) => {
+  test("A sandboxed iframe: the single file runs with origin null, and its CSV button downloads", async ({ page, baseURL }) => {
     const [snippet] = blocks("A sandboxed iframe");
     await mountDist(page, `${baseURL}/book/wms/`);
     await open(page, `${baseURL}/book/sandboxed.html`, snippet);
@@ -129,6 +129,15 @@ test.describe("README, Embedding", () => {
     await ready(frame);
     expect(await frame.evaluate(() => origin)).toBe("null");
     await expect.poll(() => simTime(frame)).toBeGreaterThan(0);
+    // Issue 20, item 6: a frame sandboxed without allow-downloads drops the
+    // download without a word. The snippet's own sandbox, with the controls
+    // shown (they hold the CSV buttons), must let it through.
+    await open(page, `${baseURL}/book/sandboxed-controls.html`, snippet.replace("panels=scene+chart", "panels=scene+chart+controls"));
+    const withControls = await innerFrame(page);
+    await ready(withControls);
+    const download = page.waitForEvent("download", { timeout: 20_000 });
+    await withControls.locator('washing-machine-sim [data-act="csv"]').click();
+    expect((await download).suggestedFilename()).toMatch(/\.csv$/);
   });
 
   test("Opened from file://: the single file runs; the multi-file page says to open it", async ({ page }) => {

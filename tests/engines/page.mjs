@@ -76,15 +76,16 @@ export class Page {
 
   /**
    * Polls `fn` in the page until it returns something truthy; fails early on
-   * a page error. The timeout is generous (a loaded machine, three engines
-   * side by side): it only bounds how long a failure takes to be reported.
+   * a page error (unless `failOnErrors` is false: a test that expects
+   * some). The timeout is generous (a loaded machine, three engines side by
+   * side): it only bounds how long a failure takes to be reported.
    */
-  async until(fn, { timeout = 60_000, what = String(fn), args = [] } = {}) {
+  async until(fn, { timeout = 60_000, what = String(fn), args = [], failOnErrors = true } = {}) {
     const t0 = Date.now();
     for (;;) {
       const v = await this.eval(fn, ...args);
       if (v) return v;
-      const errors = await this.errors();
+      const errors = failOnErrors ? await this.errors() : [];
       if (errors.length) throw new Error(`page error while waiting for ${what}: ${errors.join("; ")}`);
       if (Date.now() - t0 > timeout) throw new Error(`timed out after ${timeout / 1000} s waiting for ${what}`);
       await sleep(50);

@@ -61,6 +61,16 @@ for (const path of ["/index.html", "/textbook.html", "/embed.html?autoplay", "/c
   });
 }
 
+// Issue 20, item 4: a page whose policy forbids WebAssembly gets the fix in
+// words, in every engine's own phrasing of the refusal (Firefox says
+// "call to WebAssembly.instantiateStreaming() blocked by CSP").
+test("under a CSP without 'wasm-unsafe-eval' the widget names the directive to add", async (page) => {
+  await page.goto("/csp-no-wasm/index.html");
+  const text = await page.until(() => document.querySelector("washing-machine-sim")?.shadowRoot?.querySelector(".error")?.textContent, { what: "the widget's message", failOnErrors: false });
+  assert.match(text, /'wasm-unsafe-eval'/, text);
+  assert.match(text, /script-src/, text);
+}, { expectErrors: true });
+
 test("Play and Pause stop and resume simulated time", async (page) => {
   await page.goto("/index.html?preset=resonance");
   await page.ready();
@@ -255,3 +265,35 @@ test("hostile attributes are refused in their own widget, which says so; the oth
   const t0 = await page.eval(() => [...document.querySelectorAll("washing-machine-sim")].map((el) => el.sim.time));
   await page.until((t0) => [...document.querySelectorAll("washing-machine-sim")].every((el, i) => el.sim.time > t0[i]), { args: [t0], what: "all three widgets to keep running" });
 });
+
+// Issue 20, item 2: in a container that sizes itself to its content (a
+// centred flex row or column, a centred grid, a table cell, a float,
+// Bootstrap's inline-block .figure) the widget takes a sensible width of
+// its own, 720 px or the room there is, where it used to be 2 px wide; in a
+// plain block it still fills the column.
+for (const width of [1280, 390]) {
+  test(`in shrink-to-fit containers at ${width} px the widget is min(720 px, the room) wide, and fills a plain block`, async (page) => {
+    await page.size(width, 900);
+    await page.goto("/__engines/containers.html");
+    await page.ready();
+    const { rows, scrollbar } = await page.eval(() => ({
+      rows: [...document.querySelectorAll("section")].map((s) => ({
+        what: s.dataset.case,
+        room: s.getBoundingClientRect().width,
+        got: s.querySelector("washing-machine-sim").getBoundingClientRect().width,
+      })),
+      scrollbar: innerWidth - document.documentElement.clientWidth,
+    }));
+    // A plain block and a <figure> (a block too) are not shrink-to-fit: the widget fills them.
+    const fills = (r) => r.what === "a plain block" || r.what === "a figure";
+    // In a table cell and an inline-block the room is itself sized by the
+    // content, so max-width: 100% cannot bound it; 100vw does, and 100vw
+    // counts a classic scrollbar (desktop Firefox: 12 px; none on phones).
+    const cyclic = (r) => r.what === "a table cell" || r.what === "Bootstrap's .figure";
+    const off = rows.filter((r) => {
+      const want = fills(r) ? r.room : Math.min(720, r.room);
+      return cyclic(r) && r.room < 720 ? !(r.got >= want - 1 && r.got <= want + scrollbar + 1) : Math.abs(r.got - want) > 1;
+    });
+    assert.deepEqual(off.map((r) => `${r.what}: ${r.got.toFixed(1)} px in ${r.room.toFixed(1)} px`), [], "widths");
+  });
+}

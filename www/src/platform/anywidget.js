@@ -180,9 +180,11 @@ function render({ model, el }) {
   };
   /** @type {Array<[string, () => void]>} */
   const handlers = [];
+  /** Set by the cleanup: a host that cannot detach handlers (MyST's model has no `off`) leaves them inert. */
+  let closed = false;
   const onChange = (key, fn) => {
     const h = () => {
-      if (!applying) fn();
+      if (!applying && !closed) fn();
     };
     model.on(`change:${key}`, h);
     handlers.push([`change:${key}`, h]);
@@ -217,6 +219,7 @@ function render({ model, el }) {
   }
   onChange("autoplay", () => (get("autoplay") === false ? w.pause() : w.play()));
   const onMsg = (msg) => {
+    if (closed) return;
     const cmd = msg?.cmd;
     if (cmd === "play") w.play();
     else if (cmd === "pause") w.pause();
@@ -267,9 +270,9 @@ function render({ model, el }) {
   el.appendChild(w);
 
   return () => {
+    closed = true;
     clearInterval(timer);
     themeObserver.disconnect();
-    for (const [name, h] of handlers) model.off(name, h);
     w.removeEventListener("wms-change", onUserChange);
     w.removeEventListener("wms-ready", onReady);
     for (const type of CONTAINED) w.removeEventListener(type, stop);
@@ -277,6 +280,15 @@ function render({ model, el }) {
     const sim = w.sim;
     w.sim = null;
     sim?.free();
+    // Last, and each on its own: MyST's model throws "off not implemented
+    // yet" (and a host may have no `off`); the handlers are inert already.
+    for (const [name, h] of handlers) {
+      try {
+        model.off?.(name, h);
+      } catch {
+        // nothing to undo: `closed` keeps them from acting
+      }
+    }
   };
 }
 

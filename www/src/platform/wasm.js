@@ -41,7 +41,9 @@ const message = (err) => (err instanceof Error ? err.message : String(err));
 /** What a widget says when the wasm cannot be loaded: a blocking policy names the directive to add. */
 export function loadFailure(err) {
   const m = message(err);
-  if (/Content Security Policy|wasm-eval|unsafe-eval/i.test(m)) {
+  // Chromium and WebKit name the policy and the missing source; Firefox says
+  // only "call to WebAssembly.instantiateStreaming() blocked by CSP".
+  if (/Content Security Policy|\bCSP\b|wasm-eval|unsafe-eval/i.test(m)) {
     return "This simulation could not start: this page's Content Security Policy does not allow WebAssembly. Add 'wasm-unsafe-eval' to its script-src directive, e.g. script-src 'self' 'wasm-unsafe-eval'.";
   }
   return `This simulation could not start: WebAssembly failed to load (${m}). It needs a current browser with WebAssembly enabled.`;
