@@ -52,21 +52,21 @@ export const CSS = `
    * column, a centred grid, a table cell, a float, an inline-block figure
    * (Bootstrap's .figure). There it was 2 px wide. This gives it 720 px of
    * content to size by; max-width keeps it inside the room there is, and
-   * in a plain block it still fills the column. Border box: 718 px and the
-   * 1 px border make 720, and max-width counts the border too. min-width: 0
-   * lets a grid track shrink below 720 px; 100vw bounds it where the room
-   * is itself sized by the content (a table cell, an inline-block), which
-   * 100% cannot (100vw counts a classic scrollbar: 12 px too wide there in
-   * desktop Firefox under 720 px).
+   * in a plain block it still fills the column. 718 px and the 1 px border
+   * make 720, and max-width leaves room for the border (the box stays
+   * content-box, as a page's own box-sizing on the element may make it).
+   * min-width: 0 lets a grid track shrink below 720 px; 100vw bounds it
+   * where the room is itself sized by the content (a table cell, an
+   * inline-block), which 100% cannot (100vw counts a classic scrollbar: 12 px
+   * too wide there in desktop Firefox under 720 px).
    */
-  box-sizing: border-box;
   contain-intrinsic-inline-size: 718px;
   min-width: 0;
   color: var(--wms-fg);
   background: var(--wms-bg);
   border: 1px solid var(--wms-grid);
   border-radius: 10px;
-  max-width: min(100%, 100vw);
+  max-width: min(100% - 2px, 100vw - 2px);
   /* clip, not hidden: hidden would make the host a scroll container, and the phone layout's sticky figures would stick to it instead of the page. */
   overflow: clip;
 }
