@@ -362,6 +362,33 @@ test.describe("5. theme", () => {
     await expect(page.locator("washing-machine-sim .error")).toContainText('theme: unknown "purple"');
   });
 
+  // Issue 20, item 7: the book tools a course may publish with mark their
+  // dark mode in their own way: Quarto a class on <body>, PreTeXt a class on
+  // <html>, MkDocs Material an attribute on <body> (and switch it at run time).
+  test("Quarto's quarto-dark, PreTeXt's dark-mode and MkDocs Material's slate turn it dark; their light markers keep it light", async ({ page }) => {
+    await page.emulateMedia({ colorScheme: "light" });
+    for (const [name, htmlAttrs, bodyAttrs, want] of [
+      ["quarto", "", 'class="quarto-dark"', "dark"],
+      ["pretext", 'class="pretext dark-mode"', "", "dark"],
+      ["mkdocs", "", 'data-md-color-scheme="slate"', "dark"],
+      ["mkdocs-light", "", 'data-md-color-scheme="default"', "light"],
+    ]) {
+      await host(page, `/theme-${name}.html`, themed(htmlAttrs, bodyAttrs));
+      await ready(page);
+      expect((await look(page)).theme, name).toBe(want);
+    }
+    await page.emulateMedia({ colorScheme: "dark" });
+    await host(page, "/theme-quarto-light.html", themed("", 'class="quarto-light"'));
+    await ready(page);
+    expect((await look(page)).theme, "quarto-light on a dark OS").toBe("light");
+    // MkDocs Material's palette toggle rewrites the attribute: the widget follows.
+    await page.emulateMedia({ colorScheme: "light" });
+    await host(page, "/theme-mkdocs-toggle.html", themed("", 'data-md-color-scheme="default"'));
+    await ready(page);
+    await page.evaluate(() => document.body.setAttribute("data-md-color-scheme", "slate"));
+    await expect.poll(async () => (await look(page)).theme).toBe("dark");
+  });
+
   test("a host's --wms-* properties set its own palette; ?theme=dark works on the embed page", async ({ page }) => {
     await host(page, "/theme-palette.html", themed("", "", "", "washing-machine-sim { --wms-bg: #fdf6e3; --wms-accent: #268bd2; }"));
     await ready(page);

@@ -3,14 +3,17 @@
 // the OS. Markers, in the order checked, on <html> then <body>:
 //   data-theme="dark|light"     pydata-sphinx-theme (Jupyter Book 1), Furo (on body), Docusaurus
 //   data-bs-theme="dark|light"  Bootstrap 5.3
+//   data-md-color-scheme="slate|default"  MkDocs Material (on body)
 //   class="dark" / class="light" Tailwind-style sites, MyST's book theme
+//   class="quarto-dark" / "quarto-light"  Quarto (on body)
+//   class="dark-mode"           PreTeXt (on html; its light mode has no class)
 //   color-scheme: dark | light  (computed on the widget; "light dark" defers to the OS)
 // A value such as data-theme="auto" is no decision, so the next marker or the
 // OS decides. One MutationObserver per page watches those attributes and
 // tells every widget, so a host switching theme at run time repaints them.
 
 export const THEMES = ["auto", "light", "dark"];
-const ATTRS = ["data-theme", "data-bs-theme", "class", "style"];
+const ATTRS = ["data-theme", "data-bs-theme", "data-md-color-scheme", "class", "style"];
 
 /** The host page's marker for `el`, or null if it has none. @param {Element} el */
 export function hostTheme(el) {
@@ -22,8 +25,14 @@ export function hostTheme(el) {
     }
   }
   for (const m of marked) {
-    if (m.classList.contains("dark")) return "dark";
-    if (m.classList.contains("light")) return "light";
+    const v = (m.getAttribute("data-md-color-scheme") ?? "").trim().toLowerCase();
+    if (v === "slate") return "dark";
+    if (v === "default") return "light";
+  }
+  for (const m of marked) {
+    const c = m.classList;
+    if (c.contains("dark") || c.contains("quarto-dark") || c.contains("dark-mode")) return "dark";
+    if (c.contains("light") || c.contains("quarto-light")) return "light";
   }
   const scheme = el.parentElement ? getComputedStyle(el.parentElement).colorScheme.trim() : "";
   if (scheme === "dark" || scheme === "only dark") return "dark";
