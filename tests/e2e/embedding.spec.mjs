@@ -66,6 +66,27 @@ test.describe("3. strict CSP and Trusted Types", () => {
 });
 
 test.describe("8. host API: setParams, params, play, pause, reset", () => {
+  // Issue 20, item 6: what the widget says is wrong reaches the host page as
+  // an event too, with the same words: a refused attribute, a stop, a wasm
+  // that may not load.
+  test("wms-error carries the widget's message: a refused attribute, and a page whose CSP forbids wasm", async ({ page }) => {
+    await page.addInitScript(() => {
+      /** @type {any} */ (window).errorsSeen = [];
+      document.addEventListener("wms-error", (e) => /** @type {any} */ (window).errorsSeen.push(/** @type {CustomEvent} */ (e).detail.message));
+    });
+    await page.goto("/index.html?preset=below");
+    await ready(page);
+    expect(await page.evaluate(() => window.errorsSeen)).toEqual([]);
+    await page.locator("washing-machine-sim").evaluate((el) => el.setAttribute("stiffness", "-3"));
+    await expect.poll(() => page.evaluate(() => window.errorsSeen.length), { message: "a wms-error for stiffness=-3" }).toBe(1);
+    const [said] = await page.evaluate(() => window.errorsSeen);
+    expect(said).toContain("stiffness");
+    expect(said).toContain("-3");
+    expect(await page.locator("washing-machine-sim .error").first().textContent()).toContain(said.split(":")[0]);
+    await page.goto("/csp-no-wasm/index.html");
+    await expect.poll(() => page.evaluate(() => window.errorsSeen), { message: "a wms-error for the blocked wasm" }).toEqual([expect.stringContaining("'wasm-unsafe-eval'")]);
+  });
+
   test("setParams applies mid-run like a slider, without a restart, and refuses a bad set whole", async ({ page }) => {
     const seen = await watch(page);
     await page.goto("/index.html?preset=below");

@@ -350,8 +350,16 @@ export class Widget extends HTMLElement {
   /** Fills the problem box; new text is said in the live region (the box itself is not live: one region per widget). */
   showProblems() {
     const text = showProblems(this.$("[data-problems]"), this.halted, [...this.problems.values()]);
-    if (text && text !== this.problemText) this.announce(text);
+    if (text && text !== this.problemText) {
+      this.announce(text);
+      this.dispatchError(text);
+    }
     this.problemText = text;
+  }
+
+  /** Tells the host page what the widget now says is wrong (`wms-error`, detail: message). @param {string} message */
+  dispatchError(message) {
+    this.dispatchEvent(new CustomEvent("wms-error", { bubbles: true, composed: true, detail: { message } }));
   }
 
   // ---- the run ------------------------------------------------------------------
@@ -749,6 +757,8 @@ export class Widget extends HTMLElement {
    */
   fail(err) {
     run(this, false);
-    this.root.replaceChildren(h("div", { class: "wms failed" }, h("p", { class: "error", role: "alert" }, loadFailure(err)), h("slot")));
+    const text = loadFailure(err);
+    this.root.replaceChildren(h("div", { class: "wms failed" }, h("p", { class: "error", role: "alert" }, text), h("slot")));
+    this.dispatchError(text);
   }
 }
