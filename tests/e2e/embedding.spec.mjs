@@ -66,6 +66,48 @@ test.describe("3. strict CSP and Trusted Types", () => {
 });
 
 test.describe("8. host API: setParams, params, play, pause, reset", () => {
+  test("wms-state reports preset, parameters, time and play state: on each change, four times a second while playing, never while paused", async ({ page }) => {
+    await page.addInitScript(() => {
+      /** @type {any} */ (window).states = [];
+      document.addEventListener("wms-ready", () => /** @type {any} */ (window).states.push("ready"));
+      document.addEventListener("wms-state", (e) => /** @type {any} */ (window).states.push(/** @type {CustomEvent} */ (e).detail));
+    });
+    await page.goto("/index.html?preset=below");
+    await ready(page);
+    const w = page.locator("washing-machine-sim");
+    await w.evaluate((el) => el.pause());
+    const first = await page.evaluate(() => window.states);
+    expect(first[0]).toBe("ready"); // none before it
+    const last = first.at(-1);
+    expect(last).toMatchObject({ preset: "below", playing: false });
+    expect(last.params.damping).toBe(await w.evaluate((el) => el.params().damping));
+    const count = () => page.evaluate(() => window.states.length);
+    // A change: one state with the new value.
+    const n0 = await count();
+    await w.evaluate((el) => el.setParams({ damping: 123 }));
+    expect(await count()).toBe(n0 + 1);
+    expect((await page.evaluate(() => window.states.at(-1))).params.damping).toBe(123);
+    // Paused, frames go by and nothing is said.
+    await frames(page, 20);
+    expect(await count()).toBe(n0 + 1);
+    // Playing: 60 frames of its own loop body, one second, say four states with the time rising.
+    await w.evaluate((el) => el.play());
+    expect((await page.evaluate(() => window.states.at(-1))).playing).toBe(true);
+    const run = await w.evaluate((el) => {
+      el.pause();
+      el.setPlaying(true); // playing, and only these frames move it (the loop cannot run inside this call)
+      const k = /** @type {any} */ (window).states.length;
+      for (let i = 1; i <= 60; i++) el.frame(1 / 60, { readouts: i % 15 === 0, words: i % 60 === 0 });
+      el.pause();
+      return /** @type {any} */ (window).states.slice(k);
+    });
+    // Four on the readout clock, then the pause's own.
+    expect(run.map((s) => s.playing)).toEqual([true, true, true, true, false]);
+    const times = run.map((s) => s.time);
+    expect(times.slice(0, 4).every((t, i) => i === 0 || t > times[i - 1])).toBe(true);
+    expect(times[4]).toBe(times[3]);
+  });
+
   // Issue 20, item 6: what the widget says is wrong reaches the host page as
   // an event too, with the same words: a refused attribute, a stop, a wasm
   // that may not load.

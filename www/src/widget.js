@@ -362,6 +362,18 @@ export class Widget extends HTMLElement {
     this.dispatchEvent(new CustomEvent("wms-error", { bubbles: true, composed: true, detail: { message } }));
   }
 
+  /**
+   * Tells the host page where the run stands (`wms-state`, detail: preset,
+   * params, time, playing): after every change of parameters, preset or
+   * play state, and while it plays on the readout clock (four a second).
+   * None before `wms-ready`.
+   */
+  dispatchState() {
+    if (!this.sim || this.starting || Number.isNaN(this.firstFrameAt)) return;
+    const detail = { preset: this.preset, params: { ...this.current }, time: this.sim.time, playing: this.playing };
+    this.dispatchEvent(new CustomEvent("wms-state", { bubbles: true, composed: true, detail }));
+  }
+
   // ---- the run ------------------------------------------------------------------
   start() {
     try {
@@ -381,6 +393,7 @@ export class Widget extends HTMLElement {
     if (this.readyPending) {
       this.readyPending = false;
       this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+      this.dispatchState();
     }
   }
 
@@ -490,6 +503,7 @@ export class Widget extends HTMLElement {
     controls.syncInputs(this, p, d);
     this.readouts(true);
     this.draw();
+    this.dispatchState();
   }
 
   /** Every panel's static inputs anew (the response first: the others share its r axis). */
@@ -535,6 +549,7 @@ export class Widget extends HTMLElement {
     this.showProblems();
     this.updateRunning();
     if (!on) writePace((sel) => [...this.root.querySelectorAll(sel)], pace(), false); // paused: nothing is behind
+    this.dispatchState();
   }
 
   updateRunning() {
@@ -643,7 +658,10 @@ export class Widget extends HTMLElement {
     const t0 = performance.now();
     this.advance(dt * this.timeScale);
     this.draw(tick);
-    if (tick.readouts) this.readouts(false, tick.words);
+    if (tick.readouts) {
+      this.readouts(false, tick.words);
+      this.dispatchState();
+    }
     this.frameCosts[this.frameCount++ % this.frameCosts.length] = performance.now() - t0;
   }
 
@@ -680,7 +698,10 @@ export class Widget extends HTMLElement {
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       if (this.starting) this.readyPending = true;
-      else this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+      else {
+        this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+        this.dispatchState();
+      }
     }
   }
 
