@@ -36,6 +36,25 @@ async function open(page, url, html, headers = {}) {
   await page.route(url, (route) => route.fulfill({ contentType: "text/html", body: `<!doctype html><meta charset="utf-8"><title>host</title>\n${html}`, headers }));
   await page.goto(url);
 }
+/**
+ * Resolves once `frame` has handled every message posted to it so far: it
+ * posts itself one and waits for it (messages to a window arrive in order).
+ * @param {import("@playwright/test").Frame} frame
+ */
+function drained(frame) {
+  return frame.evaluate(
+    () =>
+      new Promise((ok) => {
+        const probe = `drained-${Math.random()}`;
+        addEventListener("message", function seen(e) {
+          if (e.data !== probe) return;
+          removeEventListener("message", seen);
+          ok(undefined);
+        });
+        postMessage(probe, "*");
+      }),
+  );
+}
 /** The page's (first) iframe's Frame, once it is attached. */
 async function innerFrame(page) {
   const frame = await (await page.waitForSelector("iframe")).contentFrame();
@@ -84,6 +103,70 @@ test.describe("README, Embedding", () => {
       })
       .toBe(true);
     expect(await frame.evaluate(() => [innerWidth - document.documentElement.clientWidth, document.documentElement.scrollHeight - innerHeight])).toEqual([0, 0]);
+  });
+
+  // Issue 20, item 6: a cross-origin parent steers embed.html and listens;
+  // a message from any other window, or from an origin not allowed, is ignored.
+  test("Steering a frame: a cross-origin parent sends commands and hears replies, state and errors; other windows are not heard", async ({ page, baseURL }) => {
+    await mountDist(page, "https://example.edu/wms/");
+    const HOST = `<iframe id="fig" src="https://example.edu/wms/embed.html?preset=below&panels=scene+chart" style="width: 700px; height: 600px; border: 0"></iframe>
+<iframe id="other" srcdoc="<p>another frame</p>" style="width: 10px; height: 10px"></iframe>
+<script>
+  window.heard = [];
+  addEventListener("message", (e) => { if (e.source === document.getElementById("fig").contentWindow && e.data?.type !== "washing-machine-sim:resize") heard.push(e.data); });
+  window.send = (command, value, id = Math.random()) => document.getElementById("fig").contentWindow.postMessage({ type: "washing-machine-sim:command", id, command, value }, "https://example.edu");
+</script>`;
+    await open(page, `${baseURL}/lms/steer.html`, HOST);
+    const frame = await innerFrame(page);
+    await ready(frame);
+    const replies = () => page.evaluate(() => window.heard.filter((m) => m.type === "washing-machine-sim:reply"));
+    const reply = async (id) => {
+      await expect.poll(async () => (await replies()).some((r) => r.id === id), { message: `the reply to ${id}` }).toBe(true);
+      return (await replies()).find((r) => r.id === id);
+    };
+    await page.evaluate(() => send("pause", undefined, "p"));
+    expect(await reply("p")).toMatchObject({ ok: true, state: { preset: "below", playing: false } });
+    await page.evaluate(() => send("setParams", { damping: 321 }, "s"));
+    expect((await reply("s")).state.params.damping).toBe(321);
+    expect(await frame.locator("washing-machine-sim").evaluate((el) => el.params().damping)).toBe(321);
+    await page.evaluate(() => send("setParams", { dampling: 1 }, "bad"));
+    expect(await reply("bad")).toMatchObject({ ok: false, error: expect.stringContaining('did you mean "damping"') });
+    await page.evaluate(() => send("preset", "resonance", "r"));
+    expect((await reply("r")).state.preset).toBe("resonance");
+    await page.evaluate(() => send("theme", "dark", "t"));
+    await reply("t");
+    await expect.poll(() => frame.locator("washing-machine-sim").evaluate((el) => el.theme)).toBe("dark");
+    await page.evaluate(() => send("play", undefined, "go"));
+    expect((await reply("go")).state.playing).toBe(true);
+    await page.evaluate(() => send("fly", undefined, "x"));
+    expect(await reply("x")).toMatchObject({ ok: false, error: expect.stringContaining("unknown command") });
+    await page.evaluate(() => send("getState", undefined, "g"));
+    expect((await reply("g")).state).toMatchObject({ preset: "resonance", playing: true });
+    // State on its own while it plays, and the widget's own errors.
+    await expect.poll(async () => (await page.evaluate(() => window.heard.filter((m) => m.type === "washing-machine-sim:state").length)), { message: "state reports" }).toBeGreaterThan(3);
+    await frame.locator("washing-machine-sim").evaluate((el) => el.setAttribute("stiffness", "-3"));
+    await expect.poll(() => page.evaluate(() => window.heard.filter((m) => m.type === "washing-machine-sim:error").map((m) => m.message)), { message: "the error report" }).toEqual([expect.stringContaining("stiffness")]);
+    // Another window (a sibling frame) is not heard: no reply, nothing changes.
+    await page.evaluate(() => {
+      const other = document.getElementById("other").contentWindow;
+      other.eval(`parent.frames[0].postMessage({ type: "washing-machine-sim:command", id: "sibling", command: "pause" }, "*")`);
+    });
+    await drained(frame);
+    expect((await replies()).some((r) => r.id === "sibling")).toBe(false);
+    expect(await frame.locator("washing-machine-sim").evaluate((el) => el.playing)).toBe(true);
+    // With ?origin=, only that origin is heard.
+    await page.evaluate(() => {
+      document.getElementById("fig").src = "https://example.edu/wms/embed.html?preset=below&origin=https://lms.example.invalid";
+      window.heard = [];
+    });
+    const limited = await innerFrame(page);
+    await expect.poll(() => limited.evaluate(() => !!document.querySelector("washing-machine-sim")?.sim).catch(() => false)).toBe(true);
+    await ready(limited);
+    expect(await limited.locator("washing-machine-sim").evaluate((el) => el.playing)).toBe(false); // below, without autoplay
+    await page.evaluate(() => send("play", undefined, "not-allowed"));
+    await drained(limited);
+    expect((await replies()).some((r) => r.id === "not-allowed")).toBe(false);
+    expect(await limited.locator("washing-machine-sim").evaluate((el) => el.playing)).toBe(false);
   });
 
   test("An LMS iframe: the height table is what embed.html posts, and the fixed-height snippet fits", async ({ page, baseURL }) => {
