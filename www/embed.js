@@ -17,6 +17,8 @@
 //   ← { type: "washing-machine-sim:state", state } (the element's wms-state:
 //     after each change, four times a second while playing)
 //   ← { type: "washing-machine-sim:error", message } (its wms-error)
+// the last two once the parent has sent a command (getState will do), so a
+// host that only sizes the frame gets only resize messages.
 // with state = { preset, params, time, playing }. Only the parent window is
 // heard; `?origin=https://lms.example.edu` (repeatable) also limits which
 // origins, and is then where state and errors are posted.
@@ -50,9 +52,11 @@ addEventListener("resize", () => {
 // ---- steering from the parent -------------------------------------------------
 const origins = new URLSearchParams(location.search).getAll("origin");
 const framed = parent !== window;
+/** Set by the parent's first command: only a parent that speaks the protocol is sent state and errors unasked. */
+let listening = false;
 /** Posts `msg` to the parent: to each allowed origin, or to any if none was given. @param {object} msg */
 function tell(msg) {
-  if (!framed) return;
+  if (!framed || !listening) return;
   for (const o of origins.length ? origins : ["*"]) parent.postMessage(msg, o);
 }
 const widget = /** @type {any} */ (el);
@@ -77,6 +81,7 @@ addEventListener("message", (e) => {
   if (!framed || e.source !== parent || (origins.length && !origins.includes(e.origin))) return;
   const m = e.data;
   if (!m || typeof m !== "object" || m.type !== COMMAND) return;
+  listening = true;
   const reply = (/** @type {object} */ r) => /** @type {Window} */ (e.source).postMessage({ type: REPLY, id: m.id, ...r }, e.origin === "null" ? "*" : e.origin);
   const run = Object.hasOwn(COMMANDS, m.command) ? COMMANDS[m.command] : null;
   if (!run) return reply({ ok: false, error: `unknown command ${JSON.stringify(String(m.command))}: one of ${Object.keys(COMMANDS).join(", ")}` });

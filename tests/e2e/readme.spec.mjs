@@ -119,6 +119,11 @@ test.describe("README, Embedding", () => {
     await open(page, `${baseURL}/lms/steer.html`, HOST);
     const frame = await innerFrame(page);
     await ready(frame);
+    // Until the parent speaks, the frame says nothing but its height.
+    await frame.locator("washing-machine-sim").evaluate((el) => el.setParams({ damping: 250 }));
+    await drained(frame);
+    await page.evaluate(() => new Promise((ok) => setTimeout(ok, 50)));
+    expect(await page.evaluate(() => window.heard)).toEqual([]);
     const replies = () => page.evaluate(() => window.heard.filter((m) => m.type === "washing-machine-sim:reply"));
     const reply = async (id) => {
       await expect.poll(async () => (await replies()).some((r) => r.id === id), { message: `the reply to ${id}` }).toBe(true);
