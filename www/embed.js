@@ -17,11 +17,11 @@
 //   ← { type: "washing-machine-sim:state", state } (the element's wms-state:
 //     after each change, four times a second while playing)
 //   ← { type: "washing-machine-sim:error", message } (its wms-error)
-// the last two once the parent has sent a command (getState will do), so a
-// host that only sizes the frame gets only resize messages.
-// with state = { preset, params, time, playing }. Only the parent window is
-// heard; `?origin=https://lms.example.edu` (repeatable) also limits which
-// origins, and is then where state and errors are posted.
+// with state = { preset, params, time, playing }; the last two only once the
+// parent has sent a command (getState will do), so a host that only sizes
+// the frame gets only resize messages. Only the parent window is heard;
+// `?origin=https://lms.example.edu` (repeatable) also limits which origins,
+// and is then where state and errors are posted.
 import { applyQuery } from "./washing-machine-sim.js";
 
 /** The message's `type`, which a host checks before trusting `height`. */

@@ -362,6 +362,12 @@ export class Widget extends HTMLElement {
     this.dispatchEvent(new CustomEvent("wms-error", { bubbles: true, composed: true, detail: { message } }));
   }
 
+  /** `wms-ready`, then the first `wms-state`. */
+  dispatchReady() {
+    this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
+    this.dispatchState();
+  }
+
   /**
    * Tells the host page where the run stands (`wms-state`, detail: preset,
    * params, time, playing): after every change of parameters, preset or
@@ -392,8 +398,7 @@ export class Widget extends HTMLElement {
     }
     if (this.readyPending) {
       this.readyPending = false;
-      this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
-      this.dispatchState();
+      this.dispatchReady();
     }
   }
 
@@ -698,10 +703,7 @@ export class Widget extends HTMLElement {
     if (Number.isNaN(this.firstFrameAt)) {
       this.firstFrameAt = performance.now();
       if (this.starting) this.readyPending = true;
-      else {
-        this.dispatchEvent(new CustomEvent("wms-ready", { bubbles: true, composed: true }));
-        this.dispatchState();
-      }
+      else this.dispatchReady();
     }
   }
 
