@@ -297,3 +297,27 @@ for (const width of [1280, 390]) {
     assert.deepEqual(off.map((r) => `${r.what}: ${r.got.toFixed(1)} px in ${r.room.toFixed(1)} px`), [], "widths");
   });
 }
+
+// Issue 20, item 6, in every engine: the page that frames embed.html steers
+// it with commands and hears the replies (tests/e2e/readme.spec.mjs checks
+// the rest, cross-origin, in Chromium).
+test("a parent page steers embed.html: commands, replies and state", async (page) => {
+  await page.goto("/__engines/host.html");
+  await page.frame(await page.eval(() => document.getElementById("figure")));
+  await page.ready();
+  await page.top();
+  await page.eval(() => {
+    window.replies = [];
+    addEventListener("message", (e) => e.data?.type === "washing-machine-sim:reply" && window.replies.push(e.data));
+    const send = (id, command, value) => document.getElementById("figure").contentWindow.postMessage({ type: "washing-machine-sim:command", id, command, value }, "*");
+    send(1, "pause");
+    send(2, "setParams", { damping: 321 });
+    send(3, "setParams", { damping: -1 });
+    send(4, "getState");
+  });
+  const replies = await page.until(() => window.replies.length >= 4 && window.replies, { what: "four replies" });
+  assert.deepEqual(replies.map((r) => [r.id, r.ok]), [[1, true], [2, true], [3, false], [4, true]]);
+  assert.equal(replies[3].state.params.damping, 321);
+  assert.equal(replies[3].state.playing, false);
+  assert.match(replies[2].error, /damping/);
+});
